@@ -1,0 +1,16 @@
+#pragma once
+
+#include <cstdint>
+#include <span>
+
+namespace shadelab::shaders {
+
+// SPIR-V of each shader stage, compiled at build time and linked into the binary.
+std::span<const std::uint32_t> blinnPhongVert();
+std::span<const std::uint32_t> blinnPhongFrag();
+std::span<const std::uint32_t> pbrVert();
+std::span<const std::uint32_t> pbrFrag();
+std::span<const std::uint32_t> fullscreenVert();
+std::span<const std::uint32_t> outputFrag();
+
+}  // namespace shadelab::shaders

@@ -1,0 +1,76 @@
+// GPU-visible structs, binding indices and constants: the single definition, included by
+// both the C++ host code and the GLSL shaders. Uniform blocks use only vec4/mat4/uvec4
+// members, so std140 and the C++ layout agree without padding rules; src/render/
+// gpu_types_layout.cpp static_asserts every offset.
+#ifndef SHADELAB_GPU_TYPES_H
+#define SHADELAB_GPU_TYPES_H
+
+#ifdef __cplusplus
+#include <cstdint>
+
+#include <glm/glm.hpp>
+namespace shadelab::gpu {
+using uint = std::uint32_t;
+using vec4 = glm::vec4;
+using uvec4 = glm::uvec4;
+using mat4 = glm::mat4;
+#endif
+
+// ---- Scene pass, descriptor set 0 -------------------------------------------------------
+#define SL_BINDING_FRAME 0      // uniform FrameUniforms (per frame in flight)
+#define SL_BINDING_LIGHTS 1     // storage GpuLight[] (per frame in flight)
+#define SL_BINDING_MATERIALS 2  // storage GpuMaterial[] (static)
+
+// ---- Output pass, descriptor set 0 ------------------------------------------------------
+#define SL_BINDING_HDR_IMAGE 0  // combined image sampler: the linear HDR scene image
+
+// ---- Vertex attributes --------------------------------------------------------------------
+#define SL_ATTRIBUTE_POSITION 0
+#define SL_ATTRIBUTE_NORMAL 1
+
+// ---- Specialization constants ------------------------------------------------------------
+#define SL_SPEC_VIEW 0         // scene pass: which quantity the fragment shader outputs
+#define SL_SPEC_ENCODE_SRGB 0  // output pass: 1 when the target format is UNORM, not SRGB
+
+// ---- Views: what the scene pass writes (SL_SPEC_VIEW) -------------------------------------
+// Vector views write raw world-space components (red = x); term views write the term's
+// value for light 0. The host's view table (src/render/views.cpp) names each one.
+#define SL_VIEW_FINAL 0
+#define SL_VIEW_NORMAL 1
+#define SL_VIEW_VIEW_DIR 2
+#define SL_VIEW_LIGHT_DIR 3
+#define SL_VIEW_POSITION 4
+#define SL_VIEW_HALF_DIR 5
+#define SL_VIEW_COUNT_VECTOR 6  // views below this are shared by every shading model
+
+// ---- Limits ------------------------------------------------------------------------------
+#define SL_MAX_LIGHTS 1024
+
+struct FrameUniforms {
+    mat4 viewProjection;  // world -> clip; shading happens in world space
+    vec4 cameraPosition;  // xyz: camera position in world space
+    vec4 ambient;         // rgb: scene ambient light c_ambient
+    uvec4 lightInfo;      // x: number of active lights (<= SL_MAX_LIGHTS)
+};
+
+struct GpuLight {
+    vec4 position;  // xyz: world position
+    vec4 color;     // rgb: c_light
+};
+
+struct GpuMaterial {
+    vec4 diffuse;   // rgb: Kd (c_diff for Blinn-Phong, c_mat for PBR)
+    vec4 specular;  // rgb: Ks (c_spec, Blinn-Phong only)
+    vec4 emissive;  // rgb: Ke (c_emit)
+    vec4 params;    // x: shininess alpha_p (MTL Pr), y: metalness M (MTL Pm)
+};
+
+struct DrawConstants {
+    uint materialIndex;
+};
+
+#ifdef __cplusplus
+}  // namespace shadelab::gpu
+#endif
+
+#endif

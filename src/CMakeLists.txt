@@ -1,0 +1,17 @@
+# Everything except main() lives in shadelab_core, so tests link exactly the code that ships.
+file(GLOB_RECURSE core_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(REMOVE_ITEM core_sources ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
+
+add_library(shadelab_core STATIC ${core_sources})
+target_include_directories(shadelab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(shadelab_core PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS
+                                                GLFW_INCLUDE_NONE)
+if(SHADELAB_DEFAULT_VALIDATION)
+    target_compile_definitions(shadelab_core PUBLIC SHADELAB_DEFAULT_VALIDATION=1)
+endif()
+target_link_libraries(shadelab_core PUBLIC
+    shadelab_shaders volk glm::glm glfw tinyobjloader::tinyobjloader
+    meshoptimizer::meshoptimizer PkgConfig::STB cli11 Threads::Threads)
+
+add_executable(shadelab main.cpp)
+target_link_libraries(shadelab PRIVATE shadelab_core)
