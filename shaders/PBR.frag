@@ -1,5 +1,5 @@
 #version 460
-// Placeholder shading until the Blinn-Phong model lands: ambient + Lambert.
+// Placeholder shading until the PBR model lands: ambient + Lambert.
 #include "fragment_common.glsl"
 
 void main() {

@@ -24,11 +24,23 @@ const std::uint32_t kOutputFrag[] =
     ;
 }  // namespace
 
-std::span<const std::uint32_t> blinnPhongVert() { return kBlinnPhongVert; }
-std::span<const std::uint32_t> blinnPhongFrag() { return kBlinnPhongFrag; }
-std::span<const std::uint32_t> pbrVert() { return kPbrVert; }
-std::span<const std::uint32_t> pbrFrag() { return kPbrFrag; }
-std::span<const std::uint32_t> fullscreenVert() { return kFullscreenVert; }
-std::span<const std::uint32_t> outputFrag() { return kOutputFrag; }
+std::span<const std::uint32_t> blinnPhongVert() {
+    return kBlinnPhongVert;
+}
+std::span<const std::uint32_t> blinnPhongFrag() {
+    return kBlinnPhongFrag;
+}
+std::span<const std::uint32_t> pbrVert() {
+    return kPbrVert;
+}
+std::span<const std::uint32_t> pbrFrag() {
+    return kPbrFrag;
+}
+std::span<const std::uint32_t> fullscreenVert() {
+    return kFullscreenVert;
+}
+std::span<const std::uint32_t> outputFrag() {
+    return kOutputFrag;
+}
 
 }  // namespace shadelab::shaders

@@ -1,10 +1,37 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# Unit tests: pure CPU code (scene loading, reference shading models, camera, CLI parsing).
+# Helpers shared by the test programs: analytic scenes, the GPU test fixture.
+file(GLOB support_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+add_library(shadelab_test_support STATIC ${support_sources})
+target_include_directories(shadelab_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(shadelab_test_support PUBLIC shadelab_core GTest::gtest)
+target_compile_definitions(shadelab_test_support PUBLIC
+    SHADELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    SHADELAB_BINARY="$<TARGET_FILE:shadelab>")
+
+# Unit tests: CPU code only (scene loading, reference shading models, camera, CLI parsing).
 file(GLOB unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 add_executable(shadelab_unit_tests ${unit_sources})
-target_link_libraries(shadelab_unit_tests PRIVATE shadelab_core GTest::gtest GTest::gtest_main)
-target_compile_definitions(shadelab_unit_tests PRIVATE
-    SHADELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(shadelab_unit_tests PRIVATE shadelab_test_support GTest::gtest_main)
 gtest_discover_tests(shadelab_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
+# GPU tests: headless rendering on the best Vulkan device (lavapipe without a GPU), with
+# validation and synchronization validation; any validation message fails the test.
+file(GLOB gpu_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gpu/*.cpp)
+add_executable(shadelab_gpu_tests ${gpu_sources})
+target_link_libraries(shadelab_gpu_tests PRIVATE shadelab_test_support GTest::gtest_main)
+gtest_discover_tests(shadelab_gpu_tests PROPERTIES LABELS gpu TIMEOUT 300 DISCOVERY_TIMEOUT 60)
+
+# End-to-end tests of the command line and the window (Xvfb + xdotool), in Python.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+file(GLOB e2e_scripts CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/e2e/test_*.py
+     ${CMAKE_CURRENT_SOURCE_DIR}/window/test_*.py)
+foreach(script IN LISTS e2e_scripts)
+    get_filename_component(name ${script} NAME_WE)
+    get_filename_component(folder ${script} DIRECTORY)
+    get_filename_component(label ${folder} NAME)
+    add_test(NAME ${label}.${name}
+             COMMAND ${Python3_EXECUTABLE} ${script} $<TARGET_FILE:shadelab>)
+    set_tests_properties(${label}.${name} PROPERTIES LABELS ${label} TIMEOUT 600)
+endforeach()

@@ -2,7 +2,6 @@
 
 #include <cstdio>
 #include <cstring>
-#include <mutex>
 
 #include "util/errors.hpp"
 #include "vk/check.hpp"
@@ -14,11 +13,6 @@ namespace {
 
 constexpr const char* kValidationLayer = "VK_LAYER_KHRONOS_validation";
 
-std::mutex& logMutex() {
-    static std::mutex mutex;
-    return mutex;
-}
-
 VKAPI_ATTR VkBool32 VKAPI_CALL onDebugMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
                                               VkDebugUtilsMessageTypeFlagsEXT /*types*/,
                                               const VkDebugUtilsMessengerCallbackDataEXT* data,
@@ -28,7 +22,8 @@ VKAPI_ATTR VkBool32 VKAPI_CALL onDebugMessage(VkDebugUtilsMessageSeverityFlagBit
 }
 
 VkDebugUtilsMessengerCreateInfoEXT messengerInfo(ValidationLog* log) {
-    VkDebugUtilsMessengerCreateInfoEXT info{VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
+    VkDebugUtilsMessengerCreateInfoEXT info{
+        VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
     info.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT |
                            VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
     info.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT |
@@ -130,7 +125,8 @@ std::vector<std::string> missingCapabilities(VkPhysicalDevice device, VkSurfaceK
         missing.push_back("Vulkan 1.3 (has " + versionString(properties.apiVersion) + ")");
         return missing;  // the 1.3 feature query below is not valid then
     }
-    VkPhysicalDeviceVulkan13Features features13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
+    VkPhysicalDeviceVulkan13Features features13{
+        VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
     VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
     features.pNext = &features13;
     vkGetPhysicalDeviceFeatures2(device, &features);
@@ -148,15 +144,18 @@ std::vector<std::string> missingCapabilities(VkPhysicalDevice device, VkSurfaceK
         missing.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
     }
     if (!formatSupports(device, VK_FORMAT_R32G32B32A32_SFLOAT,
-                        VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT | VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT |
+                        VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT |
+                            VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT |
                             VK_FORMAT_FEATURE_TRANSFER_SRC_BIT)) {
         missing.push_back("R32G32B32A32_SFLOAT render targets");
     }
-    if (!formatSupports(device, VK_FORMAT_D32_SFLOAT, VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT)) {
+    if (!formatSupports(device, VK_FORMAT_D32_SFLOAT,
+                        VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT)) {
         missing.push_back("D32_SFLOAT depth buffers");
     }
-    if (!formatSupports(device, VK_FORMAT_R8G8B8A8_SRGB,
-                        VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT | VK_FORMAT_FEATURE_TRANSFER_SRC_BIT)) {
+    if (!formatSupports(
+            device, VK_FORMAT_R8G8B8A8_SRGB,
+            VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT | VK_FORMAT_FEATURE_TRANSFER_SRC_BIT)) {
         missing.push_back("R8G8B8A8_SRGB render targets");
     }
     return missing;
@@ -167,21 +166,23 @@ std::vector<std::string> missingCapabilities(VkPhysicalDevice device, VkSurfaceK
 void ValidationLog::record(VkDebugUtilsMessageSeverityFlagBitsEXT severity, const char* message) {
     const char* level =
         (severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT) ? "error" : "warning";
-    std::lock_guard lock(logMutex());
+    std::lock_guard lock(mutex_);
     ++count_;
     last_ = message;
     std::fprintf(stderr, "shadelab: validation %s: %s\n", level, message);
 }
 
 std::string ValidationLog::lastMessage() const {
-    std::lock_guard lock(logMutex());
+    std::lock_guard lock(mutex_);
     return last_;
 }
 
-Context::Context(const ContextOptions& options) {
+Context::Context(const ContextOptions& options)
+    : log_(options.log ? options.log : std::make_shared<ValidationLog>()) {
     if (volkInitialize() != VK_SUCCESS) {
-        throw UserError("the Vulkan loader (libvulkan.so.1) was not found; on Debian install "
-                        "libvulkan1 and a driver such as mesa-vulkan-drivers");
+        throw UserError(
+            "the Vulkan loader (libvulkan.so.1) was not found; on Debian install "
+            "libvulkan1 and a driver such as mesa-vulkan-drivers");
     }
     if (volkGetInstanceVersion() < VK_API_VERSION_1_3) {
         throw UserError("the Vulkan loader supports only Vulkan " +
@@ -252,7 +253,7 @@ void Context::createInstance(const ContextOptions& options) {
     features.pEnabledValidationFeatures = enables;
     // Chained into instance creation, the messenger also reports vkCreateInstance and
     // vkDestroyInstance themselves.
-    VkDebugUtilsMessengerCreateInfoEXT messenger = messengerInfo(&log_);
+    VkDebugUtilsMessengerCreateInfoEXT messenger = messengerInfo(log_.get());
     if (validation_) {
         info.enabledLayerCount = 1;
         info.ppEnabledLayerNames = &kValidationLayer;
@@ -285,7 +286,8 @@ void Context::pickPhysicalDevice(const std::string& selector) {
     }
     physicalDevice_ = devices[candidates[chooseDevice(candidates, selector)].index];
 
-    VkPhysicalDeviceVulkan12Properties properties12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_PROPERTIES};
+    VkPhysicalDeviceVulkan12Properties properties12{
+        VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_PROPERTIES};
     VkPhysicalDeviceProperties2 properties{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2};
     properties.pNext = &properties12;
     vkGetPhysicalDeviceProperties2(physicalDevice_, &properties);
@@ -311,7 +313,8 @@ void Context::createDevice() {
     queueInfo.queueCount = 1;
     queueInfo.pQueuePriorities = &priority;
 
-    VkPhysicalDeviceVulkan13Features features13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
+    VkPhysicalDeviceVulkan13Features features13{
+        VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
     features13.dynamicRendering = VK_TRUE;
     features13.synchronization2 = VK_TRUE;
     VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
@@ -357,6 +360,8 @@ void Context::setObjectName(VkObjectType type, std::uint64_t handle,
     VK_CHECK(vkSetDebugUtilsObjectNameEXT(device_, &info));
 }
 
-void Context::waitIdle() const { VK_CHECK(vkDeviceWaitIdle(device_)); }
+void Context::waitIdle() const {
+    VK_CHECK(vkDeviceWaitIdle(device_));
+}
 
 }  // namespace shadelab::vk

@@ -6,6 +6,8 @@
 #include <chrono>
 #include <cstdint>
 #include <functional>
+#include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -16,8 +18,25 @@ namespace shadelab::vk {
 // Every wait on the GPU is bounded, so a lost or wedged device ends in an error, not a hang.
 inline constexpr std::uint64_t kGpuWaitTimeoutNs = 60ull * 1000 * 1000 * 1000;
 
+// Counts (and prints) what the validation layer reports. Tests and --validation runs
+// fail when the count is not zero.
+class ValidationLog {
+  public:
+    void record(VkDebugUtilsMessageSeverityFlagBitsEXT severity, const char* message);
+    std::uint32_t count() const { return count_.load(); }
+    std::string lastMessage() const;
+
+  private:
+    std::atomic<std::uint32_t> count_{0};
+    mutable std::mutex mutex_;
+    std::string last_;
+};
+
 struct ContextOptions {
     bool validation = false;
+    // Where validation messages are counted; outliving the context, it also sees the
+    // messages of device and instance destruction (leaked objects). Created if null.
+    std::shared_ptr<ValidationLog> log;
     std::string deviceSelector;                   // empty, an index, or a name substring
     std::vector<std::string> instanceExtensions;  // e.g. what GLFW needs for surfaces
     // Windowed use: creates the surface once the instance exists. Device choice then also
@@ -34,22 +53,9 @@ struct DeviceInfo {
     std::uint32_t timestampValidBits = 0;  // of the queue family we use; 0 = no timestamps
 };
 
-// Counts (and prints) what the validation layer reports. Tests and --validation runs
-// fail when the count is not zero.
-class ValidationLog {
-public:
-    void record(VkDebugUtilsMessageSeverityFlagBitsEXT severity, const char* message);
-    std::uint32_t count() const { return count_.load(); }
-    std::string lastMessage() const;
-
-private:
-    std::atomic<std::uint32_t> count_{0};
-    std::string last_;
-};
-
 // Instance, validation, the chosen physical device, the logical device and its queue.
 class Context {
-public:
+  public:
     explicit Context(const ContextOptions& options);
     ~Context();
     Context(const Context&) = delete;
@@ -64,8 +70,8 @@ public:
     const DeviceInfo& info() const { return info_; }
 
     bool validationEnabled() const { return validation_; }
-    std::uint32_t validationMessageCount() const { return log_.count(); }
-    const ValidationLog& validationLog() const { return log_; }
+    std::uint32_t validationMessageCount() const { return log_->count(); }
+    const std::shared_ptr<ValidationLog>& validationLog() const { return log_; }
 
     // Memory type index with all `required` flags among `typeBits`; throws if none.
     std::uint32_t memoryType(std::uint32_t typeBits, VkMemoryPropertyFlags required) const;
@@ -73,22 +79,21 @@ public:
     // Names an object for validation messages and GPU debuggers (no-op without debug utils).
     template <typename T>
     void setName(T handle, const std::string& name) const {
-        setObjectName(HandleTraits<T>::kObjectType, reinterpret_cast<std::uint64_t>(handle),
-                      name);
+        setObjectName(HandleTraits<T>::kObjectType, reinterpret_cast<std::uint64_t>(handle), name);
     }
     void setObjectName(VkObjectType type, std::uint64_t handle, const std::string& name) const;
 
     // Blocks until the device is idle (used before teardown and resize).
     void waitIdle() const;
 
-private:
+  private:
     void createInstance(const ContextOptions& options);
     void pickPhysicalDevice(const std::string& selector);
     void createDevice();
 
     bool validation_ = false;
     bool debugUtils_ = false;
-    ValidationLog log_;
+    std::shared_ptr<ValidationLog> log_;
     VkInstance instance_ = VK_NULL_HANDLE;
     VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
     VkSurfaceKHR surface_ = VK_NULL_HANDLE;

@@ -72,8 +72,9 @@ std::size_t checkedFit(const std::vector<DeviceCandidate>& candidates, std::size
 std::size_t chooseDevice(const std::vector<DeviceCandidate>& candidates,
                          const std::string& selector) {
     if (candidates.empty()) {
-        throw UserError("no Vulkan device found (is a Vulkan driver installed? on Debian: "
-                        "mesa-vulkan-drivers)");
+        throw UserError(
+            "no Vulkan device found (is a Vulkan driver installed? on Debian: "
+            "mesa-vulkan-drivers)");
     }
     if (!selector.empty()) {
         std::uint32_t index = 0;

@@ -10,13 +10,13 @@ namespace shadelab::vk {
 template <typename T>
 struct HandleTraits;
 
-#define SHADELAB_DEVICE_HANDLE(Type, destroyCall, objectType)                   \
-    template <>                                                                 \
-    struct HandleTraits<Type> {                                                 \
-        static constexpr VkObjectType kObjectType = objectType;                \
-        static void destroy(VkDevice device, Type handle) {                     \
-            destroyCall(device, handle, nullptr);                               \
-        }                                                                       \
+#define SHADELAB_DEVICE_HANDLE(Type, destroyCall, objectType)   \
+    template <>                                                 \
+    struct HandleTraits<Type> {                                 \
+        static constexpr VkObjectType kObjectType = objectType; \
+        static void destroy(VkDevice device, Type handle) {     \
+            destroyCall(device, handle, nullptr);               \
+        }                                                       \
     };
 
 SHADELAB_DEVICE_HANDLE(VkBuffer, vkDestroyBuffer, VK_OBJECT_TYPE_BUFFER)
@@ -39,11 +39,21 @@ SHADELAB_DEVICE_HANDLE(VkSwapchainKHR, vkDestroySwapchainKHR, VK_OBJECT_TYPE_SWA
 
 #undef SHADELAB_DEVICE_HANDLE
 
+// Handles freed with their pool: named for debugging, never owned by Unique.
+template <>
+struct HandleTraits<VkDescriptorSet> {
+    static constexpr VkObjectType kObjectType = VK_OBJECT_TYPE_DESCRIPTOR_SET;
+};
+template <>
+struct HandleTraits<VkCommandBuffer> {
+    static constexpr VkObjectType kObjectType = VK_OBJECT_TYPE_COMMAND_BUFFER;
+};
+
 // A move-only owner of one device-level Vulkan handle. Declare members in creation order:
 // C++ destroys them in reverse, which is the order Vulkan requires.
 template <typename T>
 class Unique {
-public:
+  public:
     Unique() = default;
     Unique(VkDevice device, T handle) : device_(device), handle_(handle) {}
     Unique(const Unique&) = delete;
@@ -71,7 +81,7 @@ public:
     operator T() const { return handle_; }  // NOLINT: handles pass straight into Vulkan calls
     explicit operator bool() const { return handle_ != VK_NULL_HANDLE; }
 
-private:
+  private:
     VkDevice device_ = VK_NULL_HANDLE;
     T handle_ = VK_NULL_HANDLE;
 };

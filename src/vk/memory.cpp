@@ -56,8 +56,8 @@ Buffer createBuffer(const Context& context, VkDeviceSize size, VkBufferUsageFlag
 
     VkMemoryRequirements requirements{};
     vkGetBufferMemoryRequirements(context.device(), buffer, &requirements);
-    result.memory =
-        allocate(context, requirements, propertiesFor(context, requirements.memoryTypeBits, use), name);
+    result.memory = allocate(context, requirements,
+                             propertiesFor(context, requirements.memoryTypeBits, use), name);
     VK_CHECK(vkBindBufferMemory(context.device(), buffer, result.memory, 0));
     if (use != MemoryUse::DeviceLocal) {
         VK_CHECK(vkMapMemory(context.device(), result.memory, 0, VK_WHOLE_SIZE, 0, &result.mapped));

@@ -33,9 +33,9 @@ struct Image {
 };
 
 enum class MemoryUse {
-    DeviceLocal,  // filled by a transfer from a staging buffer
-    HostUpload,   // written by the CPU every frame (host-visible, coherent, mapped)
-    HostReadback, // read by the CPU after a copy (host-visible, mapped; cached if possible)
+    DeviceLocal,   // filled by a transfer from a staging buffer
+    HostUpload,    // written by the CPU every frame (host-visible, coherent, mapped)
+    HostReadback,  // read by the CPU after a copy (host-visible, mapped; cached if possible)
 };
 
 Buffer createBuffer(const Context& context, VkDeviceSize size, VkBufferUsageFlags usage,

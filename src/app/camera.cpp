@@ -1,0 +1,72 @@
+#include "app/camera.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+namespace shadelab {
+
+namespace {
+constexpr float kMaxPitch = glm::radians(89.0f);
+}
+
+glm::vec3 FlyCamera::forward() const {
+    return {std::cos(pitch) * std::sin(yaw), std::sin(pitch), -std::cos(pitch) * std::cos(yaw)};
+}
+
+glm::vec3 FlyCamera::rightVector() const {
+    return {std::cos(yaw), 0.0f, std::sin(yaw)};
+}
+
+void FlyCamera::lookAt(const glm::vec3& eye, const glm::vec3& target) {
+    position = eye;
+    const glm::vec3 direction = target - eye;
+    const float length = glm::length(direction);
+    if (length <= 0.0f) {
+        return;  // keep the current orientation
+    }
+    const glm::vec3 d = direction / length;
+    pitch = std::clamp(std::asin(std::clamp(d.y, -1.0f, 1.0f)), -kMaxPitch, kMaxPitch);
+    yaw = std::atan2(d.x, -d.z);
+}
+
+void FlyCamera::frame(const Bounds& bounds, float fovYRadians) {
+    fovY = fovYRadians;
+    const float radius = std::max(0.5f * glm::length(bounds.size()), 1e-3f);
+    // Close enough that a wide window is filled; the bounding sphere's top and bottom may
+    // be cut off, but a flat scene like the material test fills the view.
+    const float distance = 0.8f * radius / std::tan(0.5f * fovYRadians);
+    const glm::vec3 direction = glm::normalize(glm::vec3(0.0f, 0.55f, 1.0f));
+    lookAt(bounds.center() + direction * distance, bounds.center());
+    // Near/far leave room to fly in close and back out; a 32-bit float depth buffer keeps
+    // enough precision over this 1:2000 range.
+    nearPlane = 0.005f * distance;
+    farPlane = 10.0f * distance;
+    speed = std::max(radius * 0.5f, 0.01f);
+}
+
+void FlyCamera::update(const CameraControls& controls, float seconds) {
+    yaw += controls.look.x * kLookRadiansPerPixel;
+    pitch = std::clamp(pitch - controls.look.y * kLookRadiansPerPixel, -kMaxPitch, kMaxPitch);
+    float factor = 1.0f;
+    if (controls.fast) {
+        factor *= kFastFactor;
+    }
+    if (controls.slow) {
+        factor *= kSlowFactor;
+    }
+    const glm::vec3 motion = controls.forward * forward() + controls.right * rightVector() +
+                             controls.up * glm::vec3(0.0f, 1.0f, 0.0f);
+    position += motion * (speed * factor * seconds);
+}
+
+glm::mat4 FlyCamera::view() const {
+    return glm::lookAt(position, position + forward(), glm::vec3(0.0f, 1.0f, 0.0f));
+}
+
+glm::mat4 FlyCamera::projection(float aspect) const {
+    return glm::perspective(fovY, aspect, nearPlane, farPlane);
+}
+
+}  // namespace shadelab

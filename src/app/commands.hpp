@@ -1,0 +1,55 @@
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "app/scene_setup.hpp"
+#include "cli/value_parsers.hpp"
+#include "render/frame_input.hpp"
+#include "render/shading_config.hpp"
+
+namespace shadelab {
+
+// Options shared by every command that opens a Vulkan device.
+struct DeviceOptions {
+    bool validation = false;
+    std::string device;  // --device: index or name substring
+};
+
+// What both the viewer and a headless render show, before any runtime change.
+struct SceneOptions {
+    std::string scene;  // empty: the built-in material-test scene
+    std::optional<glm::vec3> cameraPosition;
+    std::optional<glm::vec3> cameraTarget;
+    float fovDegrees = 50.0f;
+    ShadingConfig shading{ShadingModel::Pbr, 0, {}};
+    glm::vec3 ambient{kDefaultAmbient};
+    std::vector<PointLight> lights;  // empty: the default light
+    glm::vec3 background{0.015f, 0.015f, 0.02f};
+};
+
+struct ViewCommand {
+    DeviceOptions device;
+    SceneOptions scene;
+    ImageSize size{1280, 720};
+    bool vsync = true;
+};
+
+struct RenderCommand {
+    DeviceOptions device;
+    SceneOptions scene;
+    std::filesystem::path output;
+    ImageSize size{1280, 720};
+    bool verbose = false;
+};
+
+// Each returns the process exit code.
+int runViewer(const ViewCommand& command);
+int runRender(const RenderCommand& command);
+int runGenerateMaterialTest(const std::filesystem::path& directory);
+
+}  // namespace shadelab

@@ -1,0 +1,62 @@
+#include <cctype>
+#include <chrono>
+#include <cstdio>
+#include <memory>
+
+#include "app/commands.hpp"
+#include "app/session.hpp"
+#include "io/image_files.hpp"
+#include "render/headless.hpp"
+#include "vk/context.hpp"
+
+namespace shadelab {
+
+namespace {
+
+bool hasExtension(const std::filesystem::path& path, const char* extension) {
+    std::string actual = path.extension().string();
+    for (char& c : actual) {
+        c = char(std::tolower(static_cast<unsigned char>(c)));
+    }
+    return actual == extension;
+}
+
+void render(const RenderCommand& command, const std::shared_ptr<vk::ValidationLog>& log) {
+    using Clock = std::chrono::steady_clock;
+    const auto start = Clock::now();
+    vk::ContextOptions contextOptions;
+    contextOptions.validation = command.device.validation;
+    contextOptions.deviceSelector = command.device.device;
+    contextOptions.log = log;
+    const vk::Context context(contextOptions);
+
+    Session session(command.scene);
+    const VkExtent2D extent{command.size.width, command.size.height};
+    HeadlessRenderer renderer(context, session.scene(), extent);
+    const FrameImages images =
+        renderer.render(session.frameInput(float(extent.width) / float(extent.height)));
+
+    if (hasExtension(command.output, ".pfm")) {
+        writePfm(command.output, images.width, images.height, images.linear);
+    } else {
+        writePng(command.output, images.width, images.height, images.display);
+    }
+    if (command.verbose) {
+        const double ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+        std::printf("device: %s (%s)\n", context.info().name.c_str(),
+                    context.info().driver.c_str());
+        session.printSummary(stdout);
+        std::printf("wrote %s (%ux%u) in %.1f ms\n", command.output.string().c_str(), images.width,
+                    images.height, ms);
+    }
+}
+
+}  // namespace
+
+int runRender(const RenderCommand& command) {
+    const auto log = std::make_shared<vk::ValidationLog>();
+    render(command, log);  // the context is gone when this returns
+    return reportValidation(command.device.validation, *log);
+}
+
+}  // namespace shadelab

@@ -1,0 +1,20 @@
+#include "app/scene_setup.hpp"
+
+#include "scene/materialtest.hpp"
+#include "scene/obj_loader.hpp"
+
+namespace shadelab {
+
+Scene loadSceneOrBuiltin(const std::string& path) {
+    if (path.empty()) {
+        const GeneratedModel model = generateMaterialTest();
+        return loadObjFromText(model.obj, model.mtl, kMaterialTestName);
+    }
+    return loadObjFile(path);
+}
+
+PointLight specLight() {
+    return {{0.0f, 9.3f, -3.0f}, {1.0f, 1.0f, 0.8f}};
+}
+
+}  // namespace shadelab

@@ -1,0 +1,69 @@
+#include "app/session.hpp"
+
+#include "render/views.hpp"
+#include "vk/context.hpp"
+
+namespace shadelab {
+
+Session::Session(const SceneOptions& options)
+    : scene_(loadSceneOrBuiltin(options.scene)),
+      shading_(options.shading),
+      lights_(options.lights),
+      ambient_(options.ambient),
+      background_(options.background) {
+    for (const auto& warning : scene_.warnings) {
+        std::fprintf(stderr, "shadelab: warning: %s\n", warning.c_str());
+    }
+    if (lights_.empty()) {
+        lights_.push_back(specLight());
+    }
+    camera_.frame(scene_.bounds, glm::radians(options.fovDegrees));
+    if (options.cameraPosition || options.cameraTarget) {
+        camera_.lookAt(options.cameraPosition.value_or(camera_.position),
+                       options.cameraTarget.value_or(scene_.bounds.center()));
+    }
+}
+
+FrameInput Session::frameInput(float aspect) const {
+    FrameInput input;
+    input.viewProjection = camera_.projection(aspect) * camera_.view();
+    input.cameraPosition = camera_.position;
+    input.ambient = ambient_;
+    input.lights = lights_;
+    input.shading = shading_;
+    input.background = background_;
+    return input;
+}
+
+void Session::printSummary(std::FILE* out) const {
+    std::fprintf(out, "scene: %s, %zu vertices, %zu triangles, %zu materials, %zu draws\n",
+                 scene_.name.c_str(), scene_.vertices.size(), scene_.triangleCount(),
+                 scene_.materials.size(), scene_.draws.size());
+    std::fprintf(out, "camera: position %.3f,%.3f,%.3f forward %.3f,%.3f,%.3f fov %.1f\n",
+                 camera_.position.x, camera_.position.y, camera_.position.z, camera_.forward().x,
+                 camera_.forward().y, camera_.forward().z, glm::degrees(camera_.fovY));
+    std::fprintf(out, "shading: %s, view %s\n",
+                 std::string(nameOf(shadingModelNames(), std::uint32_t(shading_.model))).c_str(),
+                 std::string(viewInfo(shading_.view).name).c_str());
+    std::fprintf(out, "ambient: %.3f,%.3f,%.3f\n", ambient_.r, ambient_.g, ambient_.b);
+    std::fprintf(out, "lights: %zu active\n", lights_.size());
+    for (std::size_t i = 0; i < lights_.size(); ++i) {
+        std::fprintf(out, "  light %zu: position %.3f,%.3f,%.3f colour %.3f,%.3f,%.3f\n", i,
+                     lights_[i].position.x, lights_[i].position.y, lights_[i].position.z,
+                     lights_[i].color.r, lights_[i].color.g, lights_[i].color.b);
+    }
+}
+
+int reportValidation(bool validation, const vk::ValidationLog& log) {
+    if (!validation) {
+        return 0;
+    }
+    const std::uint32_t count = log.count();
+    if (count == 0) {
+        return 0;
+    }
+    std::fprintf(stderr, "shadelab: %u validation message%s\n", count, count == 1 ? "" : "s");
+    return 1;
+}
+
+}  // namespace shadelab

@@ -1,0 +1,119 @@
+#include "app/viewer_input.hpp"
+
+#include <GLFW/glfw3.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <utility>
+
+#include "render/views.hpp"
+
+namespace shadelab {
+
+ViewerInput::ViewerInput(Window& window, Session& session) : window_(window), session_(session) {}
+
+Window::Callbacks ViewerInput::callbacks(std::function<void()> onResize) {
+    Window::Callbacks callbacks;
+    callbacks.key = [this](int key, int action, int mods) { onKey(key, action, mods); };
+    callbacks.mouseButton = [this](int button, int action, int) {
+        if (button == GLFW_MOUSE_BUTTON_RIGHT && action == GLFW_PRESS) {
+            mouseLook_ = !mouseLook_;
+            haveCursor_ = false;
+            window_.setCursorCaptured(mouseLook_);
+        }
+    };
+    callbacks.cursor = [this](double x, double y) {
+        const glm::dvec2 position(x, y);
+        if (mouseLook_ && haveCursor_) {
+            lookDelta_ += glm::vec2(position - cursor_);
+        }
+        cursor_ = position;
+        haveCursor_ = true;
+    };
+    callbacks.framebufferResized = [onResize](int, int) { onResize(); };
+    return callbacks;
+}
+
+void ViewerInput::update(float seconds) {
+    CameraControls controls;
+    controls.forward = float(window_.keyDown(GLFW_KEY_W)) - float(window_.keyDown(GLFW_KEY_S));
+    controls.right = float(window_.keyDown(GLFW_KEY_D)) - float(window_.keyDown(GLFW_KEY_A));
+    controls.up = float(window_.keyDown(GLFW_KEY_E)) - float(window_.keyDown(GLFW_KEY_Q));
+    controls.fast = window_.keyDown(GLFW_KEY_LEFT_SHIFT) || window_.keyDown(GLFW_KEY_RIGHT_SHIFT);
+    controls.slow =
+        window_.keyDown(GLFW_KEY_LEFT_CONTROL) || window_.keyDown(GLFW_KEY_RIGHT_CONTROL);
+    controls.look = lookDelta_;
+    lookDelta_ = glm::vec2(0.0f);
+    session_.camera().update(controls, seconds);
+}
+
+bool ViewerInput::consumeStateChanged() {
+    return std::exchange(stateChanged_, false);
+}
+
+void ViewerInput::changed() {
+    stateChanged_ = true;
+    printState();
+}
+
+void ViewerInput::printState() const {
+    const ShadingConfig& shading = session_.shading();
+    std::printf("shadelab: state shading=%s view=%s lights=%zu\n",
+                std::string(nameOf(shadingModelNames(), std::uint32_t(shading.model))).c_str(),
+                std::string(viewInfo(shading.view).name).c_str(), session_.lights().size());
+    std::fflush(stdout);
+}
+
+void ViewerInput::onKey(int key, int action, int mods) {
+    if (action != GLFW_PRESS) {
+        return;
+    }
+    const int step = (mods & GLFW_MOD_SHIFT) ? -1 : 1;
+    switch (key) {
+        case GLFW_KEY_ESCAPE:
+            window_.requestClose();
+            break;
+        case GLFW_KEY_M:
+            cycleModel(step);
+            break;
+        case GLFW_KEY_V:
+            cycleView(step);
+            break;
+        case GLFW_KEY_C: {
+            const FlyCamera& camera = session_.camera();
+            const glm::vec3 target = camera.position + camera.forward();
+            std::printf(
+                "shadelab: camera --camera-pos %.4f,%.4f,%.4f --camera-target %.4f,%.4f,%.4f\n",
+                camera.position.x, camera.position.y, camera.position.z, target.x, target.y,
+                target.z);
+            std::fflush(stdout);
+            break;
+        }
+        default:
+            break;
+    }
+}
+
+void ViewerInput::cycleModel(int step) {
+    const auto& models = shadingModelNames();
+    ShadingConfig& shading = session_.shading();
+    const int count = int(models.size());
+    const int current = int(shading.model);
+    shading.model = ShadingModel((current + step + count) % count);
+    if (!viewAvailable(shading.view, shading.model)) {
+        shading.view = viewsFor(shading.model).front();  // "final"
+    }
+    changed();
+}
+
+void ViewerInput::cycleView(int step) {
+    ShadingConfig& shading = session_.shading();
+    const std::vector<std::uint32_t> views = viewsFor(shading.model);
+    const auto found = std::find(views.begin(), views.end(), shading.view);
+    const int count = int(views.size());
+    const int current = found == views.end() ? 0 : int(found - views.begin());
+    shading.view = views[std::size_t((current + step + count) % count)];
+    changed();
+}
+
+}  // namespace shadelab

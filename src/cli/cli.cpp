@@ -1,0 +1,220 @@
+#include "cli/cli.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "app/commands.hpp"
+#include "cli/value_parsers.hpp"
+#include "render/views.hpp"
+#include "util/errors.hpp"
+
+namespace shadelab {
+
+namespace {
+
+#ifdef SHADELAB_DEFAULT_VALIDATION
+constexpr bool kValidationByDefault = true;
+#else
+constexpr bool kValidationByDefault = false;
+#endif
+
+// Option values as typed; turned into typed options once parsing succeeded.
+struct DeviceTexts {
+    bool validation = kValidationByDefault;
+    bool noValidation = false;
+    std::string device;
+};
+
+struct SceneTexts {
+    std::string scene;
+    std::string cameraPosition;
+    std::string cameraTarget;
+    std::string fov = "50";
+    std::string shading = "pbr";
+    std::string view = "final";
+    std::string ambient = "0.02,0.02,0.02";
+    std::vector<std::string> lights;
+    std::string background = "0.015,0.015,0.02";
+};
+
+std::string viewHelp() {
+    std::string help = "what to show: ";
+    for (const auto& view : allViews()) {
+        help += std::string(view.name) + (view.blinnPhong ? "" : " (PBR only)") + ", ";
+    }
+    help.resize(help.size() - 2);
+    return help;
+}
+
+void addDeviceOptions(CLI::App* command, DeviceTexts& texts) {
+    command->add_flag("--validation", texts.validation,
+                      "turn on the Khronos validation layer with synchronization validation; "
+                      "any message makes the exit code non-zero");
+    command->add_flag("--no-validation", texts.noValidation, "turn validation off");
+    command->add_option("--device", texts.device,
+                        "Vulkan device: index or part of its name (default: the best "
+                        "fitting; discrete > integrated > virtual > CPU)");
+}
+
+void addSceneOptions(CLI::App* command, SceneTexts& texts) {
+    command->add_option("scene", texts.scene,
+                        "OBJ file to load (default: the built-in material-test scene)");
+    command->add_option("--camera-pos", texts.cameraPosition,
+                        "camera position X,Y,Z (default: framing the scene's bounds)");
+    command->add_option("--camera-target", texts.cameraTarget,
+                        "point the camera looks at X,Y,Z (default: the scene's centre)");
+    command->add_option("--fov", texts.fov, "vertical field of view in degrees");
+    command->add_option("--shading", texts.shading,
+                        "shading model: " + joinNames(shadingModelNames()));
+    command->add_option("--view", texts.view, viewHelp());
+    command->add_option("--ambient", texts.ambient, "scene ambient light c_ambient R,G,B");
+    command->add_option("--light", texts.lights,
+                        "a point light X,Y,Z:R,G,B; repeat for more; replaces the default "
+                        "light at 0,9.3,-3 with colour 1,1,0.8");
+    command->add_option("--background", texts.background,
+                        "linear background colour R,G,B where no geometry is drawn");
+}
+
+DeviceOptions toDeviceOptions(const DeviceTexts& texts) {
+    DeviceOptions options;
+    options.validation = texts.validation && !texts.noValidation;
+    options.device = texts.device;
+    return options;
+}
+
+SceneOptions toSceneOptions(const SceneTexts& texts) {
+    SceneOptions options;
+    options.scene = texts.scene;
+    if (!texts.cameraPosition.empty()) {
+        options.cameraPosition = parseVec3("--camera-pos", texts.cameraPosition);
+    }
+    if (!texts.cameraTarget.empty()) {
+        options.cameraTarget = parseVec3("--camera-target", texts.cameraTarget);
+    }
+    if (options.cameraPosition && options.cameraTarget &&
+        *options.cameraPosition == *options.cameraTarget) {
+        throw UsageError("--camera-target must differ from --camera-pos");
+    }
+    options.fovDegrees = float(parseNumber("--fov", texts.fov, 1.0, 170.0));
+    const auto model = valueOf(shadingModelNames(), texts.shading);
+    if (!model) {
+        throw UsageError("--shading " + texts.shading + ": expected one of " +
+                         joinNames(shadingModelNames(), ", "));
+    }
+    options.shading.model = ShadingModel(*model);
+    const ViewInfo* view = findView(texts.view);
+    if (view == nullptr) {
+        std::string names;
+        for (const auto& candidate : allViews()) {
+            names += (names.empty() ? "" : ", ") + std::string(candidate.name);
+        }
+        throw UsageError("--view " + texts.view + ": expected one of " + names);
+    }
+    if (!viewAvailable(view->id, options.shading.model)) {
+        throw UsageError("--view " + texts.view +
+                         " needs a PBR model (--shading pbr or pbr-custom)");
+    }
+    options.shading.view = view->id;
+    options.ambient = parseVec3("--ambient", texts.ambient);
+    for (const auto& light : texts.lights) {
+        options.lights.push_back(parseLight("--light", light));
+    }
+    options.background = parseVec3("--background", texts.background);
+    return options;
+}
+
+bool isSubcommandName(const std::string& argument) {
+    return argument == "view" || argument == "render" || argument == "generate-materialtest";
+}
+
+}  // namespace
+
+int runCli(int argc, char** argv) {
+    CLI::App app{"shadelab: a Vulkan lab for real-time shading models", "shadelab"};
+    app.set_version_flag("--version", "shadelab 0.1.0");
+    app.require_subcommand(0, 1);
+    app.option_defaults()->always_capture_default();
+
+    DeviceTexts viewDevice;
+    SceneTexts viewScene;
+    std::string viewSize = "1280x720";
+    bool noVsync = false;
+    CLI::App* view =
+        app.add_subcommand("view", "open the interactive viewer (the default command)");
+    view->option_defaults()->always_capture_default();
+    addSceneOptions(view, viewScene);
+    view->add_option("--size", viewSize, "initial window size WIDTHxHEIGHT");
+    view->add_flag("--no-vsync", noVsync, "present without waiting for vertical sync");
+    addDeviceOptions(view, viewDevice);
+
+    DeviceTexts renderDevice;
+    SceneTexts renderScene;
+    std::string renderSize = "1280x720";
+    std::string output;
+    bool verbose = false;
+    CLI::App* render = app.add_subcommand("render", "render one image headless");
+    render->option_defaults()->always_capture_default();
+    addSceneOptions(render, renderScene);
+    render
+        ->add_option("--output,-o", output,
+                     "image to write: .png (sRGB, as displayed) or .pfm (linear float RGB)")
+        ->required();
+    render->add_option("--size", renderSize, "image size WIDTHxHEIGHT");
+    render->add_flag("--verbose,-v", verbose, "print device, scene, camera, lights and timing");
+    addDeviceOptions(render, renderDevice);
+
+    std::string directory = ".";
+    CLI::App* generate = app.add_subcommand(
+        "generate-materialtest", "write the built-in material-test scene as materialtest.obj/.mtl");
+    generate->add_option("directory", directory, "folder to write into");
+
+    // `shadelab [SCENE] [options]` means `shadelab view [SCENE] [options]`.
+    std::vector<std::string> arguments(argv + 1, argv + argc);
+    const bool wantsTopLevel =
+        !arguments.empty() &&
+        (arguments[0] == "-h" || arguments[0] == "--help" || arguments[0] == "--version");
+    if (!wantsTopLevel && (arguments.empty() || !isSubcommandName(arguments[0]))) {
+        arguments.insert(arguments.begin(), "view");
+    }
+    std::reverse(arguments.begin(), arguments.end());  // CLI11 takes them last-first
+    try {
+        app.parse(arguments);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForAllHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForVersion& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        throw UsageError(std::string(e.what()) + " (see shadelab --help)");
+    }
+
+    if (*generate) {
+        return runGenerateMaterialTest(directory);
+    }
+    if (*render) {
+        RenderCommand command;
+        command.device = toDeviceOptions(renderDevice);
+        command.scene = toSceneOptions(renderScene);
+        command.size = parseSize("--size", renderSize);
+        command.output = output;
+        const std::string extension = command.output.extension().string();
+        if (extension != ".png" && extension != ".pfm" && extension != ".PNG" &&
+            extension != ".PFM") {
+            throw UsageError("--output " + output + ": the file name must end in .png or .pfm");
+        }
+        command.verbose = verbose;
+        return runRender(command);
+    }
+    ViewCommand command;
+    command.device = toDeviceOptions(viewDevice);
+    command.scene = toSceneOptions(viewScene);
+    command.size = parseSize("--size", viewSize);
+    command.vsync = !noVsync;
+    return runViewer(command);
+}
+
+}  // namespace shadelab

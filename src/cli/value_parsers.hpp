@@ -1,0 +1,32 @@
+#pragma once
+
+#include <string>
+#include <string_view>
+
+#include <glm/glm.hpp>
+
+#include "render/frame_input.hpp"
+
+namespace shadelab {
+
+// Parsers for option values. Each throws UsageError naming the option and what is wrong,
+// e.g. "--size 0x5: width and height must be 1..16384".
+
+// "X,Y,Z": three finite numbers.
+glm::vec3 parseVec3(std::string_view option, std::string_view text);
+
+struct ImageSize {
+    std::uint32_t width = 0;
+    std::uint32_t height = 0;
+};
+inline constexpr std::uint32_t kMaxImageDimension = 16384;
+// "WIDTHxHEIGHT", each 1..kMaxImageDimension.
+ImageSize parseSize(std::string_view option, std::string_view text);
+
+// "X,Y,Z:R,G,B": a point light's position and colour (colour components >= 0).
+PointLight parseLight(std::string_view option, std::string_view text);
+
+// A finite number in [min, max].
+double parseNumber(std::string_view option, std::string_view text, double min, double max);
+
+}  // namespace shadelab

@@ -1,0 +1,110 @@
+#include "io/image_files.hpp"
+
+#include <bit>
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#include <stb_image_write.h>
+
+#include "util/errors.hpp"
+
+namespace shadelab {
+
+namespace {
+
+std::string label(const std::filesystem::path& path) {
+    return path.string();
+}
+
+std::ofstream openForWriting(const std::filesystem::path& path) {
+    std::ofstream out(path, std::ios::binary | std::ios::trunc);
+    if (!out) {
+        throw UserError(label(path) + ": cannot be written: " + std::strerror(errno));
+    }
+    return out;
+}
+
+}  // namespace
+
+void writePng(const std::filesystem::path& path, std::uint32_t width, std::uint32_t height,
+              const std::vector<std::uint8_t>& rgba) {
+    std::vector<std::uint8_t> rgb(std::size_t(width) * height * 3);
+    for (std::size_t i = 0, n = std::size_t(width) * height; i < n; ++i) {
+        std::memcpy(&rgb[i * 3], &rgba[i * 4], 3);
+    }
+    // Encode in memory, then write with our own stream so failures report errno.
+    std::vector<char> encoded;
+    const auto append = [](void* context, void* data, int size) {
+        auto* bytes = static_cast<std::vector<char>*>(context);
+        bytes->insert(bytes->end(), static_cast<char*>(data), static_cast<char*>(data) + size);
+    };
+    if (!stbi_write_png_to_func(append, &encoded, int(width), int(height), 3, rgb.data(),
+                                int(width) * 3)) {
+        throw UserError(label(path) + ": PNG encoding failed");
+    }
+    std::ofstream out = openForWriting(path);
+    out.write(encoded.data(), std::streamsize(encoded.size()));
+    if (!out.flush()) {
+        throw UserError(label(path) + ": write failed: " + std::strerror(errno));
+    }
+}
+
+void writePfm(const std::filesystem::path& path, std::uint32_t width, std::uint32_t height,
+              const std::vector<float>& rgba) {
+    static_assert(std::endian::native == std::endian::little, "PFM writer assumes little endian");
+    std::ofstream out = openForWriting(path);
+    // A negative scale marks little-endian data.
+    out << "PF\n" << width << " " << height << "\n-1.0\n";
+    std::vector<float> row(std::size_t(width) * 3);
+    for (std::uint32_t y = height; y-- > 0;) {
+        for (std::uint32_t x = 0; x < width; ++x) {
+            std::memcpy(&row[std::size_t(x) * 3], &rgba[(std::size_t(y) * width + x) * 4],
+                        3 * sizeof(float));
+        }
+        out.write(reinterpret_cast<const char*>(row.data()),
+                  std::streamsize(row.size() * sizeof(float)));
+    }
+    if (!out.flush()) {
+        throw UserError(label(path) + ": write failed: " + std::strerror(errno));
+    }
+}
+
+PfmImage readPfm(const std::filesystem::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) {
+        throw UserError(label(path) + ": cannot be read: " + std::strerror(errno));
+    }
+    std::string magic;
+    long long width = 0;
+    long long height = 0;
+    double scale = 0;
+    in >> magic >> width >> height >> scale;
+    if (!in || magic != "PF" || width <= 0 || height <= 0 || width > 65536 || height > 65536 ||
+        scale == 0) {
+        throw UserError(label(path) + ": not a colour PFM file");
+    }
+    in.get();  // the single whitespace byte after the header
+    PfmImage image;
+    image.width = std::uint32_t(width);
+    image.height = std::uint32_t(height);
+    image.rgb.resize(std::size_t(width) * std::size_t(height) * 3);
+    const std::size_t rowFloats = std::size_t(width) * 3;
+    for (std::uint32_t y = image.height; y-- > 0;) {
+        in.read(reinterpret_cast<char*>(&image.rgb[y * rowFloats]),
+                std::streamsize(rowFloats * sizeof(float)));
+    }
+    if (!in) {
+        throw UserError(label(path) + ": truncated PFM file");
+    }
+    const bool fileLittleEndian = scale < 0;
+    if (fileLittleEndian != (std::endian::native == std::endian::little)) {
+        for (float& value : image.rgb) {
+            value = std::bit_cast<float>(__builtin_bswap32(std::bit_cast<std::uint32_t>(value)));
+        }
+    }
+    return image;
+}
+
+}  // namespace shadelab

@@ -1,0 +1,31 @@
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <vector>
+
+namespace shadelab {
+
+// Writes 8-bit RGBA pixels (top row first) as an RGB PNG. Throws UserError on failure.
+void writePng(const std::filesystem::path& path, std::uint32_t width, std::uint32_t height,
+              const std::vector<std::uint8_t>& rgba);
+
+// Writes float RGBA pixels (top row first) as a little-endian colour PFM ("PF"): linear,
+// unclamped 32-bit floats. PFM stores the bottom row first; this takes care of it.
+void writePfm(const std::filesystem::path& path, std::uint32_t width, std::uint32_t height,
+              const std::vector<float>& rgba);
+
+struct PfmImage {
+    std::uint32_t width = 0;
+    std::uint32_t height = 0;
+    std::vector<float> rgb;  // top row first
+
+    const float* pixel(std::uint32_t x, std::uint32_t y) const {
+        return &rgb[(std::size_t(y) * width + x) * 3];
+    }
+};
+
+// Reads a colour PFM of either endianness. Throws UserError on malformed files.
+PfmImage readPfm(const std::filesystem::path& path);
+
+}  // namespace shadelab

@@ -1,0 +1,26 @@
+#pragma once
+
+#include <span>
+
+#include <glm/glm.hpp>
+
+#include "render/shading_config.hpp"
+
+namespace shadelab {
+
+struct PointLight {
+    glm::vec3 position{0.0f};
+    glm::vec3 color{1.0f};
+};
+
+// What the app layer hands the renderer each frame.
+struct FrameInput {
+    glm::mat4 viewProjection{1.0f};
+    glm::vec3 cameraPosition{0.0f};
+    glm::vec3 ambient{0.0f};
+    std::span<const PointLight> lights;  // the active lights, light 0 first
+    ShadingConfig shading;
+    glm::vec3 background{0.0f};  // linear colour where no geometry is drawn
+};
+
+}  // namespace shadelab

@@ -1,0 +1,85 @@
+#include "render/gpu_scene.hpp"
+
+#include <cstring>
+
+#include "shared/gpu_types.h"
+#include "util/errors.hpp"
+#include "vk/barriers.hpp"
+#include "vk/commands.hpp"
+#include "vk/context.hpp"
+
+namespace shadelab {
+
+namespace {
+
+gpu::GpuMaterial toGpu(const Material& material) {
+    gpu::GpuMaterial out{};
+    out.diffuse = glm::vec4(material.diffuse, 1.0f);
+    out.specular = glm::vec4(material.specular, 1.0f);
+    out.emissive = glm::vec4(material.emissive, 1.0f);
+    out.params = glm::vec4(material.shininess, material.metalness, 0.0f, 0.0f);
+    return out;
+}
+
+}  // namespace
+
+GpuScene uploadScene(const vk::Context& context, const Scene& scene) {
+    if (scene.indices.empty() || scene.materials.empty()) {
+        throw UserError(scene.name + ": nothing to render");
+    }
+    std::vector<gpu::GpuMaterial> materials;
+    materials.reserve(scene.materials.size());
+    for (const auto& material : scene.materials) {
+        materials.push_back(toGpu(material));
+    }
+    const VkDeviceSize vertexBytes = scene.vertices.size() * sizeof(Vertex);
+    const VkDeviceSize indexBytes = scene.indices.size() * sizeof(std::uint32_t);
+    const VkDeviceSize materialBytes = materials.size() * sizeof(gpu::GpuMaterial);
+
+    GpuScene gpuScene;
+    gpuScene.vertices = vk::createBuffer(
+        context, vertexBytes, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+        vk::MemoryUse::DeviceLocal, scene.name + " vertices");
+    gpuScene.indices = vk::createBuffer(
+        context, indexBytes, VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+        vk::MemoryUse::DeviceLocal, scene.name + " indices");
+    gpuScene.materials =
+        vk::createBuffer(context, materialBytes,
+                         VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                         vk::MemoryUse::DeviceLocal, scene.name + " materials");
+    gpuScene.draws = scene.draws;
+    gpuScene.materialCount = static_cast<std::uint32_t>(materials.size());
+
+    // One staging buffer holds all three arrays back to back.
+    const vk::Buffer staging = vk::createBuffer(context, vertexBytes + indexBytes + materialBytes,
+                                                VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                                                vk::MemoryUse::HostUpload, scene.name + " staging");
+    auto* bytes = static_cast<std::byte*>(staging.mapped);
+    std::memcpy(bytes, scene.vertices.data(), vertexBytes);
+    std::memcpy(bytes + vertexBytes, scene.indices.data(), indexBytes);
+    std::memcpy(bytes + vertexBytes + indexBytes, materials.data(), materialBytes);
+
+    vk::submitAndWait(context, [&](VkCommandBuffer commands) {
+        const VkBufferCopy vertexCopy{0, 0, vertexBytes};
+        const VkBufferCopy indexCopy{vertexBytes, 0, indexBytes};
+        const VkBufferCopy materialCopy{vertexBytes + indexBytes, 0, materialBytes};
+        vkCmdCopyBuffer(commands, staging.get(), gpuScene.vertices.get(), 1, &vertexCopy);
+        vkCmdCopyBuffer(commands, staging.get(), gpuScene.indices.get(), 1, &indexCopy);
+        vkCmdCopyBuffer(commands, staging.get(), gpuScene.materials.get(), 1, &materialCopy);
+        // The copies must land before any later submission reads the buffers as vertex,
+        // index or storage data; a barrier here orders them for all later commands.
+        vk::barrier(
+            commands, {},
+            {{gpuScene.vertices.get(), VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+              VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT,
+              VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT},
+             {gpuScene.indices.get(), VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+              VK_PIPELINE_STAGE_2_INDEX_INPUT_BIT, VK_ACCESS_2_INDEX_READ_BIT},
+             {gpuScene.materials.get(), VK_PIPELINE_STAGE_2_COPY_BIT,
+              VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+              VK_ACCESS_2_SHADER_STORAGE_READ_BIT}});
+    });
+    return gpuScene;
+}
+
+}  // namespace shadelab

@@ -1,0 +1,30 @@
+// Compile-time proof that the C++ view of the shared GPU structs matches std140 (uniform
+// blocks) and std430 (storage buffers). Every member is a vec4, uvec4 or mat4, whose
+// std140/std430 alignment and size are 16 and 16/64 bytes; glm packs them the same way.
+#include <cstddef>
+
+#include "shared/gpu_types.h"
+
+namespace shadelab::gpu {
+
+static_assert(sizeof(vec4) == 16 && sizeof(uvec4) == 16 && sizeof(mat4) == 64);
+
+static_assert(offsetof(FrameUniforms, viewProjection) == 0);
+static_assert(offsetof(FrameUniforms, cameraPosition) == 64);
+static_assert(offsetof(FrameUniforms, ambient) == 80);
+static_assert(offsetof(FrameUniforms, lightInfo) == 96);
+static_assert(sizeof(FrameUniforms) == 112);
+
+static_assert(offsetof(GpuLight, position) == 0);
+static_assert(offsetof(GpuLight, color) == 16);
+static_assert(sizeof(GpuLight) == 32);  // std430 array stride of the struct
+
+static_assert(offsetof(GpuMaterial, diffuse) == 0);
+static_assert(offsetof(GpuMaterial, specular) == 16);
+static_assert(offsetof(GpuMaterial, emissive) == 32);
+static_assert(offsetof(GpuMaterial, params) == 48);
+static_assert(sizeof(GpuMaterial) == 64);
+
+static_assert(sizeof(DrawConstants) == 4);
+
+}  // namespace shadelab::gpu

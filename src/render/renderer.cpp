@@ -1,0 +1,386 @@
+#include "render/renderer.hpp"
+
+#include <algorithm>
+#include <cstring>
+#include <string>
+
+#include "embedded_shaders.hpp"
+#include "shared/gpu_types.h"
+#include "vk/barriers.hpp"
+#include "vk/check.hpp"
+#include "vk/context.hpp"
+#include "vk/pipeline.hpp"
+
+namespace shadelab {
+
+namespace {
+
+std::uint32_t u32(auto value) {
+    return static_cast<std::uint32_t>(value);
+}
+
+bool isSrgb(VkFormat format) {
+    return format == VK_FORMAT_B8G8R8A8_SRGB || format == VK_FORMAT_R8G8B8A8_SRGB ||
+           format == VK_FORMAT_A8B8G8R8_SRGB_PACK32;
+}
+
+}  // namespace
+
+Renderer::Renderer(const vk::Context& context, const Scene& scene, VkFormat outputFormat)
+    : context_(context), outputFormat_(outputFormat), scene_(uploadScene(context, scene)) {
+    const VkDevice device = context.device();
+    VkPipelineCacheCreateInfo cacheInfo{VK_STRUCTURE_TYPE_PIPELINE_CACHE_CREATE_INFO};
+    VkPipelineCache cache = VK_NULL_HANDLE;
+    VK_CHECK(vkCreatePipelineCache(device, &cacheInfo, nullptr, &cache));
+    pipelineCache_ = {device, cache};
+
+    blinnPhongVert_ = vk::createShaderModule(context, shaders::blinnPhongVert(), "BlinnPhong.vert");
+    blinnPhongFrag_ = vk::createShaderModule(context, shaders::blinnPhongFrag(), "BlinnPhong.frag");
+    pbrVert_ = vk::createShaderModule(context, shaders::pbrVert(), "PBR.vert");
+    pbrFrag_ = vk::createShaderModule(context, shaders::pbrFrag(), "PBR.frag");
+    fullscreenVert_ = vk::createShaderModule(context, shaders::fullscreenVert(), "fullscreen.vert");
+    outputFrag_ = vk::createShaderModule(context, shaders::outputFrag(), "output.frag");
+
+    VkSamplerCreateInfo samplerInfo{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+    samplerInfo.magFilter = VK_FILTER_NEAREST;
+    samplerInfo.minFilter = VK_FILTER_NEAREST;
+    samplerInfo.addressModeU = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+    samplerInfo.addressModeV = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+    samplerInfo.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+    VkSampler sampler = VK_NULL_HANDLE;
+    VK_CHECK(vkCreateSampler(device, &samplerInfo, nullptr, &sampler));
+    hdrSampler_ = {device, sampler};
+    context.setName(sampler, "HDR sampler");
+
+    createLayouts();
+    createFrameSlots();
+
+    vk::GraphicsPipelineDesc output;
+    output.layout = outputPipelineLayout_;
+    output.vertexShader = fullscreenVert_;
+    output.fragmentShader = outputFrag_;
+    output.fragmentConstants = {isSrgb(outputFormat) ? 0u : 1u};
+    output.colorFormat = outputFormat;
+    outputPipeline_ =
+        vk::createGraphicsPipeline(context, pipelineCache_, output, "output pass pipeline");
+}
+
+Renderer::~Renderer() {
+    // Owned objects may still be used by frames in flight.
+    vkDeviceWaitIdle(context_.device());
+}
+
+void Renderer::createLayouts() {
+    const VkDevice device = context_.device();
+    // Set 0 of the scene pass. The frame uniforms are read by both stages (the vertex stage
+    // needs the view-projection matrix, the fragment stage the camera position); lights and
+    // materials live in storage buffers, because SL_MAX_LIGHTS lights exceed the 16 KiB
+    // uniform range every device guarantees, and all materials are indexed from one buffer.
+    const VkDescriptorSetLayoutBinding sceneBindings[] = {
+        {SL_BINDING_FRAME, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1,
+         VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
+        {SL_BINDING_LIGHTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT,
+         nullptr},
+        {SL_BINDING_MATERIALS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT,
+         nullptr},
+    };
+    VkDescriptorSetLayoutCreateInfo sceneSetInfo{
+        VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+    sceneSetInfo.bindingCount = 3;
+    sceneSetInfo.pBindings = sceneBindings;
+    VkDescriptorSetLayout sceneSet = VK_NULL_HANDLE;
+    VK_CHECK(vkCreateDescriptorSetLayout(device, &sceneSetInfo, nullptr, &sceneSet));
+    sceneSetLayout_ = {device, sceneSet};
+    context_.setName(sceneSet, "scene set layout");
+
+    // The material index changes per draw: a push constant, so no descriptor changes.
+    const VkPushConstantRange drawConstants{VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+                                            sizeof(gpu::DrawConstants)};
+    VkPipelineLayoutCreateInfo sceneLayoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+    sceneLayoutInfo.setLayoutCount = 1;
+    sceneLayoutInfo.pSetLayouts = &sceneSet;
+    sceneLayoutInfo.pushConstantRangeCount = 1;
+    sceneLayoutInfo.pPushConstantRanges = &drawConstants;
+    VkPipelineLayout sceneLayout = VK_NULL_HANDLE;
+    VK_CHECK(vkCreatePipelineLayout(device, &sceneLayoutInfo, nullptr, &sceneLayout));
+    scenePipelineLayout_ = {device, sceneLayout};
+    context_.setName(sceneLayout, "scene pipeline layout");
+
+    const VkDescriptorSetLayoutBinding outputBinding{SL_BINDING_HDR_IMAGE,
+                                                     VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
+                                                     VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
+    VkDescriptorSetLayoutCreateInfo outputSetInfo{
+        VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+    outputSetInfo.bindingCount = 1;
+    outputSetInfo.pBindings = &outputBinding;
+    VkDescriptorSetLayout outputSet = VK_NULL_HANDLE;
+    VK_CHECK(vkCreateDescriptorSetLayout(device, &outputSetInfo, nullptr, &outputSet));
+    outputSetLayout_ = {device, outputSet};
+    context_.setName(outputSet, "output set layout");
+
+    VkPipelineLayoutCreateInfo outputLayoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+    outputLayoutInfo.setLayoutCount = 1;
+    outputLayoutInfo.pSetLayouts = &outputSet;
+    VkPipelineLayout outputLayout = VK_NULL_HANDLE;
+    VK_CHECK(vkCreatePipelineLayout(device, &outputLayoutInfo, nullptr, &outputLayout));
+    outputPipelineLayout_ = {device, outputLayout};
+    context_.setName(outputLayout, "output pipeline layout");
+
+    const VkDescriptorPoolSize sizes[] = {
+        {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kFramesInFlight},
+        {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 2 * kFramesInFlight},
+        {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1},
+    };
+    VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+    poolInfo.maxSets = kFramesInFlight + 1;
+    poolInfo.poolSizeCount = 3;
+    poolInfo.pPoolSizes = sizes;
+    VkDescriptorPool pool = VK_NULL_HANDLE;
+    VK_CHECK(vkCreateDescriptorPool(device, &poolInfo, nullptr, &pool));
+    descriptorPool_ = {device, pool};
+    context_.setName(pool, "renderer descriptor pool");
+}
+
+void Renderer::createFrameSlots() {
+    const VkDevice device = context_.device();
+    for (std::uint32_t i = 0; i < kFramesInFlight; ++i) {
+        FrameSlot& slot = slots_[i];
+        const std::string suffix = " (frame " + std::to_string(i) + ")";
+        slot.uniforms = vk::createBuffer(context_, sizeof(gpu::FrameUniforms),
+                                         VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
+                                         vk::MemoryUse::HostUpload, "frame uniforms" + suffix);
+        slot.lights = vk::createBuffer(context_, SL_MAX_LIGHTS * sizeof(gpu::GpuLight),
+                                       VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                                       vk::MemoryUse::HostUpload, "lights" + suffix);
+        VkDescriptorSetLayout layout = sceneSetLayout_;
+        VkDescriptorSetAllocateInfo allocateInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+        allocateInfo.descriptorPool = descriptorPool_;
+        allocateInfo.descriptorSetCount = 1;
+        allocateInfo.pSetLayouts = &layout;
+        VK_CHECK(vkAllocateDescriptorSets(device, &allocateInfo, &slot.set));
+        context_.setName(slot.set, "scene set" + suffix);
+
+        const VkDescriptorBufferInfo uniformInfo{slot.uniforms.get(), 0, VK_WHOLE_SIZE};
+        const VkDescriptorBufferInfo lightInfo{slot.lights.get(), 0, VK_WHOLE_SIZE};
+        const VkDescriptorBufferInfo materialInfo{scene_.materials.get(), 0, VK_WHOLE_SIZE};
+        VkWriteDescriptorSet writes[3]{};
+        const VkDescriptorBufferInfo* infos[] = {&uniformInfo, &lightInfo, &materialInfo};
+        const VkDescriptorType types[] = {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
+                                          VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+                                          VK_DESCRIPTOR_TYPE_STORAGE_BUFFER};
+        const std::uint32_t bindings[] = {SL_BINDING_FRAME, SL_BINDING_LIGHTS,
+                                          SL_BINDING_MATERIALS};
+        for (int w = 0; w < 3; ++w) {
+            writes[w].sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
+            writes[w].dstSet = slot.set;
+            writes[w].dstBinding = bindings[w];
+            writes[w].descriptorCount = 1;
+            writes[w].descriptorType = types[w];
+            writes[w].pBufferInfo = infos[w];
+        }
+        vkUpdateDescriptorSets(device, 3, writes, 0, nullptr);
+    }
+
+    VkDescriptorSetLayout layout = outputSetLayout_;
+    VkDescriptorSetAllocateInfo allocateInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+    allocateInfo.descriptorPool = descriptorPool_;
+    allocateInfo.descriptorSetCount = 1;
+    allocateInfo.pSetLayouts = &layout;
+    VK_CHECK(vkAllocateDescriptorSets(device, &allocateInfo, &outputSet_));
+    context_.setName(outputSet_, "output set");
+}
+
+void Renderer::ensureTargets(VkExtent2D extent) {
+    if (hdr_.image && hdr_.extent.width == extent.width && hdr_.extent.height == extent.height) {
+        return;
+    }
+    // The old images may still be read by the frame in flight, and the output set is about
+    // to be rewritten: both need an idle device. This happens only on resize.
+    context_.waitIdle();
+    hdr_ = vk::createImage(context_, extent, kHdrFormat,
+                           VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT |
+                               VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                           VK_IMAGE_ASPECT_COLOR_BIT, "HDR scene image");
+    depth_ =
+        vk::createImage(context_, extent, kDepthFormat, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
+                        VK_IMAGE_ASPECT_DEPTH_BIT, "depth buffer");
+    const VkDescriptorImageInfo imageInfo{hdrSampler_, hdr_.view,
+                                          VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+    VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+    write.dstSet = outputSet_;
+    write.dstBinding = SL_BINDING_HDR_IMAGE;
+    write.descriptorCount = 1;
+    write.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+    write.pImageInfo = &imageInfo;
+    vkUpdateDescriptorSets(context_.device(), 1, &write, 0, nullptr);
+}
+
+VkPipeline Renderer::scenePipeline(const ShadingConfig& config) {
+    const PbrTerms terms = effectiveTerms(config.model, config.terms);
+    const PipelineKey key{config.model, config.view, terms.ndf, terms.masking, terms.diffuse};
+    if (const auto found = scenePipelines_.find(key); found != scenePipelines_.end()) {
+        return found->second;
+    }
+    const bool blinnPhong = config.model == ShadingModel::BlinnPhong;
+    vk::GraphicsPipelineDesc desc;
+    desc.layout = scenePipelineLayout_;
+    desc.vertexShader = blinnPhong ? blinnPhongVert_ : pbrVert_;
+    desc.fragmentShader = blinnPhong ? blinnPhongFrag_ : pbrFrag_;
+    // Term choices are specialization constants: the compiler removes the unused
+    // variants, so no fragment branches on them.
+    desc.fragmentConstants = {config.view, u32(terms.ndf), u32(terms.masking), u32(terms.diffuse)};
+    desc.vertexInput = vk::VertexInput::Mesh;
+    desc.colorFormat = kHdrFormat;
+    desc.depthFormat = kDepthFormat;
+    const std::string name = std::string(nameOf(shadingModelNames(), u32(config.model))) +
+                             " view " + std::to_string(config.view) + " pipeline";
+    auto pipeline = vk::createGraphicsPipeline(context_, pipelineCache_, desc, name);
+    const VkPipeline handle = pipeline;
+    scenePipelines_.emplace(key, std::move(pipeline));
+    return handle;
+}
+
+void Renderer::writeFrameData(FrameSlot& slot, const FrameInput& input) const {
+    gpu::FrameUniforms uniforms{};
+    uniforms.viewProjection = input.viewProjection;
+    uniforms.cameraPosition = glm::vec4(input.cameraPosition, 1.0f);
+    uniforms.ambient = glm::vec4(input.ambient, 0.0f);
+    const std::size_t lightCount = std::min<std::size_t>(input.lights.size(), SL_MAX_LIGHTS);
+    uniforms.lightInfo = glm::uvec4(u32(lightCount), 0, 0, 0);
+    std::memcpy(slot.uniforms.mapped, &uniforms, sizeof(uniforms));
+
+    auto* lights = static_cast<gpu::GpuLight*>(slot.lights.mapped);
+    for (std::size_t i = 0; i < lightCount; ++i) {
+        lights[i].position = glm::vec4(input.lights[i].position, 1.0f);
+        lights[i].color = glm::vec4(input.lights[i].color, 0.0f);
+    }
+}
+
+void Renderer::record(VkCommandBuffer commands, std::uint32_t slotIndex, const FrameInput& input,
+                      const OutputTarget& target) {
+    ensureTargets(target.extent);
+    FrameSlot& slot = slots_[slotIndex];
+    // Safe to overwrite: the caller waited for this slot's fence, so the GPU is done with it.
+    writeFrameData(slot, input);
+    recordScenePass(commands, slot, input);
+    recordOutputPass(commands, target);
+}
+
+void Renderer::recordScenePass(VkCommandBuffer commands, const FrameSlot& slot,
+                               const FrameInput& input) {
+    const VkPipeline pipeline = scenePipeline(input.shading);
+    vk::barrier(
+        commands,
+        {// The previous frame's output pass (and any readback copy) read this image:
+         // wait for those reads before overwriting it. Old contents are discarded.
+         {hdr_.get(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+          VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_NONE,
+          VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT},
+         // The previous frame's depth writes must finish before this frame clears it.
+         {depth_.get(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+          VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
+          VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
+          VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT |
+              VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
+          VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT |
+              VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
+          VK_IMAGE_ASPECT_DEPTH_BIT}});
+
+    VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    color.imageView = hdr_.view;
+    color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    color.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    // Alpha 0 marks pixels without geometry (tests use it as a coverage mask).
+    color.clearValue.color = {{input.background.r, input.background.g, input.background.b, 0.0f}};
+    VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    depth.imageView = depth_.view;
+    depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+    depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    depth.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+    depth.clearValue.depthStencil = {1.0f, 0};
+    VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
+    rendering.renderArea = {{0, 0}, hdr_.extent};
+    rendering.layerCount = 1;
+    rendering.colorAttachmentCount = 1;
+    rendering.pColorAttachments = &color;
+    rendering.pDepthAttachment = &depth;
+    vkCmdBeginRendering(commands, &rendering);
+
+    // A negative viewport height flips Y so that world +Y is up on screen with glm's
+    // right-handed, OpenGL-style projection.
+    const VkViewport viewport{
+        0.0f, float(hdr_.extent.height), float(hdr_.extent.width), -float(hdr_.extent.height), 0.0f,
+        1.0f};
+    const VkRect2D scissor{{0, 0}, hdr_.extent};
+    vkCmdSetViewport(commands, 0, 1, &viewport);
+    vkCmdSetScissor(commands, 0, 1, &scissor);
+    vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+    vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, scenePipelineLayout_, 0, 1,
+                            &slot.set, 0, nullptr);
+    const VkDeviceSize offset = 0;
+    const VkBuffer vertexBuffer = scene_.vertices.get();
+    vkCmdBindVertexBuffers(commands, 0, 1, &vertexBuffer, &offset);
+    vkCmdBindIndexBuffer(commands, scene_.indices.get(), 0, VK_INDEX_TYPE_UINT32);
+    for (const DrawRange& draw : scene_.draws) {
+        const gpu::DrawConstants constants{draw.materialIndex};
+        vkCmdPushConstants(commands, scenePipelineLayout_, VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+                           sizeof(constants), &constants);
+        vkCmdDrawIndexed(commands, draw.indexCount, 1, draw.firstIndex, 0, 0);
+    }
+    vkCmdEndRendering(commands);
+}
+
+void Renderer::recordOutputPass(VkCommandBuffer commands, const OutputTarget& target) {
+    vk::barrier(
+        commands,
+        {// The scene pass's colour writes must be visible to the output pass's reads.
+         {hdr_.get(), VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+          VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+          VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+          VK_ACCESS_2_SHADER_SAMPLED_READ_BIT},
+         // The target's previous use (presentation, readback) must be over before
+         // it is overwritten; its old contents are discarded.
+         {target.image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+          target.previousUseStages, VK_ACCESS_2_NONE,
+          VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+          VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT}});
+
+    VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    color.imageView = target.view;
+    color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    color.loadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;  // every pixel is written
+    color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
+    rendering.renderArea = {{0, 0}, target.extent};
+    rendering.layerCount = 1;
+    rendering.colorAttachmentCount = 1;
+    rendering.pColorAttachments = &color;
+    vkCmdBeginRendering(commands, &rendering);
+    const VkViewport viewport{0.0f, 0.0f, float(target.extent.width), float(target.extent.height),
+                              0.0f, 1.0f};
+    const VkRect2D scissor{{0, 0}, target.extent};
+    vkCmdSetViewport(commands, 0, 1, &viewport);
+    vkCmdSetScissor(commands, 0, 1, &scissor);
+    vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, outputPipeline_);
+    vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, outputPipelineLayout_, 0, 1,
+                            &outputSet_, 0, nullptr);
+    vkCmdDraw(commands, 3, 1, 0, 0);
+    vkCmdEndRendering(commands);
+}
+
+void Renderer::recordHdrReadback(VkCommandBuffer commands, VkBuffer buffer) const {
+    vk::barrier(commands,
+                {// The output pass has sampled the image; the copy only reads too, but the
+                 // layout changes, which must wait for those reads.
+                 {hdr_.get(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                  VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                  VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT}});
+    VkBufferImageCopy region{};
+    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    region.imageExtent = {hdr_.extent.width, hdr_.extent.height, 1};
+    vkCmdCopyImageToBuffer(commands, hdr_.get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, buffer, 1,
+                           &region);
+}
+
+}  // namespace shadelab

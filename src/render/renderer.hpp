@@ -1,0 +1,97 @@
+#pragma once
+
+#include <array>
+#include <map>
+#include <tuple>
+
+#include "render/frame_input.hpp"
+#include "render/gpu_scene.hpp"
+#include "vk/handles.hpp"
+#include "vk/memory.hpp"
+
+namespace shadelab {
+
+namespace vk {
+class Context;
+}
+
+inline constexpr std::uint32_t kFramesInFlight = 2;
+
+// The image the output pass writes: a swapchain image, or the headless colour image.
+struct OutputTarget {
+    VkImage image = VK_NULL_HANDLE;
+    VkImageView view = VK_NULL_HANDLE;
+    VkExtent2D extent{};
+    // Stages of the image's previous use that the output pass must wait for: the
+    // swapchain's acquire-semaphore wait stage, or the headless readback copy.
+    VkPipelineStageFlags2 previousUseStages = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
+};
+
+// Records a frame: the scene pass renders linear radiance (or a debug view) into an HDR
+// float image, then the output pass encodes it into the target. Shared by the window and
+// headless paths, which differ only in what the target image is and what happens after.
+class Renderer {
+  public:
+    static constexpr VkFormat kHdrFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
+    static constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
+
+    Renderer(const vk::Context& context, const Scene& scene, VkFormat outputFormat);
+    ~Renderer();
+    Renderer(const Renderer&) = delete;
+    Renderer& operator=(const Renderer&) = delete;
+
+    // Records both passes into `commands` for frame slot `slot` (< kFramesInFlight). The
+    // caller has waited for that slot's previous frame. After this the HDR image is in
+    // SHADER_READ_ONLY_OPTIMAL and the target in COLOR_ATTACHMENT_OPTIMAL.
+    void record(VkCommandBuffer commands, std::uint32_t slot, const FrameInput& input,
+                const OutputTarget& target);
+
+    // Copies the HDR image (after record()) into `buffer` as tightly packed RGBA32F rows.
+    void recordHdrReadback(VkCommandBuffer commands, VkBuffer buffer) const;
+
+    VkExtent2D extent() const { return hdr_.extent; }
+    const GpuScene& gpuScene() const { return scene_; }
+    // Number of scene-pass pipelines created so far (they are created on first use).
+    std::size_t pipelineCount() const { return scenePipelines_.size(); }
+
+  private:
+    struct FrameSlot {
+        vk::Buffer uniforms;  // FrameUniforms
+        vk::Buffer lights;    // GpuLight[SL_MAX_LIGHTS]
+        VkDescriptorSet set = VK_NULL_HANDLE;
+    };
+    using PipelineKey = std::tuple<ShadingModel, std::uint32_t, Ndf, Masking, DiffuseTerm>;
+
+    void createLayouts();
+    void createFrameSlots();
+    void ensureTargets(VkExtent2D extent);
+    VkPipeline scenePipeline(const ShadingConfig& config);
+    void writeFrameData(FrameSlot& slot, const FrameInput& input) const;
+    void recordScenePass(VkCommandBuffer commands, const FrameSlot& slot, const FrameInput& input);
+    void recordOutputPass(VkCommandBuffer commands, const OutputTarget& target);
+
+    const vk::Context& context_;
+    VkFormat outputFormat_;
+    GpuScene scene_;
+    vk::Unique<VkPipelineCache> pipelineCache_;
+    vk::Unique<VkDescriptorSetLayout> sceneSetLayout_;
+    vk::Unique<VkPipelineLayout> scenePipelineLayout_;
+    vk::Unique<VkDescriptorSetLayout> outputSetLayout_;
+    vk::Unique<VkPipelineLayout> outputPipelineLayout_;
+    vk::Unique<VkDescriptorPool> descriptorPool_;
+    vk::Unique<VkSampler> hdrSampler_;
+    vk::Unique<VkShaderModule> blinnPhongVert_;
+    vk::Unique<VkShaderModule> blinnPhongFrag_;
+    vk::Unique<VkShaderModule> pbrVert_;
+    vk::Unique<VkShaderModule> pbrFrag_;
+    vk::Unique<VkShaderModule> fullscreenVert_;
+    vk::Unique<VkShaderModule> outputFrag_;
+    vk::Unique<VkPipeline> outputPipeline_;
+    std::map<PipelineKey, vk::Unique<VkPipeline>> scenePipelines_;
+    std::array<FrameSlot, kFramesInFlight> slots_;
+    VkDescriptorSet outputSet_ = VK_NULL_HANDLE;
+    vk::Image hdr_;
+    vk::Image depth_;
+};
+
+}  // namespace shadelab

@@ -1,0 +1,21 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <tiny_obj_loader.h>
+
+#include "scene/mtl_text_check.hpp"
+#include "scene/scene.hpp"
+
+namespace shadelab {
+
+// Maps a parsed MTL material onto the shading models' parameters: Kd -> diffuse, Ks -> specular,
+// Ke -> emissive, Pm -> metalness, and shininess from Pr, else Ns, else the default. `info` says
+// which keys the text actually set (tinyobjloader cannot tell "Pr 0" from no Pr) and where.
+// Finite but out-of-range values are clamped, with one warning per material and key, named
+// "<mtlLabel>:<line>: material '<name>': ...".
+Material convertMaterial(const tinyobj::material_t& parsed, const MtlMaterialInfo& info,
+                         const std::string& mtlLabel, std::vector<std::string>& warnings);
+
+}  // namespace shadelab

@@ -1,0 +1,41 @@
+#pragma once
+
+#include <volk.h>
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "vk/handles.hpp"
+
+namespace shadelab::vk {
+
+class Context;
+
+Unique<VkShaderModule> createShaderModule(const Context& context,
+                                          std::span<const std::uint32_t> spirv,
+                                          const std::string& name);
+
+enum class VertexInput {
+    None,  // fullscreen passes generate their vertices
+    Mesh,  // shadelab::Vertex: position + normal
+};
+
+struct GraphicsPipelineDesc {
+    VkPipelineLayout layout = VK_NULL_HANDLE;
+    VkShaderModule vertexShader = VK_NULL_HANDLE;
+    VkShaderModule fragmentShader = VK_NULL_HANDLE;
+    // Fragment-stage specialization constants: constant_id i gets value i of this list.
+    std::vector<std::uint32_t> fragmentConstants;
+    VertexInput vertexInput = VertexInput::None;
+    VkFormat colorFormat = VK_FORMAT_UNDEFINED;
+    VkFormat depthFormat = VK_FORMAT_UNDEFINED;  // UNDEFINED: no depth attachment
+};
+
+// A pipeline for dynamic rendering with dynamic viewport and scissor.
+Unique<VkPipeline> createGraphicsPipeline(const Context& context, VkPipelineCache cache,
+                                          const GraphicsPipelineDesc& desc,
+                                          const std::string& name);
+
+}  // namespace shadelab::vk

@@ -1,0 +1,114 @@
+"""The command-line contract: options, exit codes, images written, validation."""
+import filecmp
+import os
+
+import common
+from common import run
+
+
+class CommandLine(common.TempDirTestCase):
+    def test_help_lists_every_option_with_defaults(self):
+        result = run("render", "--help")
+        self.assertEqual(result.returncode, 0, result.stderr)
+        for option in ("--output", "--size", "--camera-pos", "--camera-target", "--fov", "--view",
+                       "--ambient", "--light", "--validation", "--device", "--shading"):
+            self.assertIn(option, result.stdout)
+        self.assertIn("1280x720", result.stdout)  # a default value is shown
+        for view in ("normal", "view-dir", "light-dir", "position", "final"):
+            self.assertIn(view, result.stdout)
+        self.assertEqual(run("--help").returncode, 0)
+        self.assertIn("render", run("--help").stdout)
+
+    def test_malformed_values_are_usage_errors(self):
+        out = self.path("x.png")
+        cases = [
+            ["render", "-o", out, "--size", "0x5"],
+            ["render", "-o", out, "--size", "100000x100000"],
+            ["render", "-o", out, "--size", "12"],
+            ["render", "-o", out, "--light", "1,2"],
+            ["render", "-o", out, "--light", "1,2,3:1,1"],
+            ["render", "-o", out, "--light", "1,2,3:-1,1,1"],
+            ["render", "-o", out, "--camera-pos", "1,nan,3"],
+            ["render", "-o", out, "--fov", "0"],
+            ["render", "-o", out, "--view", "no-such-view"],
+            ["render", "-o", out, "--view", "D", "--shading", "blinn-phong"],
+            ["render", "-o", out, "--shading", "phong"],
+            ["render", "-o", self.path("x.jpg")],
+            ["render"],
+            ["render", "-o", out, "--no-such-option"],
+        ]
+        for args in cases:
+            with self.subTest(args=args):
+                result = run(*args)
+                self.assertEqual(result.returncode, 2, result.stderr)
+                lines = result.stderr.strip().splitlines()
+                self.assertEqual(len(lines), 1, result.stderr)
+                self.assertTrue(lines[0].startswith("shadelab: "), lines[0])
+                self.assertFalse(os.path.exists(out))
+
+    def test_missing_scene_is_an_input_error(self):
+        result = run("render", os.path.join(self.temp, "missing.obj"), "-o", self.path("x.png"))
+        self.assertEqual(result.returncode, 1)
+        self.assertEqual(len(result.stderr.strip().splitlines()), 1, result.stderr)
+        self.assertIn("missing.obj", result.stderr)
+
+    def test_png_is_the_srgb_encoding_of_the_clamped_pfm(self):
+        common_args = ["render", "--size", "96x64", "--validation", "--camera-pos", "0,6,12",
+                       "--camera-target", "0,0,0"]
+        png = self.path("image.png")
+        pfm = self.path("image.pfm")
+        for output in (png, pfm):
+            result = run(*common_args, "-o", output)
+            self.assertEqual(result.returncode, 0, result.stderr)
+            self.assertNotIn("validation", result.stderr)
+        width, height, display = common.read_png(png)
+        pfm_width, pfm_height, linear = common.read_pfm(pfm)
+        self.assertEqual((width, height), (96, 64))
+        self.assertEqual((pfm_width, pfm_height), (96, 64))
+        worst = 0
+        lit = 0
+        for y in range(height):
+            for x in range(width):
+                for c in range(3):
+                    expected = round(common.srgb_encode(linear[y][x][c]) * 255)
+                    worst = max(worst, abs(display[y][x][c] - expected))
+                    lit += linear[y][x][c] > 0.1
+        self.assertLessEqual(worst, 1)
+        self.assertGreater(lit, 500)  # something was actually rendered
+
+    def test_verbose_render_reports_scene_camera_and_lights(self):
+        result = run("render", "--size", "32x32", "-o", self.path("v.png"), "--verbose",
+                     "--light", "1,5,2:1,0,0", "--light", "-1,5,2:0,0,1")
+        self.assertEqual(result.returncode, 0, result.stderr)
+        self.assertIn("lights: 2 active", result.stdout)
+        self.assertIn("light 1: position -1.000,5.000,2.000 colour 0.000,0.000,1.000",
+                      result.stdout)
+        self.assertIn("scene: materialtest", result.stdout)
+
+    def test_default_light_is_the_specs(self):
+        result = run("render", "--size", "32x32", "-o", self.path("v.png"), "--verbose")
+        self.assertIn("light 0: position 0.000,9.300,-3.000 colour 1.000,1.000,0.800",
+                      result.stdout)
+
+    def test_generated_material_test_matches_the_committed_asset(self):
+        result = run("generate-materialtest", self.temp)
+        self.assertEqual(result.returncode, 0, result.stderr)
+        for name in ("materialtest.obj", "materialtest.mtl"):
+            committed = os.path.join(common.SOURCE_DIR, "assets", name)
+            self.assertTrue(filecmp.cmp(self.path(name), committed, shallow=False),
+                            f"assets/{name} differs from the generator's output; "
+                            "regenerate it with `shadelab generate-materialtest assets`")
+
+    def test_committed_material_test_renders_like_the_builtin_scene(self):
+        builtin = self.path("builtin.pfm")
+        loaded = self.path("loaded.pfm")
+        args = ["render", "--size", "64x48"]
+        self.assertEqual(run(*args, "-o", builtin).returncode, 0)
+        asset = os.path.join(common.SOURCE_DIR, "assets", "materialtest.obj")
+        result = run(*args, asset, "-o", loaded)
+        self.assertEqual(result.returncode, 0, result.stderr)
+        self.assertTrue(filecmp.cmp(builtin, loaded, shallow=False))
+
+
+if __name__ == "__main__":
+    common.main()

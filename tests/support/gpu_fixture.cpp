@@ -1,0 +1,59 @@
+#include "gpu_fixture.hpp"
+
+#include <cstdlib>
+
+namespace shadelab::testing {
+
+void GpuTest::SetUp() {
+    log_ = std::make_shared<vk::ValidationLog>();
+    vk::ContextOptions options;
+    options.validation = true;
+    options.log = log_;
+    if (const char* device = std::getenv("SHADELAB_TEST_DEVICE")) {
+        options.deviceSelector = device;
+    }
+    context_ = std::make_unique<vk::Context>(options);
+}
+
+void GpuTest::destroyContext() {
+    context_.reset();
+    EXPECT_EQ(log_->count(), 0u) << "last validation message: " << log_->lastMessage();
+}
+
+void GpuTest::TearDown() {
+    if (context_) {
+        destroyContext();
+    }
+}
+
+FlyCamera makeCamera(const glm::vec3& eye, const glm::vec3& target, float fovDegrees) {
+    FlyCamera camera;
+    camera.fovY = glm::radians(fovDegrees);
+    camera.nearPlane = 0.1f;
+    camera.farPlane = 100.0f;
+    camera.lookAt(eye, target);
+    return camera;
+}
+
+FrameInput makeInput(const FlyCamera& camera, float aspect, const std::vector<PointLight>& lights,
+                     ShadingConfig shading, glm::vec3 ambient) {
+    FrameInput input;
+    input.viewProjection = camera.projection(aspect) * camera.view();
+    input.cameraPosition = camera.position;
+    input.ambient = ambient;
+    input.lights = lights;
+    input.shading = shading;
+    input.background = glm::vec3(0.0f);
+    return input;
+}
+
+glm::vec4 linearAt(const FrameImages& images, std::uint32_t x, std::uint32_t y) {
+    const float* p = &images.linear[(std::size_t(y) * images.width + x) * 4];
+    return {p[0], p[1], p[2], p[3]};
+}
+
+bool covered(const FrameImages& images, std::uint32_t x, std::uint32_t y) {
+    return linearAt(images, x, y).a > 0.5f;
+}
+
+}  // namespace shadelab::testing

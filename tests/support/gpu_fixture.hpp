@@ -1,0 +1,48 @@
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <memory>
+#include <vector>
+
+#include "app/camera.hpp"
+#include "render/frame_input.hpp"
+#include "render/offscreen_target.hpp"
+#include "vk/context.hpp"
+
+namespace shadelab::testing {
+
+// Every GPU test renders with the validation layer and synchronization validation on, and
+// fails if the layer reports anything, including at device destruction. The device is
+// the best fitting one (lavapipe on a machine without a GPU); SHADELAB_TEST_DEVICE picks
+// another, as --device does.
+class GpuTest : public ::testing::Test {
+  protected:
+    void SetUp() override;
+    void TearDown() override;
+
+    // Destroys the context now (and checks validation then); tests call it when they must
+    // see messages of teardown inside the test body.
+    void destroyContext();
+
+    const vk::Context& context() const { return *context_; }
+    const vk::ValidationLog& validationLog() const { return *log_; }
+
+  private:
+    std::shared_ptr<vk::ValidationLog> log_;
+    std::unique_ptr<vk::Context> context_;
+};
+
+// A camera looking from `eye` at `target` with a vertical field of view in degrees.
+FlyCamera makeCamera(const glm::vec3& eye, const glm::vec3& target, float fovDegrees = 40.0f);
+
+FrameInput makeInput(const FlyCamera& camera, float aspect, const std::vector<PointLight>& lights,
+                     ShadingConfig shading, glm::vec3 ambient = glm::vec3(0.0f));
+
+// Linear RGBA of pixel (x, y), top row first.
+glm::vec4 linearAt(const FrameImages& images, std::uint32_t x, std::uint32_t y);
+
+// True where the scene pass drew geometry (alpha 1; the clear colour has alpha 0).
+bool covered(const FrameImages& images, std::uint32_t x, std::uint32_t y);
+
+}  // namespace shadelab::testing

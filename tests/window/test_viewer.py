@@ -1,0 +1,128 @@
+"""The viewer in a real window under Xvfb, driven by xdotool: frames, resizes, keys, quit."""
+import os
+import re
+import subprocess
+import sys
+import threading
+import time
+import unittest
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "e2e"))
+import common  # noqa: E402
+
+
+class VirtualDisplay:
+    """An Xvfb server on a free display number (chosen by Xvfb itself via -displayfd)."""
+
+    def __init__(self):
+        read_fd, write_fd = os.pipe()
+        self.process = subprocess.Popen(
+            ["Xvfb", "-displayfd", str(write_fd), "-screen", "0", "1600x1200x24", "-nolisten",
+             "tcp"], pass_fds=(write_fd,), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        os.close(write_fd)
+        with os.fdopen(read_fd) as pipe:
+            self.display = ":" + pipe.readline().strip()
+
+    def close(self):
+        self.process.terminate()
+        self.process.wait(timeout=10)
+
+
+class Viewer:
+    """shadelab view in the virtual display; collects its output lines as they come."""
+
+    def __init__(self, display, *args):
+        env = dict(os.environ, DISPLAY=display)
+        env.pop("WAYLAND_DISPLAY", None)
+        self.display = display
+        self.process = subprocess.Popen([common.BINARY, "view", "--validation", *args],
+                                        stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                                        text=True, env=env)
+        self.stdout = []
+        self.stderr = []
+        self._threads = [threading.Thread(target=self._collect, args=(self.process.stdout, self.stdout)),
+                         threading.Thread(target=self._collect, args=(self.process.stderr, self.stderr))]
+        for thread in self._threads:
+            thread.daemon = True
+            thread.start()
+
+    @staticmethod
+    def _collect(stream, lines):
+        for line in stream:
+            lines.append(line.rstrip("\n"))
+
+    def wait_for_line(self, pattern, timeout=60):
+        deadline = time.monotonic() + timeout
+        while time.monotonic() < deadline:
+            for line in list(self.stdout):
+                if re.search(pattern, line):
+                    return line
+            if self.process.poll() is not None:
+                break
+            time.sleep(0.05)
+        raise AssertionError(f"no output line matching {pattern!r}; stdout={self.stdout} "
+                             f"stderr={self.stderr}")
+
+    def xdotool(self, *args):
+        env = dict(os.environ, DISPLAY=self.display)
+        return subprocess.run(["xdotool", *args], capture_output=True, text=True, env=env,
+                              timeout=30, check=True).stdout.strip()
+
+    def window(self):
+        return self.xdotool("search", "--sync", "--name", "^shadelab").splitlines()[0]
+
+    def key(self, window, *keys):
+        self.xdotool("windowfocus", "--sync", window)
+        for key in keys:
+            self.xdotool("key", key)
+            time.sleep(0.15)
+
+    def finish(self, timeout=60):
+        code = self.process.wait(timeout=timeout)
+        for thread in self._threads:
+            thread.join(timeout=5)
+        return code
+
+
+class ViewerWindow(unittest.TestCase):
+    def setUp(self):
+        self.display = VirtualDisplay()
+
+    def tearDown(self):
+        self.display.close()
+
+    def test_frames_resizes_keys_and_escape(self):
+        viewer = Viewer(self.display.display, "--size", "480x320")
+        try:
+            viewer.wait_for_line(r"^shadelab: state shading=pbr view=final")
+            window = viewer.window()
+            time.sleep(1.0)  # let frames render
+            for width, height in ((640, 360), (200, 500), (1024, 768), (97, 61), (480, 320)):
+                viewer.xdotool("windowsize", "--sync", window, str(width), str(height))
+                time.sleep(0.4)
+            viewer.key(window, "m")
+            viewer.wait_for_line(r"state shading=pbr-custom view=final")
+            viewer.key(window, "v")
+            viewer.wait_for_line(r"state shading=pbr-custom view=normal")
+            viewer.key(window, "shift+v", "shift+v")
+            viewer.wait_for_line(r"state shading=pbr-custom view=F0")  # wrapped backwards
+            viewer.key(window, "m")
+            viewer.wait_for_line(r"state shading=blinn-phong view=final")  # F0 is PBR-only
+            viewer.key(window, "w", "a", "s", "d", "e", "q")  # camera keys must not break anything
+            self.assertRegex(viewer.xdotool("getwindowname", window),
+                             r"^shadelab - materialtest - blinn-phong - view final - 1 light - \d+ fps")
+            viewer.key(window, "Escape")
+            code = viewer.finish()
+        finally:
+            if viewer.process.poll() is None:
+                viewer.process.kill()
+        self.assertEqual(code, 0, viewer.stderr)
+        self.assertEqual([line for line in viewer.stderr if "validation" in line], [])
+        summary = viewer.wait_for_line(r"frames, \d+ swapchain recreations")
+        frames, recreations = map(int, re.findall(r"\d+", summary))
+        self.assertGreater(frames, 20)
+        self.assertGreaterEqual(recreations, 3)  # the resizes recreated the swapchain
+
+
+if __name__ == "__main__":
+    common.main()
