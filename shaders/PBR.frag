@@ -1,6 +1,81 @@
 #version 460
-// Placeholder shading until the PBR model lands: ambient + Lambert.
+// Microfacet PBR, spec 2.3, per fragment in world space:
+// L_o = c_emit + c_ambient c_mat + sum over lights f_r c_light (n.l)+,
+// f_r = L_diffuse + D F G / (4 (n.v)+ (n.l)+).
+// The same shader serves "pbr" (the spec's terms: Blinn-Phong D, Cook-Torrance G, Lambert
+// diffuse) and "pbr-custom": the terms are specialization constants, so each pipeline is
+// compiled with only its own terms and no fragment branches on the choice.
 #include "fragment_common.glsl"
+#include "brdf.glsl"
+
+layout(constant_id = SL_SPEC_NDF) const uint kNdf = SL_NDF_BLINN_PHONG;
+layout(constant_id = SL_SPEC_MASKING) const uint kMasking = SL_MASKING_COOK_TORRANCE;
+layout(constant_id = SL_SPEC_DIFFUSE) const uint kDiffuse = SL_DIFFUSE_LAMBERT;
+
+float ndf(float nDotH, float shininess, float a) {
+    if (kNdf == SL_NDF_GGX) {
+        return ndfGgx(nDotH, a);
+    }
+    if (kNdf == SL_NDF_BECKMANN) {
+        return ndfBeckmann(nDotH, a);
+    }
+    return ndfBlinnPhong(nDotH, shininess);
+}
+
+float masking(float nDotH, float nDotV, float nDotL, float vDotH, float a) {
+    if (kMasking == SL_MASKING_SMITH_GGX) {
+        return maskingSmithGgx(nDotV, nDotL, a);
+    }
+    if (kMasking == SL_MASKING_SCHLICK_GGX) {
+        return maskingSchlickGgx(nDotV, nDotL, a);
+    }
+    return maskingCookTorrance(nDotH, nDotV, nDotL, vDotH);
+}
+
+// Light i's contribution to L_o, and the terms the debug views show.
+struct LightTerms {
+    vec3 diffuse;   // L_diffuse c_light (n.l)+
+    vec3 specular;  // D F G / (4 (n.v)+ (n.l)+) c_light (n.l)+
+    float d;
+    vec3 f;
+    float g;
+    float nDotL;  // (n.l)+
+    float nDotH;  // (n.h)+
+    float hDotV;
+};
+
+LightTerms evaluateLight(Surface s, GpuMaterial m, uint index) {
+    vec3 cMat = m.diffuse.rgb;
+    float shininess = m.params.x;
+    float metalness = m.params.y;
+    float a = roughnessFromShininess(shininess);
+    vec3 l = lightDirection(s, index);
+    vec3 h = halfVector(s, l);
+    vec3 cLight = lights[index].color.rgb;
+    float nDotL = dot(s.n, l);
+    float nDotV = dot(s.n, s.v);
+    float nDotH = dot(s.n, h);
+
+    LightTerms t;
+    t.nDotL = max(nDotL, 0.0);
+    t.nDotH = max(nDotH, 0.0);
+    t.hDotV = dot(h, s.v);
+    t.d = ndf(nDotH, shininess, a);
+    t.f = fresnelSchlick(baseReflectivity(cMat, metalness), t.hDotV);
+    t.g = masking(nDotH, nDotV, nDotL, t.hDotV, a);
+    vec3 diffuseBrdf = kDiffuse == SL_DIFFUSE_BURLEY
+                           ? diffuseBurley(cMat, nDotL, nDotV, dot(l, h), a, metalness)
+                           : diffuseLambert(cMat, t.f, metalness);
+    t.diffuse = diffuseBrdf * cLight * t.nDotL;
+    // The specular term D F G / (4 (n.v)+ (n.l)+) is multiplied by (n.l)+, which cancels:
+    // what remains, D F G / (4 (n.v)+), needs no epsilon. Where (n.l)+ or (n.v)+ is 0 the
+    // spec's form is 0 / 0 and the term is 0. As n.v -> 0, G falls at least as fast as n.v
+    // for every masking term, so the quotient stays finite; the 1e-20 bound only keeps a
+    // denormal n.v (flushed to zero by some GPUs) from dividing zero by zero.
+    t.specular = (nDotL > 0.0 && nDotV > 1e-20) ? t.d * t.f * t.g / (4.0 * nDotV) * cLight
+                                                 : vec3(0.0);
+    return t;
+}
 
 void main() {
     Surface s = surfaceAtFragment();
@@ -8,10 +83,39 @@ void main() {
         return;
     }
     GpuMaterial m = materials[draw.materialIndex];
-    vec3 color = m.emissive.rgb + frame.ambient.rgb * m.diffuse.rgb;
-    for (uint i = 0u; i < frame.lightInfo.x; ++i) {
-        vec3 l = lightDirection(s, i);
-        color += m.diffuse.rgb * max(dot(s.n, l), 0.0) * lights[i].color.rgb;
+    vec3 emissive = m.emissive.rgb;
+    vec3 ambient = frame.ambient.rgb * m.diffuse.rgb;  // L_ambient = c_ambient c_mat
+    uint lightCount = frame.lightInfo.x;
+
+    if (kView == SL_VIEW_FINAL) {
+        vec3 radiance = emissive + ambient;
+        for (uint i = 0u; i < lightCount; ++i) {
+            LightTerms t = evaluateLight(s, m, i);
+            radiance += t.diffuse + t.specular;
+        }
+        outColor = vec4(radiance, 1.0);
+        return;
     }
-    outColor = vec4(color, 1.0);
+
+    // Term views: the term for light 0 (zero when no light is active, except F0).
+    LightTerms t = LightTerms(vec3(0.0), vec3(0.0), 0.0, vec3(0.0), 0.0, 0.0, 0.0, 0.0);
+    if (lightCount > 0u) {
+        t = evaluateLight(s, m, 0u);
+    }
+    vec3 value = vec3(0.0);
+    switch (kView) {
+        case SL_VIEW_AMBIENT: value = ambient; break;
+        case SL_VIEW_EMISSIVE: value = emissive; break;
+        case SL_VIEW_DIFFUSE: value = t.diffuse; break;
+        case SL_VIEW_SPECULAR: value = t.specular; break;
+        case SL_VIEW_N_DOT_L: value = vec3(t.nDotL); break;
+        case SL_VIEW_N_DOT_H: value = vec3(t.nDotH); break;
+        case SL_VIEW_N_DOT_V: value = vec3(max(dot(s.n, s.v), 0.0)); break;
+        case SL_VIEW_H_DOT_V: value = vec3(t.hDotV); break;
+        case SL_VIEW_D: value = vec3(t.d); break;
+        case SL_VIEW_F: value = t.f; break;
+        case SL_VIEW_G: value = vec3(t.g); break;
+        case SL_VIEW_F0: value = baseReflectivity(m.diffuse.rgb, m.params.y); break;
+    }
+    outColor = vec4(value, 1.0);
 }

@@ -11,6 +11,7 @@
 #include "cli/value_parsers.hpp"
 #include "render/frame_input.hpp"
 #include "render/shading_config.hpp"
+#include "scene/scene.hpp"
 
 namespace shadelab {
 
@@ -47,9 +48,19 @@ struct RenderCommand {
     bool verbose = false;
 };
 
+struct AlbedoCommand {
+    ShadingModel model = ShadingModel::Pbr;
+    PbrTerms terms;
+    Material material;
+    std::vector<double> shininess;
+    std::vector<double> nDotV;
+    bool csv = false;
+};
+
 // Each returns the process exit code.
 int runViewer(const ViewCommand& command);
 int runRender(const RenderCommand& command);
 int runGenerateMaterialTest(const std::filesystem::path& directory);
+int runAlbedo(const AlbedoCommand& command);
 
 }  // namespace shadelab

@@ -28,6 +28,13 @@ struct DeviceTexts {
     std::string device;
 };
 
+// The PBR term choices of pbr-custom; empty means the default (ggx, cook-torrance, lambert).
+struct TermTexts {
+    std::string ndf;
+    std::string masking;
+    std::string diffuse;
+};
+
 struct SceneTexts {
     std::string scene;
     std::string cameraPosition;
@@ -38,6 +45,7 @@ struct SceneTexts {
     std::string ambient = "0.02,0.02,0.02";
     std::vector<std::string> lights;
     std::string background = "0.015,0.015,0.02";
+    TermTexts terms;
 };
 
 std::string viewHelp() {
@@ -59,6 +67,52 @@ void addDeviceOptions(CLI::App* command, DeviceTexts& texts) {
                         "fitting; discrete > integrated > virtual > CPU)");
 }
 
+void addTermOptions(CLI::App* command, TermTexts& texts) {
+    command->add_option(
+        "--ndf", texts.ndf,
+        "pbr-custom's normal distribution: " + joinNames(ndfNames()) + " (default ggx)");
+    command->add_option(
+        "--masking", texts.masking,
+        "pbr-custom's masking term: " + joinNames(maskingNames()) + " (default cook-torrance)");
+    command->add_option(
+        "--diffuse", texts.diffuse,
+        "pbr-custom's diffuse term: " + joinNames(diffuseNames()) + " (default lambert)");
+}
+
+std::uint32_t parseName(const char* option, const std::string& text,
+                        const std::vector<NamedValue>& table) {
+    const auto value = valueOf(table, text);
+    if (!value) {
+        throw UsageError(std::string(option) + " " + text + ": expected one of " +
+                         joinNames(table, ", "));
+    }
+    return *value;
+}
+
+PbrTerms toTerms(const TermTexts& texts, ShadingModel model) {
+    PbrTerms terms;
+    const bool chosen = !texts.ndf.empty() || !texts.masking.empty() || !texts.diffuse.empty();
+    if (chosen && model != ShadingModel::PbrCustom) {
+        throw UsageError(
+            "--ndf, --masking and --diffuse choose pbr-custom's terms; add "
+            "--shading pbr-custom");
+    }
+    if (!texts.ndf.empty()) {
+        terms.ndf = Ndf(parseName("--ndf", texts.ndf, ndfNames()));
+    }
+    if (!texts.masking.empty()) {
+        terms.masking = Masking(parseName("--masking", texts.masking, maskingNames()));
+    }
+    if (!texts.diffuse.empty()) {
+        terms.diffuse = DiffuseTerm(parseName("--diffuse", texts.diffuse, diffuseNames()));
+    }
+    return terms;
+}
+
+ShadingModel toModel(const std::string& text) {
+    return ShadingModel(parseName("--shading", text, shadingModelNames()));
+}
+
 void addSceneOptions(CLI::App* command, SceneTexts& texts) {
     command->add_option("scene", texts.scene,
                         "OBJ file to load (default: the built-in material-test scene)");
@@ -76,6 +130,7 @@ void addSceneOptions(CLI::App* command, SceneTexts& texts) {
                         "light at 0,9.3,-3 with colour 1,1,0.8");
     command->add_option("--background", texts.background,
                         "linear background colour R,G,B where no geometry is drawn");
+    addTermOptions(command, texts.terms);
 }
 
 DeviceOptions toDeviceOptions(const DeviceTexts& texts) {
@@ -99,12 +154,8 @@ SceneOptions toSceneOptions(const SceneTexts& texts) {
         throw UsageError("--camera-target must differ from --camera-pos");
     }
     options.fovDegrees = float(parseNumber("--fov", texts.fov, 1.0, 170.0));
-    const auto model = valueOf(shadingModelNames(), texts.shading);
-    if (!model) {
-        throw UsageError("--shading " + texts.shading + ": expected one of " +
-                         joinNames(shadingModelNames(), ", "));
-    }
-    options.shading.model = ShadingModel(*model);
+    options.shading.model = toModel(texts.shading);
+    options.shading.terms = toTerms(texts.terms, options.shading.model);
     const ViewInfo* view = findView(texts.view);
     if (view == nullptr) {
         std::string names;
@@ -127,7 +178,8 @@ SceneOptions toSceneOptions(const SceneTexts& texts) {
 }
 
 bool isSubcommandName(const std::string& argument) {
-    return argument == "view" || argument == "render" || argument == "generate-materialtest";
+    return argument == "view" || argument == "render" || argument == "generate-materialtest" ||
+           argument == "albedo";
 }
 
 }  // namespace
@@ -171,6 +223,27 @@ int runCli(int argc, char** argv) {
         "generate-materialtest", "write the built-in material-test scene as materialtest.obj/.mtl");
     generate->add_option("directory", directory, "folder to write into");
 
+    std::string albedoShading = "pbr";
+    TermTexts albedoTerms;
+    std::string albedoColor = "1,1,1";
+    std::string albedoSpecular = "1,1,1";
+    std::string albedoMetalness = "0";
+    std::string albedoShininess = "1,8,32,256,1000";
+    std::string albedoNDotV = "0.05,0.1,0.2,0.3,0.4,0.5,0.6,0.7,0.8,0.9,1";
+    bool albedoCsv = false;
+    CLI::App* albedo = app.add_subcommand(
+        "albedo", "tabulate a model's directional albedo (reflected fraction of incident light)");
+    albedo->option_defaults()->always_capture_default();
+    albedo->add_option("--shading", albedoShading,
+                       "shading model: " + joinNames(shadingModelNames()));
+    addTermOptions(albedo, albedoTerms);
+    albedo->add_option("--color", albedoColor, "c_diff / c_mat R,G,B");
+    albedo->add_option("--specular", albedoSpecular, "Blinn-Phong c_spec R,G,B");
+    albedo->add_option("--metalness", albedoMetalness, "PBR metalness M");
+    albedo->add_option("--shininess", albedoShininess, "shininess values (rows)");
+    albedo->add_option("--n-dot-v", albedoNDotV, "view cosines (columns)");
+    albedo->add_flag("--csv", albedoCsv, "print CSV with per-channel diffuse and specular parts");
+
     // `shadelab [SCENE] [options]` means `shadelab view [SCENE] [options]`.
     std::vector<std::string> arguments(argv + 1, argv + argc);
     const bool wantsTopLevel =
@@ -194,6 +267,18 @@ int runCli(int argc, char** argv) {
 
     if (*generate) {
         return runGenerateMaterialTest(directory);
+    }
+    if (*albedo) {
+        AlbedoCommand command;
+        command.model = toModel(albedoShading);
+        command.terms = toTerms(albedoTerms, command.model);
+        command.material.diffuse = parseVec3("--color", albedoColor);
+        command.material.specular = parseVec3("--specular", albedoSpecular);
+        command.material.metalness = float(parseNumber("--metalness", albedoMetalness, 0, 1));
+        command.shininess = parseNumberList("--shininess", albedoShininess, 0, 1e6);
+        command.nDotV = parseNumberList("--n-dot-v", albedoNDotV, 0, 1);
+        command.csv = albedoCsv;
+        return runAlbedo(command);
     }
     if (*render) {
         RenderCommand command;

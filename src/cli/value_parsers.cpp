@@ -110,3 +110,16 @@ double parseNumber(std::string_view option, std::string_view text, double min, d
 }
 
 }  // namespace shadelab
+
+namespace shadelab {
+
+std::vector<double> parseNumberList(std::string_view option, std::string_view text, double min,
+                                    double max) {
+    std::vector<double> values;
+    for (const std::string_view part : split(text, ',')) {
+        values.push_back(parseNumber(option, part, min, max));
+    }
+    return values;
+}
+
+}  // namespace shadelab

@@ -2,6 +2,7 @@
 
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include <glm/glm.hpp>
 
@@ -25,6 +26,10 @@ ImageSize parseSize(std::string_view option, std::string_view text);
 
 // "X,Y,Z:R,G,B": a point light's position and colour (colour components >= 0).
 PointLight parseLight(std::string_view option, std::string_view text);
+
+// A comma-separated list of finite numbers, each in [min, max].
+std::vector<double> parseNumberList(std::string_view option, std::string_view text, double min,
+                                    double max);
 
 // A finite number in [min, max].
 double parseNumber(std::string_view option, std::string_view text, double min, double max);

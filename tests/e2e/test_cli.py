@@ -36,6 +36,12 @@ class CommandLine(common.TempDirTestCase):
             ["render", "-o", self.path("x.jpg")],
             ["render"],
             ["render", "-o", out, "--no-such-option"],
+            ["render", "-o", out, "--ndf", "ggx"],  # terms need --shading pbr-custom
+            ["render", "-o", out, "--shading", "pbr-custom", "--ndf", "phong"],
+            ["render", "-o", out, "--shading", "pbr-custom", "--masking", "smith"],
+            ["render", "-o", out, "--shading", "pbr-custom", "--diffuse", "oren-nayar"],
+            ["albedo", "--n-dot-v", "1.5"],
+            ["albedo", "--shininess", "-1"],
         ]
         for args in cases:
             with self.subTest(args=args):
@@ -45,6 +51,28 @@ class CommandLine(common.TempDirTestCase):
                 self.assertEqual(len(lines), 1, result.stderr)
                 self.assertTrue(lines[0].startswith("shadelab: "), lines[0])
                 self.assertFalse(os.path.exists(out))
+
+    def test_albedo_table_shows_the_spec_models_energy_gain(self):
+        result = run("albedo", "--shininess", "32,1000", "--n-dot-v", "0.1,1")
+        self.assertEqual(result.returncode, 0, result.stderr)
+        rows = [line.split() for line in result.stdout.splitlines()[2:]]
+        # The spec's dielectric PBR reflects about 1.27 (shininess 32) and 1.49 (1000) of
+        # the light arriving at n.v = 0.1: it gains energy at grazing view.
+        self.assertAlmostEqual(float(rows[0][1]), 1.2676, places=3)
+        self.assertAlmostEqual(float(rows[1][1]), 1.4904, places=3)
+        self.assertLess(float(rows[0][2]), 1.0005)
+
+    def test_every_view_of_every_model_renders_without_validation_messages(self):
+        views = {"blinn-phong": ["final", "normal", "view-dir", "light-dir", "half-dir", "position",
+                                 "ambient", "emissive", "diffuse", "specular", "n-dot-l", "n-dot-h",
+                                 "n-dot-v", "h-dot-v"]}
+        views["pbr"] = views["blinn-phong"] + ["D", "F", "G", "F0"]
+        for shading, names in views.items():
+            for view in names:
+                with self.subTest(shading=shading, view=view):
+                    result = run("render", "--size", "48x32", "--validation", "--shading", shading,
+                                 "--view", view, "-o", self.path("view.pfm"))
+                    self.assertEqual(result.returncode, 0, result.stderr)
 
     def test_missing_scene_is_an_input_error(self):
         result = run("render", os.path.join(self.temp, "missing.obj"), "-o", self.path("x.png"))

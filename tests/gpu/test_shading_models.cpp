@@ -1,0 +1,220 @@
+// The shading models on the GPU against the double-precision CPU reference (src/shading/),
+// pixel by pixel: the reference is evaluated on exactly the position and normal the GPU
+// used for each pixel (read back from the position and normal views).
+#include <gtest/gtest.h>
+
+#include "gpu_fixture.hpp"
+#include "reference_compare.hpp"
+#include "shared/gpu_types.h"
+#include "test_scenes.hpp"
+
+namespace shadelab::testing {
+namespace {
+
+constexpr std::uint32_t kWidth = 160;
+constexpr std::uint32_t kHeight = 120;
+
+// |gpu - reference| <= 2e-5 + 2e-3 |reference| per channel. The GPU computes in float:
+// l, v, h and their dot products carry relative errors near 1e-7, and (n.h)^alpha_p
+// multiplies the error of n.h by alpha_p (1e-4 at alpha_p = 1000); pow/exp2/log2 on GPUs
+// (lavapipe's LLVM included) are accurate to a few ulp. 2e-3 covers that with margin, yet a
+// wrong constant (pi vs 2 pi, (alpha+2)/8 vs /2pi), a missing clamp or a swapped vector is
+// off by far more than 1%. The absolute part judges values that should be zero.
+constexpr Tolerance kTolerance{2e-5, 2e-3};
+
+struct ModelCase {
+    const char* name;
+    ShadingModel model;
+    float shininess;
+    float metalness;
+    int lights;
+    bool backlit = false;  // light 0 behind the sphere: grazing h.v, where F and G vary most
+};
+
+// Test names already say what a case is; this keeps gtest from dumping the bytes.
+void PrintTo(const ModelCase& c, std::ostream* out) {
+    *out << c.name;
+}
+
+Material caseMaterial(const ModelCase& c) {
+    Material m;
+    m.name = c.name;
+    m.diffuse = {0.8f, 0.35f, 0.2f};
+    m.specular = {0.5f, 0.45f, 0.4f};
+    m.emissive = {0.02f, 0.01f, 0.0f};
+    m.shininess = c.shininess;
+    m.metalness = c.metalness;
+    return m;
+}
+
+std::vector<PointLight> testLights(int count, bool backlit = false) {
+    const PointLight front{{2.5f, 4.0f, 3.5f}, {1.0f, 0.9f, 0.8f}};
+    const PointLight back{{-2.0f, 1.8f, -3.0f}, {1.0f, 0.9f, 0.8f}};
+    const std::vector<PointLight> all = {
+        backlit ? back : front,
+        {{-3.0f, 2.5f, 1.0f}, {0.3f, 0.5f, 1.0f}},
+        {{0.5f, 6.0f, -3.0f}, {0.8f, 1.0f, 0.4f}},
+    };
+    return {all.begin(), all.begin() + count};
+}
+
+reference::SceneLighting referenceLighting(const FrameInput& input) {
+    reference::SceneLighting lighting;
+    lighting.camera = glm::dvec3(input.cameraPosition);
+    lighting.ambient = glm::dvec3(input.ambient);
+    for (const PointLight& light : input.lights) {
+        lighting.lights.push_back({glm::dvec3(light.position), glm::dvec3(light.color)});
+    }
+    return lighting;
+}
+
+class ShadingModels : public GpuTest, public ::testing::WithParamInterface<ModelCase> {
+  protected:
+    void SetUp() override {
+        GpuTest::SetUp();
+        material_ = caseMaterial(GetParam());
+        scene_ = makeSphereAndPlane({}, material_, material_);
+        renderer_ =
+            std::make_unique<HeadlessRenderer>(context(), scene_, VkExtent2D{kWidth, kHeight});
+        lights_ = testLights(GetParam().lights, GetParam().backlit);
+        input_ = makeInput(camera_, float(kWidth) / kHeight, lights_, {GetParam().model, 0, {}},
+                           {0.05f, 0.06f, 0.07f});
+    }
+    void TearDown() override {
+        renderer_.reset();
+        GpuTest::TearDown();
+    }
+
+    Material material_;
+    Scene scene_;
+    FlyCamera camera_ = makeCamera({0.3f, 2.4f, 4.6f}, {0.0f, 0.8f, 0.0f});
+    std::vector<PointLight> lights_;
+    FrameInput input_;
+    std::unique_ptr<HeadlessRenderer> renderer_;
+};
+
+TEST_P(ShadingModels, FinalRadianceMatchesTheReference) {
+    const ModelCase& c = GetParam();
+    const reference::MaterialParams material = reference::toReference(material_);
+    const reference::PbrTerms terms = reference::toReference(c.model, {});
+    const reference::SceneLighting lighting = referenceLighting(input_);
+    const Comparison result = compareWithReference(
+        *renderer_, input_, SL_VIEW_FINAL,
+        [&](const reference::ShadingPoint& point) {
+            return reference::shade(reference::toReference(c.model), material, terms, point,
+                                    lighting);
+        },
+        kTolerance);
+    RecordProperty("worst_relative_error", std::to_string(result.worstRelative));
+    std::printf("%s: %s\n", c.name, describe(result).c_str());
+    EXPECT_GT(result.pixels, 8000);
+    EXPECT_EQ(result.failures, 0) << describe(result);
+}
+
+const ModelCase kModelCases[] = {
+    {"blinn_phong_shininess1", ShadingModel::BlinnPhong, 1, 0, 1},
+    {"blinn_phong_shininess32", ShadingModel::BlinnPhong, 32, 0, 1},
+    {"blinn_phong_shininess1000", ShadingModel::BlinnPhong, 1000, 0, 1},
+    {"blinn_phong_shininess32_3lights", ShadingModel::BlinnPhong, 32, 0, 3},
+    {"blinn_phong_shininess1000_3lights", ShadingModel::BlinnPhong, 1000, 0, 3},
+    {"pbr_dielectric_shininess1", ShadingModel::Pbr, 1, 0, 1},
+    {"pbr_dielectric_shininess32", ShadingModel::Pbr, 32, 0, 1},
+    {"pbr_dielectric_shininess1000", ShadingModel::Pbr, 1000, 0, 1},
+    {"pbr_metal_shininess1", ShadingModel::Pbr, 1, 1, 1},
+    {"pbr_metal_shininess32", ShadingModel::Pbr, 32, 1, 1},
+    {"pbr_metal_shininess1000", ShadingModel::Pbr, 1000, 1, 1},
+    {"pbr_dielectric_shininess32_3lights", ShadingModel::Pbr, 32, 0, 3},
+    {"pbr_metal_shininess1000_3lights", ShadingModel::Pbr, 1000, 1, 3},
+    {"pbr_half_metal_shininess32_3lights", ShadingModel::Pbr, 32, 0.5f, 3},
+    {"blinn_phong_shininess32_backlit", ShadingModel::BlinnPhong, 32, 0, 1, true},
+    {"pbr_dielectric_shininess32_backlit", ShadingModel::Pbr, 32, 0, 1, true},
+    {"pbr_metal_shininess32_backlit", ShadingModel::Pbr, 32, 1, 1, true},
+    {"pbr_dielectric_shininess1_backlit", ShadingModel::Pbr, 1, 0, 1, true},
+};
+INSTANTIATE_TEST_SUITE_P(Cases, ShadingModels, ::testing::ValuesIn(kModelCases),
+                         [](const auto& testInfo) { return std::string(testInfo.param.name); });
+
+// ---- Component views (spec Figures 4 and 7) ----------------------------------------------
+
+struct TermCase {
+    const char* name;
+    ShadingModel model;
+    std::uint32_t view;
+    reference::Term term;
+    float shininess;
+    float metalness;
+    bool backlit = false;
+};
+
+void PrintTo(const TermCase& c, std::ostream* out) {
+    *out << c.name;
+}
+
+class ComponentViews : public GpuTest, public ::testing::WithParamInterface<TermCase> {};
+
+TEST_P(ComponentViews, TermMatchesTheReference) {
+    const TermCase& c = GetParam();
+    const ModelCase modelCase{c.name, c.model, c.shininess, c.metalness, 1};
+    const Material material = caseMaterial(modelCase);
+    const Scene scene = makeSphereAndPlane({}, material, material);
+    HeadlessRenderer renderer(context(), scene, {kWidth, kHeight});
+    const FlyCamera camera = makeCamera({0.3f, 2.4f, 4.6f}, {0.0f, 0.8f, 0.0f});
+    const std::vector<PointLight> lights = testLights(2, c.backlit);  // light 1 must not matter
+    const FrameInput input =
+        makeInput(camera, float(kWidth) / kHeight, lights, {c.model, 0, {}}, {0.05f, 0.06f, 0.07f});
+    const reference::MaterialParams params = reference::toReference(material);
+    const reference::PbrTerms terms = reference::toReference(c.model, {});
+    const reference::SceneLighting lighting = referenceLighting(input);
+    const Comparison result = compareWithReference(
+        renderer, input, c.view,
+        [&](const reference::ShadingPoint& point) {
+            return reference::term(reference::toReference(c.model), c.term, params, terms, point,
+                                   lighting);
+        },
+        kTolerance);
+    std::printf("%s: %s\n", c.name, describe(result).c_str());
+    EXPECT_GT(result.pixels, 8000);
+    EXPECT_EQ(result.failures, 0) << describe(result);
+}
+
+using reference::Term;
+const TermCase kTermCases[] = {
+    {"bp_ambient", ShadingModel::BlinnPhong, SL_VIEW_AMBIENT, Term::Ambient, 32, 0},
+    {"bp_emissive", ShadingModel::BlinnPhong, SL_VIEW_EMISSIVE, Term::Emissive, 32, 0},
+    {"bp_diffuse", ShadingModel::BlinnPhong, SL_VIEW_DIFFUSE, Term::Diffuse, 32, 0},
+    {"bp_specular", ShadingModel::BlinnPhong, SL_VIEW_SPECULAR, Term::Specular, 32, 0},
+    {"bp_specular_shininess1000", ShadingModel::BlinnPhong, SL_VIEW_SPECULAR, Term::Specular, 1000,
+     0},
+    {"bp_n_dot_l", ShadingModel::BlinnPhong, SL_VIEW_N_DOT_L, Term::NDotL, 32, 0},
+    {"bp_n_dot_h", ShadingModel::BlinnPhong, SL_VIEW_N_DOT_H, Term::NDotH, 32, 0},
+    {"bp_n_dot_v", ShadingModel::BlinnPhong, SL_VIEW_N_DOT_V, Term::NDotV, 32, 0},
+    {"bp_h_dot_v", ShadingModel::BlinnPhong, SL_VIEW_H_DOT_V, Term::HDotV, 32, 0},
+    {"pbr_D", ShadingModel::Pbr, SL_VIEW_D, Term::D, 32, 0},
+    {"pbr_D_shininess1000", ShadingModel::Pbr, SL_VIEW_D, Term::D, 1000, 0},
+    {"pbr_F_dielectric", ShadingModel::Pbr, SL_VIEW_F, Term::F, 32, 0},
+    {"pbr_F_metal", ShadingModel::Pbr, SL_VIEW_F, Term::F, 32, 1},
+    {"pbr_G", ShadingModel::Pbr, SL_VIEW_G, Term::G, 32, 0},
+    {"pbr_F0_half_metal", ShadingModel::Pbr, SL_VIEW_F0, Term::F0, 32, 0.5f},
+    {"pbr_diffuse", ShadingModel::Pbr, SL_VIEW_DIFFUSE, Term::Diffuse, 32, 0},
+    {"pbr_specular", ShadingModel::Pbr, SL_VIEW_SPECULAR, Term::Specular, 32, 0},
+    {"pbr_specular_metal", ShadingModel::Pbr, SL_VIEW_SPECULAR, Term::Specular, 1000, 1},
+    {"pbr_ambient", ShadingModel::Pbr, SL_VIEW_AMBIENT, Term::Ambient, 32, 0},
+    {"pbr_emissive", ShadingModel::Pbr, SL_VIEW_EMISSIVE, Term::Emissive, 32, 0},
+    {"pbr_n_dot_v", ShadingModel::Pbr, SL_VIEW_N_DOT_V, Term::NDotV, 32, 0},
+    {"pbr_n_dot_l", ShadingModel::Pbr, SL_VIEW_N_DOT_L, Term::NDotL, 32, 0},
+    {"pbr_n_dot_h", ShadingModel::Pbr, SL_VIEW_N_DOT_H, Term::NDotH, 32, 0},
+    {"pbr_h_dot_v", ShadingModel::Pbr, SL_VIEW_H_DOT_V, Term::HDotV, 32, 0},
+    {"pbr_F_dielectric_backlit", ShadingModel::Pbr, SL_VIEW_F, Term::F, 32, 0, true},
+    {"pbr_F_metal_backlit", ShadingModel::Pbr, SL_VIEW_F, Term::F, 32, 1, true},
+    {"pbr_G_backlit", ShadingModel::Pbr, SL_VIEW_G, Term::G, 32, 0, true},
+    {"pbr_D_backlit", ShadingModel::Pbr, SL_VIEW_D, Term::D, 8, 0, true},
+    {"pbr_diffuse_backlit", ShadingModel::Pbr, SL_VIEW_DIFFUSE, Term::Diffuse, 32, 0, true},
+    {"pbr_specular_backlit", ShadingModel::Pbr, SL_VIEW_SPECULAR, Term::Specular, 32, 0, true},
+    {"bp_specular_backlit", ShadingModel::BlinnPhong, SL_VIEW_SPECULAR, Term::Specular, 32, 0,
+     true},
+};
+INSTANTIATE_TEST_SUITE_P(Terms, ComponentViews, ::testing::ValuesIn(kTermCases),
+                         [](const auto& testInfo) { return std::string(testInfo.param.name); });
+
+}  // namespace
+}  // namespace shadelab::testing
