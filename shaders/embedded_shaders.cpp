@@ -22,6 +22,12 @@ const std::uint32_t kFullscreenVert[] =
 const std::uint32_t kOutputFrag[] =
 #include "output.frag.spv.inc"
     ;
+const std::uint32_t kLightMarkerVert[] =
+#include "light_marker.vert.spv.inc"
+    ;
+const std::uint32_t kLightMarkerFrag[] =
+#include "light_marker.frag.spv.inc"
+    ;
 }  // namespace
 
 std::span<const std::uint32_t> blinnPhongVert() {
@@ -41,6 +47,12 @@ std::span<const std::uint32_t> fullscreenVert() {
 }
 std::span<const std::uint32_t> outputFrag() {
     return kOutputFrag;
+}
+std::span<const std::uint32_t> lightMarkerVert() {
+    return kLightMarkerVert;
+}
+std::span<const std::uint32_t> lightMarkerFrag() {
+    return kLightMarkerFrag;
 }
 
 }  // namespace shadelab::shaders

@@ -12,5 +12,7 @@ std::span<const std::uint32_t> pbrVert();
 std::span<const std::uint32_t> pbrFrag();
 std::span<const std::uint32_t> fullscreenVert();
 std::span<const std::uint32_t> outputFrag();
+std::span<const std::uint32_t> lightMarkerVert();
+std::span<const std::uint32_t> lightMarkerFrag();
 
 }  // namespace shadelab::shaders

@@ -76,6 +76,7 @@ struct FrameUniforms {
     vec4 cameraPosition;  // xyz: camera position in world space
     vec4 ambient;         // rgb: scene ambient light c_ambient
     uvec4 lightInfo;      // x: number of active lights (<= SL_MAX_LIGHTS)
+    vec4 viewport;        // xy: target size in pixels, zw: its reciprocal
 };
 
 struct GpuLight {

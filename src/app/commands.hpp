@@ -29,7 +29,12 @@ struct SceneOptions {
     float fovDegrees = 50.0f;
     ShadingConfig shading{ShadingModel::Pbr, 0, {}};
     glm::vec3 ambient{kDefaultAmbient};
-    std::vector<PointLight> lights;  // empty: the default light
+    std::vector<PointLight> lights;         // explicit --light lights; empty: the light rig
+    std::optional<std::size_t> lightCount;  // --lights; default 1 (or all explicit lights)
+    double time = 0.0;                      // --time: animation time in seconds
+    int frames = 1;                         // --frames: headless frames to reach `time`
+    bool animate = true;                    // false: lights stay at their start positions
+    bool lightMarkers = false;              // draw a dot at each active light
     glm::vec3 background{0.015f, 0.015f, 0.02f};
 };
 

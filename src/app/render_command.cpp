@@ -33,8 +33,20 @@ void render(const RenderCommand& command, const std::shared_ptr<vk::ValidationLo
     Session session(command.scene);
     const VkExtent2D extent{command.size.width, command.size.height};
     HeadlessRenderer renderer(context, session.scene(), extent);
-    const FrameImages images =
-        renderer.render(session.frameInput(float(extent.width) / float(extent.height)));
+    // Frame i shows animation time T (i + 1) / N; the last frame is exactly T, so the image
+    // does not depend on how many frames led up to it.
+    const SceneOptions& options = command.scene;
+    const float aspect = float(extent.width) / float(extent.height);
+    const FrameImages images = renderer.render(
+        [&](int frame) {
+            if (options.animate) {
+                session.setTime(frame + 1 == options.frames
+                                    ? options.time
+                                    : options.time * double(frame + 1) / double(options.frames));
+            }
+            return session.frameInput(aspect);
+        },
+        options.frames);
 
     if (hasExtension(command.output, ".pfm")) {
         writePfm(command.output, images.width, images.height, images.linear);

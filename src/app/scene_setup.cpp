@@ -13,8 +13,4 @@ Scene loadSceneOrBuiltin(const std::string& path) {
     return loadObjFile(path);
 }
 
-PointLight specLight() {
-    return {{0.0f, 9.3f, -3.0f}, {1.0f, 1.0f, 0.8f}};
-}
-
 }  // namespace shadelab

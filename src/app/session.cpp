@@ -1,27 +1,66 @@
 #include "app/session.hpp"
 
+#include <algorithm>
+
 #include "render/views.hpp"
 #include "vk/context.hpp"
 
 namespace shadelab {
 
+namespace {
+
+LightRig makeRig(const Scene& scene, const SceneOptions& options) {
+    if (options.lights.empty()) {
+        return LightRig(scene.bounds);
+    }
+    return LightRig(scene.bounds, options.lights);
+}
+
+}  // namespace
+
 Session::Session(const SceneOptions& options)
     : scene_(loadSceneOrBuiltin(options.scene)),
       shading_(options.shading),
-      lights_(options.lights),
+      rig_(makeRig(scene_, options)),
+      activeLights_(
+          options.lightCount.value_or(options.lights.empty() ? 1 : options.lights.size())),
+      time_(options.animate ? options.time : 0.0),
+      animating_(options.animate),
+      lightMarkers_(options.lightMarkers),
       ambient_(options.ambient),
       background_(options.background) {
     for (const auto& warning : scene_.warnings) {
         std::fprintf(stderr, "shadelab: warning: %s\n", warning.c_str());
     }
-    if (lights_.empty()) {
-        lights_.push_back(specLight());
-    }
+    activeLights_ = std::min(activeLights_, rig_.size());
     camera_.frame(scene_.bounds, glm::radians(options.fovDegrees));
     if (options.cameraPosition || options.cameraTarget) {
         camera_.lookAt(options.cameraPosition.value_or(camera_.position),
                        options.cameraTarget.value_or(scene_.bounds.center()));
     }
+    updateLights();
+}
+
+void Session::setActiveLights(std::size_t count) {
+    activeLights_ = std::min(count, rig_.size());
+    updateLights();
+}
+
+void Session::advance(double seconds) {
+    if (animating_) {
+        time_ += seconds;
+        updateLights();
+    }
+}
+
+void Session::setTime(double seconds) {
+    time_ = seconds;
+    updateLights();
+}
+
+void Session::updateLights() {
+    // A stopped animation keeps the lights where they are, not where they started.
+    lights_ = rig_.lightsAt(time_, activeLights_);
 }
 
 FrameInput Session::frameInput(float aspect) const {
@@ -32,7 +71,18 @@ FrameInput Session::frameInput(float aspect) const {
     input.lights = lights_;
     input.shading = shading_;
     input.background = background_;
+    input.lightMarkers = lightMarkers_;
     return input;
+}
+
+void Session::printLights(std::FILE* out) const {
+    std::fprintf(out, "lights: %zu active%s, animation time %.3f s\n", lights_.size(),
+                 animating_ ? "" : " (animation stopped)", time_);
+    for (std::size_t i = 0; i < lights_.size(); ++i) {
+        std::fprintf(out, "  light %zu: position %.3f,%.3f,%.3f colour %.3f,%.3f,%.3f\n", i,
+                     lights_[i].position.x, lights_[i].position.y, lights_[i].position.z,
+                     lights_[i].color.r, lights_[i].color.g, lights_[i].color.b);
+    }
 }
 
 void Session::printSummary(std::FILE* out) const {
@@ -42,16 +92,15 @@ void Session::printSummary(std::FILE* out) const {
     std::fprintf(out, "camera: position %.3f,%.3f,%.3f forward %.3f,%.3f,%.3f fov %.1f\n",
                  camera_.position.x, camera_.position.y, camera_.position.z, camera_.forward().x,
                  camera_.forward().y, camera_.forward().z, glm::degrees(camera_.fovY));
-    std::fprintf(out, "shading: %s, view %s\n",
+    const PbrTerms terms = effectiveTerms(shading_.model, shading_.terms);
+    std::fprintf(out, "shading: %s (ndf %s, masking %s, diffuse %s), view %s\n",
                  std::string(nameOf(shadingModelNames(), std::uint32_t(shading_.model))).c_str(),
+                 std::string(nameOf(ndfNames(), std::uint32_t(terms.ndf))).c_str(),
+                 std::string(nameOf(maskingNames(), std::uint32_t(terms.masking))).c_str(),
+                 std::string(nameOf(diffuseNames(), std::uint32_t(terms.diffuse))).c_str(),
                  std::string(viewInfo(shading_.view).name).c_str());
     std::fprintf(out, "ambient: %.3f,%.3f,%.3f\n", ambient_.r, ambient_.g, ambient_.b);
-    std::fprintf(out, "lights: %zu active\n", lights_.size());
-    for (std::size_t i = 0; i < lights_.size(); ++i) {
-        std::fprintf(out, "  light %zu: position %.3f,%.3f,%.3f colour %.3f,%.3f,%.3f\n", i,
-                     lights_[i].position.x, lights_[i].position.y, lights_[i].position.z,
-                     lights_[i].color.r, lights_[i].color.g, lights_[i].color.b);
-    }
+    printLights(out);
 }
 
 int reportValidation(bool validation, const vk::ValidationLog& log) {

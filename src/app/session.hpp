@@ -5,6 +5,7 @@
 
 #include "app/camera.hpp"
 #include "app/commands.hpp"
+#include "app/light_rig.hpp"
 #include "render/frame_input.hpp"
 #include "scene/scene.hpp"
 
@@ -25,17 +26,38 @@ class Session {
     const FlyCamera& camera() const { return camera_; }
     ShadingConfig& shading() { return shading_; }
     const ShadingConfig& shading() const { return shading_; }
+
+    // The active lights at the current animation time, light 0 first.
     const std::vector<PointLight>& lights() const { return lights_; }
+    std::size_t availableLights() const { return rig_.size(); }
+    void setActiveLights(std::size_t count);
+    bool animating() const { return animating_; }
+    void setAnimating(bool animating) { animating_ = animating; }
+    double time() const { return time_; }
+    // Moves the animation clock on by `seconds` of real time if the animation runs.
+    void advance(double seconds);
+    void setTime(double seconds);
+
+    bool lightMarkers() const { return lightMarkers_; }
+    void setLightMarkers(bool on) { lightMarkers_ = on; }
 
     // The renderer input for a target of the given aspect ratio (width / height).
     FrameInput frameInput(float aspect) const;
 
     void printSummary(std::FILE* out) const;
+    void printLights(std::FILE* out) const;
 
   private:
+    void updateLights();
+
     Scene scene_;
     FlyCamera camera_;
     ShadingConfig shading_;
+    LightRig rig_;
+    std::size_t activeLights_;
+    double time_ = 0.0;
+    bool animating_;
+    bool lightMarkers_;
     std::vector<PointLight> lights_;
     glm::vec3 ambient_;
     glm::vec3 background_;

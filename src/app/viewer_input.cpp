@@ -45,6 +45,7 @@ void ViewerInput::update(float seconds) {
     controls.look = lookDelta_;
     lookDelta_ = glm::vec2(0.0f);
     session_.camera().update(controls, seconds);
+    session_.advance(seconds);
 }
 
 bool ViewerInput::consumeStateChanged() {
@@ -58,9 +59,10 @@ void ViewerInput::changed() {
 
 void ViewerInput::printState() const {
     const ShadingConfig& shading = session_.shading();
-    std::printf("shadelab: state shading=%s view=%s lights=%zu\n",
+    std::printf("shadelab: state shading=%s view=%s lights=%zu animation=%s markers=%s\n",
                 std::string(nameOf(shadingModelNames(), std::uint32_t(shading.model))).c_str(),
-                std::string(viewInfo(shading.view).name).c_str(), session_.lights().size());
+                std::string(viewInfo(shading.view).name).c_str(), session_.lights().size(),
+                session_.animating() ? "on" : "off", session_.lightMarkers() ? "on" : "off");
     std::fflush(stdout);
 }
 
@@ -78,6 +80,28 @@ void ViewerInput::onKey(int key, int action, int mods) {
             break;
         case GLFW_KEY_V:
             cycleView(step);
+            break;
+        case GLFW_KEY_SPACE:
+            session_.setAnimating(!session_.animating());
+            changed();
+            break;
+        case GLFW_KEY_L:
+            session_.setLightMarkers(!session_.lightMarkers());
+            changed();
+            break;
+        case GLFW_KEY_1:
+        case GLFW_KEY_2:
+        case GLFW_KEY_3:
+        case GLFW_KEY_4:
+        case GLFW_KEY_5:
+        case GLFW_KEY_6:
+        case GLFW_KEY_7:
+        case GLFW_KEY_8:
+        case GLFW_KEY_9:
+            session_.setActiveLights(std::size_t(key - GLFW_KEY_0));
+            changed();
+            session_.printLights(stdout);
+            std::fflush(stdout);
             break;
         case GLFW_KEY_C: {
             const FlyCamera& camera = session_.camera();

@@ -44,6 +44,12 @@ struct SceneTexts {
     std::string view = "final";
     std::string ambient = "0.02,0.02,0.02";
     std::vector<std::string> lights;
+    std::string lightCount;
+    std::string time = "0";
+    std::string frames = "1";
+    bool noAnimate = false;
+    bool lightMarkers = false;
+    bool noLightMarkers = false;
     std::string background = "0.015,0.015,0.02";
     TermTexts terms;
 };
@@ -126,8 +132,15 @@ void addSceneOptions(CLI::App* command, SceneTexts& texts) {
     command->add_option("--view", texts.view, viewHelp());
     command->add_option("--ambient", texts.ambient, "scene ambient light c_ambient R,G,B");
     command->add_option("--light", texts.lights,
-                        "a point light X,Y,Z:R,G,B; repeat for more; replaces the default "
-                        "light at 0,9.3,-3 with colour 1,1,0.8");
+                        "a point light X,Y,Z:R,G,B; repeat for more; replaces the generated "
+                        "lights (light 0 at 0,9.3,-3 with colour 1,1,0.8, then a coloured ring)");
+    command->add_option("--lights", texts.lightCount,
+                        "number of active lights, 0 to 1024 (default 1, or all --light lights)");
+    command->add_option("--time", texts.time, "animation time in seconds (0: start positions)");
+    command->add_flag("--no-animate", texts.noAnimate, "keep the lights at their start positions");
+    command->add_flag("--light-markers", texts.lightMarkers,
+                      "draw a dot in each light's colour at its position (default in the viewer)");
+    command->add_flag("--no-light-markers", texts.noLightMarkers, "do not draw light markers");
     command->add_option("--background", texts.background,
                         "linear background colour R,G,B where no geometry is drawn");
     addTermOptions(command, texts.terms);
@@ -140,7 +153,8 @@ DeviceOptions toDeviceOptions(const DeviceTexts& texts) {
     return options;
 }
 
-SceneOptions toSceneOptions(const SceneTexts& texts) {
+// The viewer draws light markers unless told not to; headless renders only when asked.
+SceneOptions toSceneOptions(const SceneTexts& texts, bool markersByDefault) {
     SceneOptions options;
     options.scene = texts.scene;
     if (!texts.cameraPosition.empty()) {
@@ -173,6 +187,14 @@ SceneOptions toSceneOptions(const SceneTexts& texts) {
     for (const auto& light : texts.lights) {
         options.lights.push_back(parseLight("--light", light));
     }
+    if (!texts.lightCount.empty()) {
+        const long long available = options.lights.empty() ? 1024 : options.lights.size();
+        options.lightCount = std::size_t(parseInteger("--lights", texts.lightCount, 0, available));
+    }
+    options.time = parseNumber("--time", texts.time, 0.0, 1e9);
+    options.frames = int(parseInteger("--frames", texts.frames, 1, 100000));
+    options.animate = !texts.noAnimate;
+    options.lightMarkers = markersByDefault ? !texts.noLightMarkers : texts.lightMarkers;
     options.background = parseVec3("--background", texts.background);
     return options;
 }
@@ -216,6 +238,9 @@ int runCli(int argc, char** argv) {
         ->required();
     render->add_option("--size", renderSize, "image size WIDTHxHEIGHT");
     render->add_flag("--verbose,-v", verbose, "print device, scene, camera, lights and timing");
+    render->add_option("--frames", renderScene.frames,
+                       "frames to render, stepping the animation clock by TIME/FRAMES each; "
+                       "the image is the same for any count");
     addDeviceOptions(render, renderDevice);
 
     std::string directory = ".";
@@ -283,7 +308,7 @@ int runCli(int argc, char** argv) {
     if (*render) {
         RenderCommand command;
         command.device = toDeviceOptions(renderDevice);
-        command.scene = toSceneOptions(renderScene);
+        command.scene = toSceneOptions(renderScene, false);
         command.size = parseSize("--size", renderSize);
         command.output = output;
         const std::string extension = command.output.extension().string();
@@ -296,7 +321,7 @@ int runCli(int argc, char** argv) {
     }
     ViewCommand command;
     command.device = toDeviceOptions(viewDevice);
-    command.scene = toSceneOptions(viewScene);
+    command.scene = toSceneOptions(viewScene, true);
     command.size = parseSize("--size", viewSize);
     command.vsync = !noVsync;
     return runViewer(command);

@@ -113,6 +113,21 @@ double parseNumber(std::string_view option, std::string_view text, double min, d
 
 namespace shadelab {
 
+long long parseInteger(std::string_view option, std::string_view text, long long min,
+                       long long max) {
+    long long value = 0;
+    const char* end = text.data() + text.size();
+    const auto [ptr, ec] = std::from_chars(text.data(), end, value);
+    if (text.empty() || ec != std::errc() || ptr != end) {
+        fail(option, text, "not a whole number");
+    }
+    if (value < min || value > max) {
+        fail(option, text,
+             "must be between " + std::to_string(min) + " and " + std::to_string(max));
+    }
+    return value;
+}
+
 std::vector<double> parseNumberList(std::string_view option, std::string_view text, double min,
                                     double max) {
     std::vector<double> values;

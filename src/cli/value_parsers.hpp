@@ -31,6 +31,10 @@ PointLight parseLight(std::string_view option, std::string_view text);
 std::vector<double> parseNumberList(std::string_view option, std::string_view text, double min,
                                     double max);
 
+// A whole decimal number in [min, max].
+long long parseInteger(std::string_view option, std::string_view text, long long min,
+                       long long max);
+
 // A finite number in [min, max].
 double parseNumber(std::string_view option, std::string_view text, double min, double max);
 

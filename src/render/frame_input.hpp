@@ -21,6 +21,7 @@ struct FrameInput {
     std::span<const PointLight> lights;  // the active lights, light 0 first
     ShadingConfig shading;
     glm::vec3 background{0.0f};  // linear colour where no geometry is drawn
+    bool lightMarkers = false;   // draw a dot in each active light's colour at its position
 };
 
 }  // namespace shadelab

@@ -13,7 +13,8 @@ static_assert(offsetof(FrameUniforms, viewProjection) == 0);
 static_assert(offsetof(FrameUniforms, cameraPosition) == 64);
 static_assert(offsetof(FrameUniforms, ambient) == 80);
 static_assert(offsetof(FrameUniforms, lightInfo) == 96);
-static_assert(sizeof(FrameUniforms) == 112);
+static_assert(offsetof(FrameUniforms, viewport) == 112);
+static_assert(sizeof(FrameUniforms) == 128);
 
 static_assert(offsetof(GpuLight, position) == 0);
 static_assert(offsetof(GpuLight, color) == 16);

@@ -40,6 +40,10 @@ Renderer::Renderer(const vk::Context& context, const Scene& scene, VkFormat outp
     pbrFrag_ = vk::createShaderModule(context, shaders::pbrFrag(), "PBR.frag");
     fullscreenVert_ = vk::createShaderModule(context, shaders::fullscreenVert(), "fullscreen.vert");
     outputFrag_ = vk::createShaderModule(context, shaders::outputFrag(), "output.frag");
+    lightMarkerVert_ =
+        vk::createShaderModule(context, shaders::lightMarkerVert(), "light_marker.vert");
+    lightMarkerFrag_ =
+        vk::createShaderModule(context, shaders::lightMarkerFrag(), "light_marker.frag");
 
     VkSamplerCreateInfo samplerInfo{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
     samplerInfo.magFilter = VK_FILTER_NEAREST;
@@ -63,6 +67,15 @@ Renderer::Renderer(const vk::Context& context, const Scene& scene, VkFormat outp
     output.colorFormat = outputFormat;
     outputPipeline_ =
         vk::createGraphicsPipeline(context, pipelineCache_, output, "output pass pipeline");
+
+    vk::GraphicsPipelineDesc markers;
+    markers.layout = scenePipelineLayout_;
+    markers.vertexShader = lightMarkerVert_;
+    markers.fragmentShader = lightMarkerFrag_;
+    markers.colorFormat = kHdrFormat;
+    markers.depthFormat = kDepthFormat;
+    lightMarkerPipeline_ =
+        vk::createGraphicsPipeline(context, pipelineCache_, markers, "light marker pipeline");
 }
 
 Renderer::~Renderer() {
@@ -73,14 +86,15 @@ Renderer::~Renderer() {
 void Renderer::createLayouts() {
     const VkDevice device = context_.device();
     // Set 0 of the scene pass. The frame uniforms are read by both stages (the vertex stage
-    // needs the view-projection matrix, the fragment stage the camera position); lights and
+    // needs the view-projection matrix, the fragment stage the camera position); lights (read
+    // by the fragment stage, and by the vertex stage of the light markers) and
     // materials live in storage buffers, because SL_MAX_LIGHTS lights exceed the 16 KiB
     // uniform range every device guarantees, and all materials are indexed from one buffer.
     const VkDescriptorSetLayoutBinding sceneBindings[] = {
         {SL_BINDING_FRAME, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1,
          VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
-        {SL_BINDING_LIGHTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT,
-         nullptr},
+        {SL_BINDING_LIGHTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1,
+         VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
         {SL_BINDING_MATERIALS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT,
          nullptr},
     };
@@ -247,6 +261,8 @@ void Renderer::writeFrameData(FrameSlot& slot, const FrameInput& input) const {
     uniforms.ambient = glm::vec4(input.ambient, 0.0f);
     const std::size_t lightCount = std::min<std::size_t>(input.lights.size(), SL_MAX_LIGHTS);
     uniforms.lightInfo = glm::uvec4(u32(lightCount), 0, 0, 0);
+    const glm::vec2 size(float(hdr_.extent.width), float(hdr_.extent.height));
+    uniforms.viewport = glm::vec4(size, 1.0f / size);
     std::memcpy(slot.uniforms.mapped, &uniforms, sizeof(uniforms));
 
     auto* lights = static_cast<gpu::GpuLight*>(slot.lights.mapped);
@@ -327,6 +343,11 @@ void Renderer::recordScenePass(VkCommandBuffer commands, const FrameSlot& slot,
         vkCmdPushConstants(commands, scenePipelineLayout_, VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                            sizeof(constants), &constants);
         vkCmdDrawIndexed(commands, draw.indexCount, 1, draw.firstIndex, 0, 0);
+    }
+    if (input.lightMarkers && !input.lights.empty()) {
+        vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, lightMarkerPipeline_);
+        vkCmdDraw(commands, 6, u32(std::min<std::size_t>(input.lights.size(), SL_MAX_LIGHTS)), 0,
+                  0);
     }
     vkCmdEndRendering(commands);
 }

@@ -86,7 +86,10 @@ class Renderer {
     vk::Unique<VkShaderModule> pbrFrag_;
     vk::Unique<VkShaderModule> fullscreenVert_;
     vk::Unique<VkShaderModule> outputFrag_;
+    vk::Unique<VkShaderModule> lightMarkerVert_;
+    vk::Unique<VkShaderModule> lightMarkerFrag_;
     vk::Unique<VkPipeline> outputPipeline_;
+    vk::Unique<VkPipeline> lightMarkerPipeline_;
     std::map<PipelineKey, vk::Unique<VkPipeline>> scenePipelines_;
     std::array<FrameSlot, kFramesInFlight> slots_;
     VkDescriptorSet outputSet_ = VK_NULL_HANDLE;

@@ -74,6 +74,65 @@ class CommandLine(common.TempDirTestCase):
                                  "--view", view, "-o", self.path("view.pfm"))
                     self.assertEqual(result.returncode, 0, result.stderr)
 
+    def test_final_image_does_not_depend_on_the_frame_count(self):
+        images = []
+        for frames in ("1", "90"):
+            output = self.path(f"frames{frames}.pfm")
+            result = run("render", "--size", "64x48", "--lights", "3", "--time", "3",
+                         "--frames", frames, "--validation", "-o", output)
+            self.assertEqual(result.returncode, 0, result.stderr)
+            with open(output, "rb") as f:
+                images.append(f.read())
+        self.assertEqual(images[0], images[1])
+        start = self.path("start.pfm")
+        self.assertEqual(run("render", "--size", "64x48", "--lights", "3", "-o", start).returncode, 0)
+        with open(start, "rb") as f:
+            self.assertNotEqual(f.read(), images[0])  # time 3 s really moved the lights
+
+    def test_no_animate_keeps_the_start_positions(self):
+        still = run("render", "--size", "16x16", "--lights", "2", "--time", "5", "--no-animate",
+                    "-v", "-o", self.path("a.png"))
+        start = run("render", "--size", "16x16", "--lights", "2", "-v", "-o", self.path("b.png"))
+        moved = run("render", "--size", "16x16", "--lights", "2", "--time", "5", "-v",
+                    "-o", self.path("c.png"))
+        light_lines = lambda out: [l for l in out.stdout.splitlines() if "light " in l]
+        self.assertEqual(light_lines(still), light_lines(start))
+        self.assertNotEqual(light_lines(moved), light_lines(start))
+        self.assertIn("light 1: position", moved.stdout)
+
+    def test_light_counts_from_zero_to_1024(self):
+        for count in ("0", "9", "1024"):
+            with self.subTest(count=count):
+                result = run("render", "--size", "64x48", "--lights", count, "--validation",
+                             "-v", "-o", self.path("n.pfm"))
+                self.assertEqual(result.returncode, 0, result.stderr)
+                self.assertIn(f"lights: {count} active", result.stdout)
+        for bad in ("-1", "1025", "2.5", "many"):
+            with self.subTest(bad=bad):
+                self.assertEqual(run("render", "--lights", bad, "-o", self.path("n.png")).returncode, 2)
+        self.assertEqual(run("render", "--frames", "0", "-o", self.path("n.png")).returncode, 2)
+        self.assertEqual(run("render", "--light", "1,2,3:1,1,1", "--lights", "2",
+                             "-o", self.path("n.png")).returncode, 2)
+
+    def test_no_lights_leaves_ambient_and_emission(self):
+        args = ["render", "--size", "48x32", "--camera-pos", "0,6,12", "--camera-target", "0,0,0"]
+        dark = self.path("dark.pfm")
+        ambient = self.path("ambient.pfm")
+        emissive = self.path("emissive.pfm")
+        self.assertEqual(run(*args, "--lights", "0", "-o", dark).returncode, 0)
+        self.assertEqual(run(*args, "--view", "ambient", "-o", ambient).returncode, 0)
+        self.assertEqual(run(*args, "--view", "emissive", "-o", emissive).returncode, 0)
+        _, _, d = common.read_pfm(dark)
+        _, _, a = common.read_pfm(ambient)
+        _, _, e = common.read_pfm(emissive)
+        background = (0.015, 0.015, 0.02)
+        for y in range(len(d)):
+            for x in range(len(d[0])):
+                if tuple(round(v, 6) for v in a[y][x]) == background:
+                    continue  # no geometry here
+                for c in range(3):
+                    self.assertAlmostEqual(d[y][x][c], a[y][x][c] + e[y][x][c], places=6)
+
     def test_missing_scene_is_an_input_error(self):
         result = run("render", os.path.join(self.temp, "missing.obj"), "-o", self.path("x.png"))
         self.assertEqual(result.returncode, 1)

@@ -14,7 +14,8 @@ TEST(GpuLayout, FrameUniformsFollowStd140) {
     EXPECT_EQ(offsetof(FrameUniforms, cameraPosition), 64u);
     EXPECT_EQ(offsetof(FrameUniforms, ambient), 80u);
     EXPECT_EQ(offsetof(FrameUniforms, lightInfo), 96u);
-    EXPECT_EQ(sizeof(FrameUniforms), 112u);
+    EXPECT_EQ(offsetof(FrameUniforms, viewport), 112u);
+    EXPECT_EQ(sizeof(FrameUniforms), 128u);
 }
 
 TEST(GpuLayout, StorageStructsFollowStd430) {

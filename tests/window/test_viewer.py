@@ -71,6 +71,16 @@ class Viewer:
     def window(self):
         return self.xdotool("search", "--sync", "--name", "^shadelab").splitlines()[0]
 
+    def wait_for_title(self, window, pattern, timeout=10):
+        deadline = time.monotonic() + timeout
+        title = ""
+        while time.monotonic() < deadline:
+            title = self.xdotool("getwindowname", window)
+            if re.search(pattern, title):
+                return title
+            time.sleep(0.1)
+        raise AssertionError(f"window title {title!r} never matched {pattern!r}")
+
     def key(self, window, *keys):
         self.xdotool("windowfocus", "--sync", window)
         for key in keys:
@@ -94,7 +104,8 @@ class ViewerWindow(unittest.TestCase):
     def test_frames_resizes_keys_and_escape(self):
         viewer = Viewer(self.display.display, "--size", "480x320")
         try:
-            viewer.wait_for_line(r"^shadelab: state shading=pbr view=final")
+            viewer.wait_for_line(r"^shadelab: state shading=pbr view=final lights=1 animation=on "
+                                 r"markers=on")
             window = viewer.window()
             time.sleep(1.0)  # let frames render
             for width, height in ((640, 360), (200, 500), (1024, 768), (97, 61), (480, 320)):
@@ -109,8 +120,18 @@ class ViewerWindow(unittest.TestCase):
             viewer.key(window, "m")
             viewer.wait_for_line(r"state shading=blinn-phong view=final")  # F0 is PBR-only
             viewer.key(window, "w", "a", "s", "d", "e", "q")  # camera keys must not break anything
-            self.assertRegex(viewer.xdotool("getwindowname", window),
-                             r"^shadelab - materialtest - blinn-phong - view final - 1 light - \d+ fps")
+            viewer.key(window, "3")
+            viewer.wait_for_line(r"state shading=blinn-phong view=final lights=3 animation=on")
+            viewer.wait_for_line(r"^  light 2: position .* colour 0\.150,0\.600,0\.180")
+            viewer.key(window, "space")
+            viewer.wait_for_line(r"lights=3 animation=off")
+            viewer.key(window, "1")
+            viewer.wait_for_line(r"lights=1 animation=off")
+            viewer.key(window, "l")
+            viewer.wait_for_line(r"lights=1 animation=off markers=off")
+            viewer.wait_for_title(window,
+                                  r"^shadelab - materialtest - blinn-phong - view final - 1 light "
+                                  r"\(paused\) - \d+ fps")
             viewer.key(window, "Escape")
             code = viewer.finish()
         finally:
