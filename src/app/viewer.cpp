@@ -21,12 +21,11 @@ namespace {
 std::string titleFor(const Session& session, double fps) {
     const std::size_t lights = session.lights().size();
     char buffer[256];
-    std::snprintf(
-        buffer, sizeof(buffer), "shadelab - %s - %s - view %s - %zu light%s%s - %.0f fps",
-        session.scene().name.c_str(),
-        std::string(nameOf(shadingModelNames(), std::uint32_t(session.shading().model))).c_str(),
-        std::string(viewInfo(session.shading().view).name).c_str(), lights, lights == 1 ? "" : "s",
-        session.animating() ? "" : " (paused)", fps);
+    std::snprintf(buffer, sizeof(buffer), "shadelab - %s - %s - view %s - %zu light%s%s - %.0f fps",
+                  session.scene().name.c_str(),
+                  describeModel(session.shading().model, session.shading().terms).c_str(),
+                  std::string(viewInfo(session.shading().view).name).c_str(), lights,
+                  lights == 1 ? "" : "s", session.animating() ? "" : " (paused)", fps);
     return buffer;
 }
 

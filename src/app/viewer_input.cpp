@@ -60,7 +60,7 @@ void ViewerInput::changed() {
 void ViewerInput::printState() const {
     const ShadingConfig& shading = session_.shading();
     std::printf("shadelab: state shading=%s view=%s lights=%zu animation=%s markers=%s\n",
-                std::string(nameOf(shadingModelNames(), std::uint32_t(shading.model))).c_str(),
+                describeModel(shading.model, shading.terms).c_str(),
                 std::string(viewInfo(shading.view).name).c_str(), session_.lights().size(),
                 session_.animating() ? "on" : "off", session_.lightMarkers() ? "on" : "off");
     std::fflush(stdout);
@@ -80,6 +80,15 @@ void ViewerInput::onKey(int key, int action, int mods) {
             break;
         case GLFW_KEY_V:
             cycleView(step);
+            break;
+        case GLFW_KEY_N:
+            cycleTerm(session_.shading().terms.ndf, ndfNames().size(), step);
+            break;
+        case GLFW_KEY_G:
+            cycleTerm(session_.shading().terms.masking, maskingNames().size(), step);
+            break;
+        case GLFW_KEY_B:
+            cycleTerm(session_.shading().terms.diffuse, diffuseNames().size(), step);
             break;
         case GLFW_KEY_SPACE:
             session_.setAnimating(!session_.animating());
@@ -126,6 +135,19 @@ void ViewerInput::cycleModel(int step) {
     shading.model = ShadingModel((current + step + count) % count);
     if (!viewAvailable(shading.view, shading.model)) {
         shading.view = viewsFor(shading.model).front();  // "final"
+    }
+    changed();
+}
+
+template <typename Term>
+void ViewerInput::cycleTerm(Term& term, std::size_t count, int step) {
+    ShadingConfig& shading = session_.shading();
+    if (shading.model != ShadingModel::PbrCustom) {
+        // Terms are pbr-custom's: switch to it first, keeping the current choice.
+        shading.model = ShadingModel::PbrCustom;
+    } else {
+        const int n = int(count);
+        term = Term((int(term) + step + n) % n);
     }
     changed();
 }

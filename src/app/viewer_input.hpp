@@ -26,6 +26,9 @@ class ViewerInput {
     void onKey(int key, int action, int mods);
     void cycleModel(int step);
     void cycleView(int step);
+    // N, G and B cycle pbr-custom's NDF, masking and diffuse term.
+    template <typename Term>
+    void cycleTerm(Term& term, std::size_t count, int step);
     void changed();
 
     Window& window_;

@@ -77,4 +77,14 @@ std::string joinNames(const std::vector<NamedValue>& table, std::string_view sep
     return out;
 }
 
+std::string describeModel(ShadingModel model, const PbrTerms& terms) {
+    std::string text(nameOf(shadingModelNames(), std::uint32_t(model)));
+    if (model == ShadingModel::PbrCustom) {
+        text += " (" + std::string(nameOf(ndfNames(), std::uint32_t(terms.ndf))) + ", " +
+                std::string(nameOf(maskingNames(), std::uint32_t(terms.masking))) + ", " +
+                std::string(nameOf(diffuseNames(), std::uint32_t(terms.diffuse))) + ")";
+    }
+    return text;
+}
+
 }  // namespace shadelab

@@ -48,4 +48,8 @@ std::string_view nameOf(const std::vector<NamedValue>& table, std::uint32_t valu
 std::optional<std::uint32_t> valueOf(const std::vector<NamedValue>& table, std::string_view name);
 std::string joinNames(const std::vector<NamedValue>& table, std::string_view separator = "|");
 
+// "blinn-phong", "pbr" or "pbr-custom (ggx, cook-torrance, lambert)": the model as the
+// window title and logs name it.
+std::string describeModel(ShadingModel model, const PbrTerms& terms);
+
 }  // namespace shadelab

@@ -29,6 +29,7 @@ struct ModelCase {
     float metalness;
     int lights;
     bool backlit = false;  // light 0 behind the sphere: grazing h.v, where F and G vary most
+    PbrTerms terms{};      // used by pbr-custom only
 };
 
 // Test names already say what a case is; this keeps gtest from dumping the bytes.
@@ -77,8 +78,8 @@ class ShadingModels : public GpuTest, public ::testing::WithParamInterface<Model
         renderer_ =
             std::make_unique<HeadlessRenderer>(context(), scene_, VkExtent2D{kWidth, kHeight});
         lights_ = testLights(GetParam().lights, GetParam().backlit);
-        input_ = makeInput(camera_, float(kWidth) / kHeight, lights_, {GetParam().model, 0, {}},
-                           {0.05f, 0.06f, 0.07f});
+        input_ = makeInput(camera_, float(kWidth) / kHeight, lights_,
+                           {GetParam().model, 0, GetParam().terms}, {0.05f, 0.06f, 0.07f});
     }
     void TearDown() override {
         renderer_.reset();
@@ -96,7 +97,7 @@ class ShadingModels : public GpuTest, public ::testing::WithParamInterface<Model
 TEST_P(ShadingModels, FinalRadianceMatchesTheReference) {
     const ModelCase& c = GetParam();
     const reference::MaterialParams material = reference::toReference(material_);
-    const reference::PbrTerms terms = reference::toReference(c.model, {});
+    const reference::PbrTerms terms = reference::toReference(c.model, c.terms);
     const reference::SceneLighting lighting = referenceLighting(input_);
     const Comparison result = compareWithReference(
         *renderer_, input_, SL_VIEW_FINAL,
@@ -130,6 +131,81 @@ const ModelCase kModelCases[] = {
     {"pbr_dielectric_shininess32_backlit", ShadingModel::Pbr, 32, 0, 1, true},
     {"pbr_metal_shininess32_backlit", ShadingModel::Pbr, 32, 1, 1, true},
     {"pbr_dielectric_shininess1_backlit", ShadingModel::Pbr, 1, 0, 1, true},
+    // pbr-custom: its default (GGX), then each alternative term on its own.
+    {"custom_default_dielectric_shininess32", ShadingModel::PbrCustom, 32, 0, 1},
+    {"custom_default_metal_shininess1000", ShadingModel::PbrCustom, 1000, 1, 1},
+    {"custom_default_dielectric_shininess1_3lights", ShadingModel::PbrCustom, 1, 0, 3},
+    {"custom_default_metal_shininess32_backlit", ShadingModel::PbrCustom, 32, 1, 1, true},
+    {"custom_beckmann_shininess32",
+     ShadingModel::PbrCustom,
+     32,
+     0,
+     1,
+     false,
+     {Ndf::Beckmann, Masking::CookTorrance, DiffuseTerm::Lambert}},
+    {"custom_beckmann_shininess1000_backlit",
+     ShadingModel::PbrCustom,
+     1000,
+     1,
+     1,
+     true,
+     {Ndf::Beckmann, Masking::CookTorrance, DiffuseTerm::Lambert}},
+    {"custom_blinn_phong_ndf_shininess8",
+     ShadingModel::PbrCustom,
+     8,
+     0,
+     1,
+     false,
+     {Ndf::BlinnPhong, Masking::CookTorrance, DiffuseTerm::Lambert}},
+    {"custom_smith_ggx_shininess8",
+     ShadingModel::PbrCustom,
+     8,
+     0,
+     1,
+     false,
+     {Ndf::Ggx, Masking::SmithGgx, DiffuseTerm::Lambert}},
+    {"custom_smith_ggx_shininess32_backlit",
+     ShadingModel::PbrCustom,
+     32,
+     1,
+     1,
+     true,
+     {Ndf::Ggx, Masking::SmithGgx, DiffuseTerm::Lambert}},
+    {"custom_schlick_ggx_shininess8",
+     ShadingModel::PbrCustom,
+     8,
+     0,
+     1,
+     false,
+     {Ndf::Ggx, Masking::SchlickGgx, DiffuseTerm::Lambert}},
+    {"custom_schlick_ggx_shininess32_backlit",
+     ShadingModel::PbrCustom,
+     32,
+     0,
+     1,
+     true,
+     {Ndf::Ggx, Masking::SchlickGgx, DiffuseTerm::Lambert}},
+    {"custom_burley_shininess8",
+     ShadingModel::PbrCustom,
+     8,
+     0,
+     1,
+     false,
+     {Ndf::Ggx, Masking::CookTorrance, DiffuseTerm::Burley}},
+    {"custom_burley_shininess1_backlit",
+     ShadingModel::PbrCustom,
+     1,
+     0.5f,
+     1,
+     true,
+     {Ndf::Ggx, Masking::CookTorrance, DiffuseTerm::Burley}},
+    {"custom_all_alternatives_3lights",
+     ShadingModel::PbrCustom,
+     64,
+     0.3f,
+     3,
+     false,
+     {Ndf::Beckmann, Masking::SmithGgx, DiffuseTerm::Burley}},
 };
 INSTANTIATE_TEST_SUITE_P(Cases, ShadingModels, ::testing::ValuesIn(kModelCases),
                          [](const auto& testInfo) { return std::string(testInfo.param.name); });
@@ -144,6 +220,7 @@ struct TermCase {
     float shininess;
     float metalness;
     bool backlit = false;
+    PbrTerms terms{};  // used by pbr-custom only
 };
 
 void PrintTo(const TermCase& c, std::ostream* out) {
@@ -160,10 +237,10 @@ TEST_P(ComponentViews, TermMatchesTheReference) {
     HeadlessRenderer renderer(context(), scene, {kWidth, kHeight});
     const FlyCamera camera = makeCamera({0.3f, 2.4f, 4.6f}, {0.0f, 0.8f, 0.0f});
     const std::vector<PointLight> lights = testLights(2, c.backlit);  // light 1 must not matter
-    const FrameInput input =
-        makeInput(camera, float(kWidth) / kHeight, lights, {c.model, 0, {}}, {0.05f, 0.06f, 0.07f});
+    const FrameInput input = makeInput(camera, float(kWidth) / kHeight, lights,
+                                       {c.model, 0, c.terms}, {0.05f, 0.06f, 0.07f});
     const reference::MaterialParams params = reference::toReference(material);
-    const reference::PbrTerms terms = reference::toReference(c.model, {});
+    const reference::PbrTerms terms = reference::toReference(c.model, c.terms);
     const reference::SceneLighting lighting = referenceLighting(input);
     const Comparison result = compareWithReference(
         renderer, input, c.view,
@@ -212,6 +289,58 @@ const TermCase kTermCases[] = {
     {"pbr_specular_backlit", ShadingModel::Pbr, SL_VIEW_SPECULAR, Term::Specular, 32, 0, true},
     {"bp_specular_backlit", ShadingModel::BlinnPhong, SL_VIEW_SPECULAR, Term::Specular, 32, 0,
      true},
+    // pbr-custom's term views show the selected terms.
+    {"custom_D_ggx", ShadingModel::PbrCustom, SL_VIEW_D, Term::D, 32, 0},
+    {"custom_D_ggx_shininess1000", ShadingModel::PbrCustom, SL_VIEW_D, Term::D, 1000, 0},
+    {"custom_D_ggx_backlit", ShadingModel::PbrCustom, SL_VIEW_D, Term::D, 8, 0, true},
+    {"custom_D_beckmann",
+     ShadingModel::PbrCustom,
+     SL_VIEW_D,
+     Term::D,
+     32,
+     0,
+     false,
+     {Ndf::Beckmann, Masking::CookTorrance, DiffuseTerm::Lambert}},
+    {"custom_D_beckmann_backlit",
+     ShadingModel::PbrCustom,
+     SL_VIEW_D,
+     Term::D,
+     2,
+     0,
+     true,
+     {Ndf::Beckmann, Masking::CookTorrance, DiffuseTerm::Lambert}},
+    {"custom_G_smith_ggx",
+     ShadingModel::PbrCustom,
+     SL_VIEW_G,
+     Term::G,
+     8,
+     0,
+     true,
+     {Ndf::Ggx, Masking::SmithGgx, DiffuseTerm::Lambert}},
+    {"custom_G_schlick_ggx",
+     ShadingModel::PbrCustom,
+     SL_VIEW_G,
+     Term::G,
+     8,
+     0,
+     true,
+     {Ndf::Ggx, Masking::SchlickGgx, DiffuseTerm::Lambert}},
+    {"custom_diffuse_burley",
+     ShadingModel::PbrCustom,
+     SL_VIEW_DIFFUSE,
+     Term::Diffuse,
+     8,
+     0,
+     true,
+     {Ndf::Ggx, Masking::CookTorrance, DiffuseTerm::Burley}},
+    {"custom_specular_all_alternatives",
+     ShadingModel::PbrCustom,
+     SL_VIEW_SPECULAR,
+     Term::Specular,
+     16,
+     1,
+     true,
+     {Ndf::Beckmann, Masking::SchlickGgx, DiffuseTerm::Burley}},
 };
 INSTANTIATE_TEST_SUITE_P(Terms, ComponentViews, ::testing::ValuesIn(kTermCases),
                          [](const auto& testInfo) { return std::string(testInfo.param.name); });

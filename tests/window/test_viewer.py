@@ -112,11 +112,17 @@ class ViewerWindow(unittest.TestCase):
                 viewer.xdotool("windowsize", "--sync", window, str(width), str(height))
                 time.sleep(0.4)
             viewer.key(window, "m")
-            viewer.wait_for_line(r"state shading=pbr-custom view=final")
+            viewer.wait_for_line(r"state shading=pbr-custom \(ggx, cook-torrance, lambert\) "
+                                 r"view=final")
+            viewer.key(window, "n")
+            viewer.wait_for_line(r"shading=pbr-custom \(blinn-phong, cook-torrance, lambert\)")
+            viewer.key(window, "g", "b")
+            viewer.wait_for_line(r"shading=pbr-custom \(blinn-phong, smith-ggx, burley\)")
+            viewer.wait_for_title(window, r"pbr-custom \(blinn-phong, smith-ggx, burley\)")
             viewer.key(window, "v")
-            viewer.wait_for_line(r"state shading=pbr-custom view=normal")
+            viewer.wait_for_line(r"state shading=pbr-custom .* view=normal")
             viewer.key(window, "shift+v", "shift+v")
-            viewer.wait_for_line(r"state shading=pbr-custom view=F0")  # wrapped backwards
+            viewer.wait_for_line(r"state shading=pbr-custom .* view=F0")  # wrapped backwards
             viewer.key(window, "m")
             viewer.wait_for_line(r"state shading=blinn-phong view=final")  # F0 is PBR-only
             viewer.key(window, "w", "a", "s", "d", "e", "q")  # camera keys must not break anything
