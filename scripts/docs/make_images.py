@@ -1,0 +1,157 @@
+"""Renders the README's images with shadelab and composes them with matplotlib."""
+import csv
+import io
+import math
+import os
+import subprocess
+import sys
+import tempfile
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.image as mpimg  # noqa: E402
+import matplotlib.pyplot as plt  # noqa: E402
+
+BINARY, OUT = sys.argv[1], sys.argv[2]
+WORK = tempfile.mkdtemp(prefix="shadelab-docs-")
+os.makedirs(OUT, exist_ok=True)
+
+
+def shadelab(*args):
+    subprocess.run([BINARY, *args], check=True, stdout=subprocess.DEVNULL)
+
+
+def render(name, *args, size="960x540"):
+    path = os.path.join(WORK, name + ".png")
+    shadelab("render", "--size", size, "-o", path, *args)
+    return path
+
+
+def grid(paths_and_titles, columns, output, cell_width=3.2):
+    rows = math.ceil(len(paths_and_titles) / columns)
+    first = mpimg.imread(paths_and_titles[0][0])
+    aspect = first.shape[0] / first.shape[1]
+    figure, axes = plt.subplots(rows, columns, figsize=(columns * cell_width,
+                                                        rows * cell_width * aspect + 0.35 * rows))
+    axes = list(axes.flat) if hasattr(axes, "flat") else [axes]
+    for axis in axes:
+        axis.axis("off")
+    for axis, (path, title) in zip(axes, paths_and_titles):
+        axis.imshow(mpimg.imread(path))
+        axis.set_title(title, fontsize=10)
+    figure.tight_layout(pad=0.3)
+    figure.savefig(os.path.join(OUT, output), dpi=110)
+    plt.close(figure)
+
+
+def copy(path, output):
+    with open(path, "rb") as source, open(os.path.join(OUT, output), "wb") as target:
+        target.write(source.read())
+
+
+# ---- The material test per model (README top and model sections) -------------------------
+for shading in ("blinn-phong", "pbr", "pbr-custom"):
+    copy(render("materialtest_" + shading, "--shading", shading, size="1280x720"),
+         "materialtest_%s.png" % shading.replace("-", "_"))
+
+# ---- Debug views, like the spec's Figures 2, 4 and 7 ---------------------------------------
+close = ["--camera-pos", "-3.3,5.2,9.5", "--camera-target", "-1.2,0.6,1.5"]
+vectors = [(render("v_" + v, "--view", v, *close, size="480x270"), v)
+           for v in ("normal", "view-dir", "light-dir", "half-dir")]
+grid(vectors, 4, "views_vectors.png")
+bp_views = [(render("bp_" + v, "--shading", "blinn-phong", "--view", v, *close, size="480x270"), v)
+            for v in ("ambient", "diffuse", "specular", "n-dot-l", "n-dot-h", "final")]
+grid(bp_views, 3, "views_blinn_phong.png")
+pbr_views = [(render("pbr_" + v, "--shading", "pbr", "--view", v, *close, size="480x270"), v)
+             for v in ("D", "F", "G", "F0", "diffuse", "specular", "n-dot-v", "final")]
+grid(pbr_views, 4, "views_pbr.png")
+
+# ---- Custom PBR: GGX against the spec's Blinn-Phong NDF at three shininess levels ---------
+def sphere_scene(shininess_values):
+    lines = ["mtllib spheres.mtl"]
+    mtl = []
+    segments, rings = 96, 48
+    offset = 0
+    for index, shininess in enumerate(shininess_values):
+        cx = (index - 1) * 2.4
+        mtl += ["newmtl s%d" % index, "Kd 0.75 0.22 0.12", "Ks 0.04 0.04 0.04",
+                "Pr %g" % shininess, "Pm 0"]
+        lines.append("usemtl s%d" % index)
+        for r in range(rings + 1):
+            theta = math.pi * r / rings
+            for s in range(segments + 1):
+                phi = 2 * math.pi * s / segments
+                d = (math.sin(theta) * math.cos(phi), math.cos(theta), math.sin(theta) * math.sin(phi))
+                lines.append("v %.5f %.5f %.5f" % (cx + d[0], 1 + d[1], d[2]))
+                lines.append("vn %.5f %.5f %.5f" % d)
+        for r in range(rings):
+            for s in range(segments):
+                a = offset + r * (segments + 1) + s + 1
+                b, c, d = a + segments + 1, a + segments + 2, a + 1
+                lines.append("f %d//%d %d//%d %d//%d %d//%d" % (a, a, d, d, c, c, b, b))
+        offset += (rings + 1) * (segments + 1)
+    path = os.path.join(WORK, "spheres.obj")
+    with open(path, "w") as f:
+        f.write("\n".join(lines) + "\n")
+    with open(os.path.join(WORK, "spheres.mtl"), "w") as f:
+        f.write("\n".join(mtl) + "\n")
+    return path
+
+
+spheres = sphere_scene([8, 64, 512])
+sphere_view = ["--camera-pos", "0,2.2,5.6", "--camera-target", "0,0.9,0", "--light", "3,4,4:1,1,1",
+               "--fov", "45"]
+comparison = [
+    (render("cmp_bp", spheres, "--shading", "pbr", *sphere_view, size="900x360"),
+     "pbr: Blinn-Phong NDF (shininess 8, 64, 512)"),
+    (render("cmp_ggx", spheres, "--shading", "pbr-custom", *sphere_view, size="900x360"),
+     "pbr-custom: GGX NDF (same materials)"),
+    (render("cmp_beckmann", spheres, "--shading", "pbr-custom", "--ndf", "beckmann", *sphere_view,
+            size="900x360"), "pbr-custom --ndf beckmann"),
+    (render("cmp_d_bp", spheres, "--shading", "pbr", "--view", "D", *sphere_view, size="900x360"),
+     "D, Blinn-Phong (clamped to 1 for display)"),
+    (render("cmp_d_ggx", spheres, "--shading", "pbr-custom", "--view", "D", *sphere_view,
+            size="900x360"), "D, GGX: the long tail"),
+    (render("cmp_burley", spheres, "--shading", "pbr-custom", "--masking", "smith-ggx",
+            "--diffuse", "burley", *sphere_view, size="900x360"),
+     "pbr-custom: GGX, Smith GGX, Burley"),
+]
+grid(comparison, 2, "custom_pbr_comparison.png", cell_width=5.0)
+
+# ---- Lights --------------------------------------------------------------------------------
+copy(render("lights9", "--lights", "9", "--light-markers", "--camera-pos", "0,22,30",
+            "--camera-target", "0,3,0", size="1280x720"), "lights_9.png")
+
+# ---- Directional albedo --------------------------------------------------------------------
+def albedo_curves(*args):
+    out = subprocess.run([BINARY, "albedo", "--csv", "--shininess", "1,8,32,256,1000",
+                          "--n-dot-v", ",".join("%.3f" % (0.02 + i * 0.98 / 49) for i in range(50)),
+                          *args], check=True, capture_output=True, text=True).stdout
+    curves = {}
+    for row in csv.DictReader(io.StringIO(out)):
+        curves.setdefault(float(row["shininess"]), []).append(
+            (float(row["n_dot_v"]), float(row["total_r"])))
+    return curves
+
+
+panels = [
+    ("spec PBR, white dielectric (M = 0)", albedo_curves("--shading", "pbr")),
+    ("spec PBR, white metal (M = 1)", albedo_curves("--shading", "pbr", "--metalness", "1")),
+    ("pbr-custom (GGX), white dielectric", albedo_curves("--shading", "pbr-custom")),
+    ("pbr-custom (GGX), white metal", albedo_curves("--shading", "pbr-custom", "--metalness", "1")),
+]
+figure, axes = plt.subplots(1, len(panels), figsize=(4.2 * len(panels), 3.6), sharey=True)
+for axis, (title, curves) in zip(axes, panels):
+    for shininess, points in sorted(curves.items()):
+        axis.plot([p[0] for p in points], [p[1] for p in points], label="shininess %g" % shininess)
+    axis.axhline(1.0, color="black", linewidth=0.8, linestyle="--")
+    axis.set_title(title, fontsize=10)
+    axis.set_xlabel("n . v (cosine of the view angle)")
+    axis.grid(alpha=0.3)
+axes[0].set_ylabel("directional albedo")
+axes[0].legend(fontsize=8)
+figure.tight_layout()
+figure.savefig(os.path.join(OUT, "albedo.png"), dpi=110)
+plt.close(figure)
+print("wrote images to", OUT)
