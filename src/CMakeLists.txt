@@ -2,7 +2,16 @@
 file(GLOB_RECURSE core_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(REMOVE_ITEM core_sources ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 
-add_library(shadelab_core STATIC ${core_sources})
+# The commit goes into benchmark reports; regenerated on every build, rewritten only on change.
+set(git_commit_source ${CMAKE_CURRENT_BINARY_DIR}/git_commit.cpp)
+add_custom_target(shadelab_git_commit
+    COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${git_commit_source}
+            -P ${PROJECT_SOURCE_DIR}/cmake/GitCommit.cmake
+    BYPRODUCTS ${git_commit_source}
+    COMMENT "")
+
+add_library(shadelab_core STATIC ${core_sources} ${git_commit_source})
+add_dependencies(shadelab_core shadelab_git_commit)
 target_include_directories(shadelab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(shadelab_core PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS
                                                 GLFW_INCLUDE_NONE)

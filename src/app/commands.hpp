@@ -7,7 +7,6 @@
 
 #include <glm/glm.hpp>
 
-#include "app/scene_setup.hpp"
 #include "cli/value_parsers.hpp"
 #include "render/frame_input.hpp"
 #include "render/shading_config.hpp"
@@ -23,12 +22,13 @@ struct DeviceOptions {
 
 // What both the viewer and a headless render show, before any runtime change.
 struct SceneOptions {
-    std::string scene;  // empty: the built-in material-test scene
+    std::string scene;     // empty: the built-in material-test scene
+    bool useCache = true;  // --no-cache: always parse the OBJ
     std::optional<glm::vec3> cameraPosition;
     std::optional<glm::vec3> cameraTarget;
     float fovDegrees = 50.0f;
     ShadingConfig shading{ShadingModel::Pbr, 0, {}};
-    glm::vec3 ambient{kDefaultAmbient};
+    glm::vec3 ambient{0.02f};               // c_ambient
     std::vector<PointLight> lights;         // explicit --light lights; empty: the light rig
     std::optional<std::size_t> lightCount;  // --lights; default 1 (or all explicit lights)
     double time = 0.0;                      // --time: animation time in seconds
@@ -53,6 +53,21 @@ struct RenderCommand {
     bool verbose = false;
 };
 
+struct BenchCommand {
+    DeviceOptions device;
+    SceneOptions scene;
+    ImageSize size{1920, 1080};
+    int frames = 300;
+    int warmup = 30;
+    std::filesystem::path json;  // empty: no JSON report
+};
+
+struct GenerateCityCommand {
+    std::filesystem::path directory;
+    std::size_t triangles = 1000000;
+    std::size_t materials = 128;
+};
+
 struct AlbedoCommand {
     ShadingModel model = ShadingModel::Pbr;
     PbrTerms terms;
@@ -67,5 +82,7 @@ int runViewer(const ViewCommand& command);
 int runRender(const RenderCommand& command);
 int runGenerateMaterialTest(const std::filesystem::path& directory);
 int runAlbedo(const AlbedoCommand& command);
+int runBench(const BenchCommand& command);
+int runGenerateCity(const GenerateCityCommand& command);
 
 }  // namespace shadelab

@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include "app/commands.hpp"
+#include "scene/city_generator.hpp"
 #include "scene/materialtest.hpp"
 #include "util/errors.hpp"
 
@@ -20,17 +21,26 @@ void writeText(const std::filesystem::path& path, const std::string& text) {
     std::printf("%s\n", path.string().c_str());
 }
 
-}  // namespace
-
-int runGenerateMaterialTest(const std::filesystem::path& directory) {
+void writeModel(const std::filesystem::path& directory, const std::string& name,
+                const GeneratedModel& model) {
     std::error_code error;
     std::filesystem::create_directories(directory, error);
     if (error) {
         throw UserError(directory.string() + ": cannot create folder: " + error.message());
     }
-    const GeneratedModel model = generateMaterialTest();
-    writeText(directory / (std::string(kMaterialTestName) + ".obj"), model.obj);
-    writeText(directory / (std::string(kMaterialTestName) + ".mtl"), model.mtl);
+    writeText(directory / (name + ".obj"), model.obj);
+    writeText(directory / (name + ".mtl"), model.mtl);
+}
+
+}  // namespace
+
+int runGenerateMaterialTest(const std::filesystem::path& directory) {
+    writeModel(directory, kMaterialTestName, generateMaterialTest());
+    return 0;
+}
+
+int runGenerateCity(const GenerateCityCommand& command) {
+    writeModel(command.directory, kCityName, generateCity(command.triangles, command.materials));
     return 0;
 }
 

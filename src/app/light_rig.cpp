@@ -83,13 +83,19 @@ LightRig::LightRig(const Bounds& bounds, std::vector<PointLight> explicitLights)
     : axis_(bounds.center().x, 0.0f, bounds.center().z), start_(std::move(explicitLights)) {}
 
 std::vector<PointLight> LightRig::lightsAt(double seconds, std::size_t count) const {
+    std::vector<PointLight> lights;
+    lightsAt(seconds, count, lights);
+    return lights;
+}
+
+void LightRig::lightsAt(double seconds, std::size_t count, std::vector<PointLight>& lights) const {
     count = std::min(count, start_.size());
     // The angle is reduced modulo a full turn in double, so float positions stay exact
     // however long the animation runs.
     const double angle = std::fmod(kAngularSpeed * seconds, 2.0 * std::numbers::pi);
     const double c = std::cos(angle);
     const double s = std::sin(angle);
-    std::vector<PointLight> lights(start_.begin(), start_.begin() + std::ptrdiff_t(count));
+    lights.assign(start_.begin(), start_.begin() + std::ptrdiff_t(count));
     for (PointLight& light : lights) {
         const double x = double(light.position.x) - axis_.x;
         const double z = double(light.position.z) - axis_.z;
@@ -97,7 +103,6 @@ std::vector<PointLight> LightRig::lightsAt(double seconds, std::size_t count) co
         light.position.x = float(axis_.x + c * x + s * z);
         light.position.z = float(axis_.z - s * x + c * z);
     }
-    return lights;
 }
 
 }  // namespace shadelab

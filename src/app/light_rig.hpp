@@ -38,6 +38,8 @@ class LightRig {
     const std::vector<PointLight>& startLights() const { return start_; }
     // The first `count` lights at animation time `seconds`.
     std::vector<PointLight> lightsAt(double seconds, std::size_t count) const;
+    // The same into `out`, reusing its storage (no allocation once it has the capacity).
+    void lightsAt(double seconds, std::size_t count, std::vector<PointLight>& out) const;
     glm::vec3 axis() const { return axis_; }  // a point on the vertical orbit axis
 
   private:

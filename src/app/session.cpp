@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "render/views.hpp"
+#include "scene/scene_loader.hpp"
 #include "vk/context.hpp"
 
 namespace shadelab {
@@ -19,7 +20,7 @@ LightRig makeRig(const Scene& scene, const SceneOptions& options) {
 }  // namespace
 
 Session::Session(const SceneOptions& options)
-    : scene_(loadSceneOrBuiltin(options.scene)),
+    : scene_(loadScene(options.scene, {options.useCache, std::nullopt})),
       shading_(options.shading),
       rig_(makeRig(scene_, options)),
       activeLights_(
@@ -60,7 +61,7 @@ void Session::setTime(double seconds) {
 
 void Session::updateLights() {
     // A stopped animation keeps the lights where they are, not where they started.
-    lights_ = rig_.lightsAt(time_, activeLights_);
+    rig_.lightsAt(time_, activeLights_, lights_);
 }
 
 FrameInput Session::frameInput(float aspect) const {

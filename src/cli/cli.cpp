@@ -48,6 +48,7 @@ struct SceneTexts {
     std::string time = "0";
     std::string frames = "1";
     bool noAnimate = false;
+    bool noCache = false;
     bool lightMarkers = false;
     bool noLightMarkers = false;
     std::string background = "0.015,0.015,0.02";
@@ -137,6 +138,8 @@ void addSceneOptions(CLI::App* command, SceneTexts& texts) {
     command->add_option("--lights", texts.lightCount,
                         "number of active lights, 0 to 1024 (default 1, or all --light lights)");
     command->add_option("--time", texts.time, "animation time in seconds (0: start positions)");
+    command->add_flag("--no-cache", texts.noCache,
+                      "parse the OBJ even if the mesh cache ($XDG_CACHE_HOME/shadelab) has it");
     command->add_flag("--no-animate", texts.noAnimate, "keep the lights at their start positions");
     command->add_flag("--light-markers", texts.lightMarkers,
                       "draw a dot in each light's colour at its position (default in the viewer)");
@@ -194,13 +197,15 @@ SceneOptions toSceneOptions(const SceneTexts& texts, bool markersByDefault) {
     options.time = parseNumber("--time", texts.time, 0.0, 1e9);
     options.frames = int(parseInteger("--frames", texts.frames, 1, 100000));
     options.animate = !texts.noAnimate;
+    options.useCache = !texts.noCache;
     options.lightMarkers = markersByDefault ? !texts.noLightMarkers : texts.lightMarkers;
     options.background = parseVec3("--background", texts.background);
     return options;
 }
 
 bool isSubcommandName(const std::string& argument) {
-    return argument == "view" || argument == "render" || argument == "generate-materialtest" ||
+    return argument == "view" || argument == "render" || argument == "bench" ||
+           argument == "generate-materialtest" || argument == "generate-city" ||
            argument == "albedo";
 }
 
@@ -248,6 +253,32 @@ int runCli(int argc, char** argv) {
         "generate-materialtest", "write the built-in material-test scene as materialtest.obj/.mtl");
     generate->add_option("directory", directory, "folder to write into");
 
+    DeviceTexts benchDevice;
+    SceneTexts benchScene;
+    std::string benchSize = "1920x1080";
+    std::string benchFrames = "300";
+    std::string benchWarmup = "30";
+    std::string benchJson;
+    CLI::App* benchApp = app.add_subcommand(
+        "bench", "render headless and report GPU pass times, CPU times and load times");
+    benchApp->option_defaults()->always_capture_default();
+    addSceneOptions(benchApp, benchScene);
+    benchApp->add_option("--size", benchSize, "image size WIDTHxHEIGHT");
+    benchApp->add_option("--frames", benchFrames, "measured frames");
+    benchApp->add_option("--warmup", benchWarmup, "frames rendered before measuring");
+    benchApp->add_option("--json", benchJson, "also write the results as JSON to this file");
+    addDeviceOptions(benchApp, benchDevice);
+
+    std::string cityDirectory = ".";
+    std::string cityTriangles = "1000000";
+    std::string cityMaterials = "128";
+    CLI::App* city = app.add_subcommand(
+        "generate-city", "write a large benchmark scene (city.obj/.mtl) of boxes and domes");
+    city->option_defaults()->always_capture_default();
+    city->add_option("directory", cityDirectory, "folder to write into");
+    city->add_option("--triangles", cityTriangles, "at least this many triangles");
+    city->add_option("--materials", cityMaterials, "number of materials");
+
     std::string albedoShading = "pbr";
     TermTexts albedoTerms;
     std::string albedoColor = "1,1,1";
@@ -292,6 +323,23 @@ int runCli(int argc, char** argv) {
 
     if (*generate) {
         return runGenerateMaterialTest(directory);
+    }
+    if (*benchApp) {
+        BenchCommand command;
+        command.device = toDeviceOptions(benchDevice);
+        command.scene = toSceneOptions(benchScene, false);
+        command.size = parseSize("--size", benchSize);
+        command.frames = int(parseInteger("--frames", benchFrames, 1, 1000000));
+        command.warmup = int(parseInteger("--warmup", benchWarmup, 0, 1000000));
+        command.json = benchJson;
+        return runBench(command);
+    }
+    if (*city) {
+        GenerateCityCommand command;
+        command.directory = cityDirectory;
+        command.triangles = std::size_t(parseInteger("--triangles", cityTriangles, 1, 100000000));
+        command.materials = std::size_t(parseInteger("--materials", cityMaterials, 1, 100000));
+        return runGenerateCity(command);
     }
     if (*albedo) {
         AlbedoCommand command;

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 
 #include "render/frame_loop.hpp"
 #include "render/offscreen_target.hpp"
@@ -14,8 +15,19 @@ class HeadlessRenderer {
   public:
     HeadlessRenderer(const vk::Context& context, const Scene& scene, VkExtent2D extent);
 
+    // What happened in one frame, for benchmarks.
+    struct FrameReport {
+        int frame = 0;
+        double cpuMs = 0.0;  // recording and submitting its commands
+        std::optional<GpuFrameTimes> gpu;
+    };
+    using FrameObserver = std::function<void(const FrameReport&)>;
+
     // Renders `frameCount` frames (>= 1), frame i from `inputFor(i)`, and reads back the last.
-    FrameImages render(const std::function<FrameInput(int frame)>& inputFor, int frameCount);
+    // `observer`, if given, receives every frame's CPU and (when the device has timestamps)
+    // GPU times, possibly a frame or two late, all before this returns.
+    FrameImages render(const std::function<FrameInput(int frame)>& inputFor, int frameCount,
+                       const FrameObserver& observer = {});
     FrameImages render(const FrameInput& input) {
         return render([&](int) { return input; }, 1);
     }

@@ -1,6 +1,7 @@
 #include "render/renderer.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cstring>
 #include <string>
 
@@ -26,8 +27,21 @@ bool isSrgb(VkFormat format) {
 
 }  // namespace
 
+namespace {
+GpuScene timedUpload(const vk::Context& context, const Scene& scene, double& milliseconds) {
+    const auto start = std::chrono::steady_clock::now();
+    GpuScene gpuScene = uploadScene(context, scene);
+    milliseconds =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    return gpuScene;
+}
+}  // namespace
+
 Renderer::Renderer(const vk::Context& context, const Scene& scene, VkFormat outputFormat)
-    : context_(context), outputFormat_(outputFormat), scene_(uploadScene(context, scene)) {
+    : context_(context),
+      outputFormat_(outputFormat),
+      scene_(timedUpload(context, scene, uploadMs_)),
+      timer_(context, kFramesInFlight) {
     const VkDevice device = context.device();
     VkPipelineCacheCreateInfo cacheInfo{VK_STRUCTURE_TYPE_PIPELINE_CACHE_CREATE_INFO};
     VkPipelineCache cache = VK_NULL_HANDLE;
@@ -278,8 +292,11 @@ void Renderer::record(VkCommandBuffer commands, std::uint32_t slotIndex, const F
     FrameSlot& slot = slots_[slotIndex];
     // Safe to overwrite: the caller waited for this slot's fence, so the GPU is done with it.
     writeFrameData(slot, input);
+    timer_.begin(commands, slotIndex);
     recordScenePass(commands, slot, input);
+    timer_.mark(commands, slotIndex, GpuTimer::kScenePassEnd);
     recordOutputPass(commands, target);
+    timer_.mark(commands, slotIndex, GpuTimer::kOutputPassEnd);
 }
 
 void Renderer::recordScenePass(VkCommandBuffer commands, const FrameSlot& slot,

@@ -6,6 +6,7 @@
 
 #include "render/frame_input.hpp"
 #include "render/gpu_scene.hpp"
+#include "render/gpu_timer.hpp"
 #include "vk/handles.hpp"
 #include "vk/memory.hpp"
 
@@ -46,6 +47,13 @@ class Renderer {
     void record(VkCommandBuffer commands, std::uint32_t slot, const FrameInput& input,
                 const OutputTarget& target);
 
+    // GPU times of the frame last recorded in `slot`; call after waiting for its fence.
+    std::optional<GpuFrameTimes> collectGpuTimes(std::uint32_t slot) {
+        return timer_.collect(slot);
+    }
+    bool gpuTimesAvailable() const { return timer_.available(); }
+    double uploadMilliseconds() const { return uploadMs_; }
+
     // Copies the HDR image (after record()) into `buffer` as tightly packed RGBA32F rows.
     void recordHdrReadback(VkCommandBuffer commands, VkBuffer buffer) const;
 
@@ -72,7 +80,9 @@ class Renderer {
 
     const vk::Context& context_;
     VkFormat outputFormat_;
+    double uploadMs_ = 0.0;
     GpuScene scene_;
+    GpuTimer timer_;
     vk::Unique<VkPipelineCache> pipelineCache_;
     vk::Unique<VkDescriptorSetLayout> sceneSetLayout_;
     vk::Unique<VkPipelineLayout> scenePipelineLayout_;

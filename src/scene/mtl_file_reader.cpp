@@ -1,5 +1,7 @@
 #include "scene/mtl_file_reader.hpp"
 
+#include "util/hash.hpp"
+
 #include <algorithm>
 
 #include "scene/text_input.hpp"
@@ -82,9 +84,12 @@ void MtlFileReader::load(const std::string& name) {
     try {
         text = readTextFile(resolved, label);
     } catch (const UserError& error) {
+        // Recorded as absent: a mesh cache built now must not be used once the file appears.
+        files_.push_back({resolved.string(), false, 0});
         warnings_.push_back(where(name) + ": material library not loaded (" + error.what() + ")");
         return;
     }
+    files_.push_back({resolved.string(), true, hash64(text)});
     library_.addMtlText(text, label, warnings_);
 }
 

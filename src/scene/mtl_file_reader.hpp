@@ -11,6 +11,7 @@
 
 #include "scene/material_library.hpp"
 #include "scene/obj_text_check.hpp"
+#include "scene/scene.hpp"
 
 namespace shadelab {
 
@@ -34,6 +35,8 @@ class MtlFileReader final : public tinyobj::MaterialReader {
     // once parsing has returned.
     void rethrowFailure() const;
     bool failed() const { return failure_ != nullptr; }
+    // Every library it tried to read, with its content hash (for the mesh cache).
+    const std::vector<SourceFile>& files() const { return files_; }
 
   private:
     void load(const std::string& name);
@@ -46,6 +49,7 @@ class MtlFileReader final : public tinyobj::MaterialReader {
     MaterialLibrary& library_;
     std::vector<std::string>& warnings_;
     std::set<std::filesystem::path> seen_;
+    std::vector<SourceFile> files_;
     std::exception_ptr failure_;
 };
 

@@ -1,5 +1,6 @@
 #include "scene/obj_loader.hpp"
 
+#include <chrono>
 #include <exception>
 #include <unordered_set>
 #include <vector>
@@ -117,7 +118,11 @@ void parseChecked(const ObjTextCheck& check, const std::string& label,
         std::rethrow_exception(context.failure);
     }
 
+    const auto buildStart = std::chrono::steady_clock::now();
     const std::vector<std::uint32_t> materialIds = builder.build(scene);
+    scene.load.processMs =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - buildStart)
+            .count();
     for (const std::uint32_t id : materialIds) {
         scene.materials.push_back(library.material(id));
         const auto& conversionWarnings = library.warnings(id);
@@ -136,8 +141,11 @@ ObjTextCheckOptions checkOptions() {
 }  // namespace
 
 Scene loadObjFile(const std::filesystem::path& path) {
+    return loadObjFileText(path, readTextFile(path, path.string()));
+}
+
+Scene loadObjFileText(const std::filesystem::path& path, std::string_view text) {
     const std::string label = path.string();
-    const std::string text = readTextFile(path, label);
     ObjTextCheck check = checkObjText(text, label, checkOptions());
 
     Scene scene;
@@ -146,6 +154,7 @@ Scene loadObjFile(const std::filesystem::path& path) {
     MaterialLibrary library;
     MtlFileReader reader(path, label, check.mtllibs, library, scene.warnings);
     parseChecked(check, label, library, &reader, scene);
+    scene.materialFiles = reader.files();
     return scene;
 }
 

@@ -43,6 +43,20 @@ struct Bounds {
     glm::vec3 size() const { return max - min; }
 };
 
+// Where the time of loading a scene went (shadelab bench reports it).
+struct LoadStats {
+    bool cacheHit = false;
+    double readMs = 0.0;     // reading and parsing the OBJ/MTL text, or reading the cache
+    double processMs = 0.0;  // building the indexed mesh and optimising it (0 on a cache hit)
+};
+
+// A file a scene was built from, as the mesh cache checks it: its content hash, or absent.
+struct SourceFile {
+    std::string path;
+    bool present = false;
+    std::uint64_t hash = 0;
+};
+
 // A scene ready for upload: one indexed triangle list in world space, triangles grouped by
 // material so that each DrawRange is contiguous.
 struct Scene {
@@ -52,7 +66,9 @@ struct Scene {
     std::vector<DrawRange> draws;
     std::vector<Material> materials;
     Bounds bounds;
-    std::vector<std::string> warnings;  // non-fatal problems found while loading
+    std::vector<std::string> warnings;      // non-fatal problems found while loading
+    std::vector<SourceFile> materialFiles;  // the MTL files the OBJ named, read or not
+    LoadStats load;
 
     std::size_t triangleCount() const { return indices.size() / 3; }
 };

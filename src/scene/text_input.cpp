@@ -4,12 +4,15 @@
 #include <cerrno>
 #include <cstring>
 #include <system_error>
+#include <vector>
 
 #include <fcntl.h>
+#include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include "util/errors.hpp"
+#include "util/hash.hpp"
 
 namespace shadelab {
 namespace {
@@ -79,6 +82,71 @@ std::string readTextFile(const std::filesystem::path& path, const std::string& l
     }
     content.resize(used);
     return content;
+}
+
+FileDigest hashFile(const std::filesystem::path& path, const std::string& label) {
+    FileDescriptor file(::open(path.c_str(), O_RDONLY | O_CLOEXEC));
+    if (file.get() < 0) {
+        throwCannotRead(label, errno);
+    }
+    struct stat info {};
+    if (::fstat(file.get(), &info) != 0) {
+        throwCannotRead(label, errno);
+    }
+    if (S_ISDIR(info.st_mode)) {
+        throw UserError(label + ": is a directory");
+    }
+    std::vector<char> buffer(1 << 20);
+    Hasher hasher;
+    FileDigest digest;
+    for (;;) {
+        const ssize_t got = ::read(file.get(), buffer.data(), buffer.size());
+        if (got < 0) {
+            if (errno == EINTR) {
+                continue;
+            }
+            throwCannotRead(label, errno);
+        }
+        if (got == 0) {
+            break;
+        }
+        hasher.update(buffer.data(), static_cast<std::size_t>(got));
+        digest.size += static_cast<std::uint64_t>(got);
+    }
+    digest.hash = hasher.finish();
+    return digest;
+}
+
+MappedText::MappedText(const std::filesystem::path& path, const std::string& label) {
+    FileDescriptor file(::open(path.c_str(), O_RDONLY | O_CLOEXEC));
+    if (file.get() < 0) {
+        throwCannotRead(label, errno);
+    }
+    struct stat info {};
+    if (::fstat(file.get(), &info) != 0) {
+        throwCannotRead(label, errno);
+    }
+    if (S_ISDIR(info.st_mode)) {
+        throw UserError(label + ": is a directory");
+    }
+    if (S_ISREG(info.st_mode) && info.st_size > 0) {
+        size_ = static_cast<std::size_t>(info.st_size);
+        // MAP_POPULATE maps every page now: one pass instead of a fault per 4 KiB page.
+        void* mapping =
+            ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE | MAP_POPULATE, file.get(), 0);
+        if (mapping != MAP_FAILED) {
+            mapping_ = mapping;
+            return;
+        }
+    }
+    size_ = 0;
+    fallback_ = readTextFile(path, label);
+}
+
+MappedText::~MappedText() {
+    if (mapping_ != nullptr) {
+        ::munmap(mapping_, size_);
+    }
 }
 
 std::string_view checkTextEncoding(std::string_view raw, const std::string& label) {

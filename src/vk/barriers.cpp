@@ -1,14 +1,19 @@
 #include "vk/barriers.hpp"
 
+#include <array>
 #include <cstdint>
-#include <vector>
+#include <stdexcept>
 
 namespace shadelab::vk {
 
 void barrier(VkCommandBuffer commands, std::initializer_list<ImageBarrier> images,
              std::initializer_list<BufferBarrier> buffers) {
-    std::vector<VkImageMemoryBarrier2> imageBarriers;
-    imageBarriers.reserve(images.size());
+    // Fixed-size arrays: recording a frame must not allocate.
+    if (images.size() > kMaxBarriers || buffers.size() > kMaxBarriers) {
+        throw std::invalid_argument("too many barriers in one vk::barrier call");
+    }
+    std::array<VkImageMemoryBarrier2, kMaxBarriers> imageBarriers{};
+    std::uint32_t imageCount = 0;
     for (const auto& image : images) {
         VkImageMemoryBarrier2 b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
         b.srcStageMask = image.srcStage;
@@ -21,10 +26,10 @@ void barrier(VkCommandBuffer commands, std::initializer_list<ImageBarrier> image
         b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
         b.image = image.image;
         b.subresourceRange = {image.aspect, 0, 1, 0, 1};
-        imageBarriers.push_back(b);
+        imageBarriers[imageCount++] = b;
     }
-    std::vector<VkBufferMemoryBarrier2> bufferBarriers;
-    bufferBarriers.reserve(buffers.size());
+    std::array<VkBufferMemoryBarrier2, kMaxBarriers> bufferBarriers{};
+    std::uint32_t bufferCount = 0;
     for (const auto& buffer : buffers) {
         VkBufferMemoryBarrier2 b{VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER_2};
         b.srcStageMask = buffer.srcStage;
@@ -36,12 +41,12 @@ void barrier(VkCommandBuffer commands, std::initializer_list<ImageBarrier> image
         b.buffer = buffer.buffer;
         b.offset = 0;
         b.size = VK_WHOLE_SIZE;
-        bufferBarriers.push_back(b);
+        bufferBarriers[bufferCount++] = b;
     }
     VkDependencyInfo dependency{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-    dependency.imageMemoryBarrierCount = static_cast<std::uint32_t>(imageBarriers.size());
+    dependency.imageMemoryBarrierCount = imageCount;
     dependency.pImageMemoryBarriers = imageBarriers.data();
-    dependency.bufferMemoryBarrierCount = static_cast<std::uint32_t>(bufferBarriers.size());
+    dependency.bufferMemoryBarrierCount = bufferCount;
     dependency.pBufferMemoryBarriers = bufferBarriers.data();
     vkCmdPipelineBarrier2(commands, &dependency);
 }

@@ -2,6 +2,7 @@
 
 #include <volk.h>
 
+#include <cstddef>
 #include <initializer_list>
 
 namespace shadelab::vk {
@@ -26,6 +27,8 @@ struct BufferBarrier {
     VkPipelineStageFlags2 dstStage = VK_PIPELINE_STAGE_2_NONE;
     VkAccessFlags2 dstAccess = VK_ACCESS_2_NONE;
 };
+
+inline constexpr std::size_t kMaxBarriers = 4;  // of each kind per call
 
 void barrier(VkCommandBuffer commands, std::initializer_list<ImageBarrier> images,
              std::initializer_list<BufferBarrier> buffers = {});

@@ -11,10 +11,20 @@ BINARY = None  # set by main() from argv[1]
 SOURCE_DIR = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
 
+# The tests' mesh cache lives in a folder of their own, never in the user's ~/.cache.
+CACHE_HOME = tempfile.mkdtemp(prefix="shadelab-test-cache-")
+
+
+def test_environment(extra=None):
+    env = dict(os.environ, XDG_CACHE_HOME=CACHE_HOME)
+    env.update(extra or {})
+    return env
+
+
 def run(*args, timeout=300, env=None, cwd=None):
     """Runs shadelab with `args`; returns the CompletedProcess (text output)."""
     return subprocess.run([BINARY, *args], capture_output=True, text=True, timeout=timeout,
-                          env=env, cwd=cwd)
+                          env=env or test_environment(), cwd=cwd)
 
 
 def read_pfm(path):

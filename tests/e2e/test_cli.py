@@ -1,5 +1,6 @@
 """The command-line contract: options, exit codes, images written, validation."""
 import filecmp
+import json
 import os
 
 import common
@@ -132,6 +133,38 @@ class CommandLine(common.TempDirTestCase):
                     continue  # no geometry here
                 for c in range(3):
                     self.assertAlmostEqual(d[y][x][c], a[y][x][c] + e[y][x][c], places=6)
+
+    def test_bench_reports_gpu_cpu_and_load_times(self):
+        city = os.path.join(self.temp, "city")
+        self.assertEqual(run("generate-city", city, "--triangles", "20000", "--materials", "12")
+                         .returncode, 0)
+        report = self.path("bench.json")
+        for expected_hit in (False, True):  # the second run reads the mesh cache
+            result = run("bench", os.path.join(city, "city.obj"), "--frames", "5", "--warmup",
+                         "2", "--size", "64x48", "--lights", "8", "--json", report, "--validation")
+            self.assertEqual(result.returncode, 0, result.stderr)
+            self.assertIn("frames per second", result.stdout)
+            with open(report) as f:
+                data = json.load(f)
+            self.assertEqual(data["load"]["cache_hit"], expected_hit)
+            for key in ("read_ms", "process_ms", "upload_ms"):
+                self.assertGreaterEqual(data["load"][key], 0.0)
+            self.assertEqual(data["resolution"], {"width": 64, "height": 48})
+            self.assertGreaterEqual(data["scene"]["triangles"], 20000)
+            self.assertEqual(data["scene"]["materials"], 13)  # 12 and the street
+            self.assertEqual(data["lights"], 8)
+            self.assertIn("name", data["device"])
+            self.assertTrue(data["git_commit"])
+            self.assertEqual(data["cpu_ms"]["record"]["samples"], 5)
+            if data["gpu_ms"] is not None:  # lavapipe has timestamps too
+                self.assertGreater(data["gpu_ms"]["frame"]["median"], 0.0)
+                self.assertEqual(data["gpu_ms"]["frame"]["samples"], 5)
+        self.assertIn("shadelab: bench frame", result.stderr)  # progress on stderr
+        no_cache = run("bench", os.path.join(city, "city.obj"), "--frames", "1", "--warmup", "0",
+                       "--size", "16x16", "--no-cache", "--json", report)
+        self.assertEqual(no_cache.returncode, 0, no_cache.stderr)
+        with open(report) as f:
+            self.assertFalse(json.load(f)["load"]["cache_hit"])
 
     def test_missing_scene_is_an_input_error(self):
         result = run("render", os.path.join(self.temp, "missing.obj"), "-o", self.path("x.png"))

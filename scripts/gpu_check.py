@@ -1,0 +1,95 @@
+"""GPU tests plus the standard benchmark set, on the best Vulkan device present."""
+import argparse
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import time
+
+parser = argparse.ArgumentParser()
+parser.add_argument("--binary", required=True)
+parser.add_argument("--gpu-tests", required=True)
+parser.add_argument("--out", default=os.path.join(os.path.dirname(os.path.dirname(
+    os.path.abspath(__file__))), "out", "gpu-check"))
+parser.add_argument("--quick", action="store_true", help="a few benchmarks only (smoke test)")
+parser.add_argument("--skip-tests", action="store_true")
+options = parser.parse_args()
+os.makedirs(options.out, exist_ok=True)
+work = tempfile.mkdtemp(prefix="shadelab-gpu-check-")
+env = dict(os.environ, XDG_CACHE_HOME=os.path.join(work, "cache"))
+
+
+def log(text):
+    print(text, flush=True)
+
+
+# ---- GPU tests ------------------------------------------------------------------------
+failed = False
+if not options.skip_tests:
+    started = time.time()
+    result = subprocess.run([options.gpu_tests, "--gtest_brief=1"], env=env, capture_output=True,
+                            text=True)
+    with open(os.path.join(options.out, "gpu-tests.log"), "w") as f:
+        f.write(result.stdout + result.stderr)
+    summary = [line for line in result.stdout.splitlines() if line.startswith("[  ")][-3:]
+    log("GPU tests: exit %d in %.0f s; %s" % (result.returncode, time.time() - started,
+                                              " | ".join(summary)))
+    failed = result.returncode != 0
+
+# ---- Benchmarks -----------------------------------------------------------------------
+def device_type():
+    out = subprocess.run([options.binary, "bench", "--frames", "1", "--warmup", "0", "--size",
+                          "16x16", "--json", os.path.join(work, "probe.json")], env=env,
+                         capture_output=True, text=True)
+    if out.returncode != 0:
+        sys.exit("bench failed: " + out.stderr)
+    with open(os.path.join(work, "probe.json")) as f:
+        return json.load(f)["device"]["type"]
+
+
+gpu = device_type() in ("discrete GPU", "integrated GPU", "virtual GPU")
+city_dir = os.path.join(work, "city")
+subprocess.run([options.binary, "generate-city", city_dir, "--triangles", "1000000", "--materials",
+                "128"], check=True, stdout=subprocess.DEVNULL)
+scenes = {"materialtest": [], "city": [os.path.join(city_dir, "city.obj")]}
+sizes = ["1280x720", "1920x1080"] + (["3840x2160"] if gpu else [])
+shadings = ["blinn-phong", "pbr", "pbr-custom"]
+light_counts = ["1", "8", "64"]
+frames, warmup = ("120", "20") if gpu else ("12", "3")
+if options.quick:
+    sizes, shadings, light_counts = sizes[:1], ["pbr"], ["1", "8"]
+
+runs = []
+for scene, scene_args in scenes.items():
+    # The first load of the city parses it and fills the cache: record both.
+    for size in sizes:
+        configs = [(s, n, "final") for s in shadings for n in light_counts]
+        configs.append(("pbr", "1", "normal"))  # the floor: same geometry, trivial shading
+        for shading, lights, view in configs:
+            name = "%s-%s-%s-%sl-%s" % (scene, size, shading, lights, view)
+            path = os.path.join(options.out, name + ".json")
+            command = [options.binary, "bench", *scene_args, "--size", size, "--shading", shading,
+                       "--lights", lights, "--view", view, "--frames", frames, "--warmup", warmup,
+                       "--json", path]
+            result = subprocess.run(command, env=env, capture_output=True, text=True)
+            if result.returncode != 0:
+                log("FAILED %s: %s" % (name, result.stderr.strip().splitlines()[-1:]))
+                failed = True
+                continue
+            with open(path) as f:
+                report = json.load(f)
+            runs.append(report)
+            with open(os.path.join(options.out, "summary.json"), "w") as f:
+                json.dump(runs, f, indent=1)  # after every run: a cut-off run keeps its results
+            gpu_ms = report["gpu_ms"]["frame"]["median"] if report["gpu_ms"] else float("nan")
+            log("%-55s GPU %8.3f ms  CPU %6.3f ms  interval %8.3f ms  load %s" % (
+                name, gpu_ms, report["cpu_ms"]["record"]["median"],
+                report["cpu_ms"]["frame_interval"]["median"],
+                "cache %.0f ms" % report["load"]["read_ms"] if report["load"]["cache_hit"]
+                else "parse %.0f + %.0f ms" % (report["load"]["read_ms"], report["load"]["process_ms"])))
+
+with open(os.path.join(options.out, "summary.json"), "w") as f:
+    json.dump(runs, f, indent=1)
+log("wrote %d benchmark reports to %s" % (len(runs), options.out))
+sys.exit(1 if failed else 0)

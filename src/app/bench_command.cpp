@@ -1,0 +1,201 @@
+// `shadelab bench`: renders headless for a number of frames and reports GPU pass times from
+// timestamp queries, CPU times per frame and the load split, as a table and optionally JSON.
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+
+#include "app/commands.hpp"
+#include "app/session.hpp"
+#include "render/headless.hpp"
+#include "render/views.hpp"
+#include "util/build_info.hpp"
+#include "util/errors.hpp"
+#include "util/statistics.hpp"
+#include "vk/context.hpp"
+#include "vk/device_select.hpp"
+
+namespace shadelab {
+
+namespace {
+
+struct BenchResults {
+    Summary gpuScene;
+    Summary gpuOutput;
+    Summary gpuFrame;
+    Summary cpuRecord;
+    Summary frameInterval;
+    double fps = 0.0;
+    bool gpuTimes = false;
+};
+
+std::string jsonString(const std::string& text) {
+    std::string out = "\"";
+    for (const char c : text) {
+        if (c == '"' || c == '\\') {
+            out += '\\';
+            out += c;
+        } else if (static_cast<unsigned char>(c) < 0x20) {
+            char escaped[8];
+            std::snprintf(escaped, sizeof(escaped), "\\u%04x", c);
+            out += escaped;
+        } else {
+            out += c;
+        }
+    }
+    return out + "\"";
+}
+
+std::string jsonSummary(const Summary& s) {
+    char buffer[256];
+    std::snprintf(buffer, sizeof(buffer),
+                  "{\"median\": %.6f, \"p95\": %.6f, \"mean\": %.6f, \"min\": %.6f, \"max\": %.6f, "
+                  "\"samples\": %zu}",
+                  s.median, s.p95, s.mean, s.min, s.max, s.count);
+    return buffer;
+}
+
+void writeJson(const std::filesystem::path& path, const BenchCommand& command,
+               const vk::Context& context, const Session& session, const Renderer& renderer,
+               const BenchResults& results) {
+    const Scene& scene = session.scene();
+    const vk::DeviceInfo& device = context.info();
+    std::ofstream out(path, std::ios::trunc);
+    out << "{\n";
+    out << "  \"git_commit\": " << jsonString(gitCommit()) << ",\n";
+    out << "  \"device\": {\"name\": " << jsonString(device.name)
+        << ", \"driver\": " << jsonString(device.driver)
+        << ", \"type\": " << jsonString(vk::deviceTypeName(device.type))
+        << ", \"timestamp_period_ns\": " << device.limits.timestampPeriod
+        << ", \"timestamp_valid_bits\": " << device.timestampValidBits << "},\n";
+    out << "  \"resolution\": {\"width\": " << command.size.width
+        << ", \"height\": " << command.size.height << "},\n";
+    out << "  \"shading\": "
+        << jsonString(describeModel(session.shading().model, session.shading().terms))
+        << ",\n  \"view\": " << jsonString(std::string(viewInfo(session.shading().view).name))
+        << ",\n  \"lights\": " << session.lights().size() << ",\n";
+    out << "  \"scene\": {\"name\": " << jsonString(scene.name)
+        << ", \"vertices\": " << scene.vertices.size()
+        << ", \"triangles\": " << scene.triangleCount()
+        << ", \"materials\": " << scene.materials.size()
+        << ", \"draw_calls\": " << scene.draws.size() << "},\n";
+    out << "  \"frames\": " << command.frames << ",\n  \"warmup\": " << command.warmup << ",\n";
+    out << "  \"load\": {\"cache_hit\": " << (scene.load.cacheHit ? "true" : "false")
+        << ", \"read_ms\": " << scene.load.readMs << ", \"process_ms\": " << scene.load.processMs
+        << ", \"upload_ms\": " << renderer.uploadMilliseconds() << "},\n";
+    out << "  \"gpu_ms\": ";
+    if (results.gpuTimes) {
+        out << "{\"scene_pass\": " << jsonSummary(results.gpuScene)
+            << ", \"output_pass\": " << jsonSummary(results.gpuOutput)
+            << ", \"frame\": " << jsonSummary(results.gpuFrame) << "},\n";
+    } else {
+        out << "null,\n";
+    }
+    out << "  \"cpu_ms\": {\"record\": " << jsonSummary(results.cpuRecord)
+        << ", \"frame_interval\": " << jsonSummary(results.frameInterval) << "},\n";
+    out << "  \"fps\": " << results.fps << "\n}\n";
+    if (!out.flush()) {
+        throw UserError(path.string() + ": cannot be written");
+    }
+}
+
+void printRow(const char* name, const Summary& s) {
+    std::printf("  %-20s %10.3f %10.3f\n", name, s.median, s.p95);
+}
+
+void bench(const BenchCommand& command, const std::shared_ptr<vk::ValidationLog>& log) {
+    vk::ContextOptions contextOptions;
+    contextOptions.validation = command.device.validation;
+    contextOptions.deviceSelector = command.device.device;
+    contextOptions.log = log;
+    const vk::Context context(contextOptions);
+    Session session(command.scene);
+    const VkExtent2D extent{command.size.width, command.size.height};
+    HeadlessRenderer headless(context, session.scene(), extent);
+    const float aspect = float(extent.width) / float(extent.height);
+
+    using Clock = std::chrono::steady_clock;
+    const int total = command.warmup + command.frames;
+    std::vector<double> gpuScene, gpuOutput, gpuFrame, cpuRecord, intervals;
+    std::vector<Clock::time_point> starts;
+    starts.reserve(std::size_t(total));
+    int lastProgress = -1;
+    headless.render(
+        [&](int frame) {
+            starts.push_back(Clock::now());
+            const int percent = 100 * (frame + 1) / total;
+            if (percent / 10 != lastProgress / 10) {
+                std::fprintf(stderr, "\rshadelab: bench frame %d/%d (%d%%)", frame + 1, total,
+                             percent);
+                std::fflush(stderr);
+                lastProgress = percent;
+            }
+            return session.frameInput(aspect);
+        },
+        total,
+        [&](const HeadlessRenderer::FrameReport& report) {
+            if (report.frame < command.warmup) {
+                return;
+            }
+            cpuRecord.push_back(report.cpuMs);
+            if (report.gpu) {
+                gpuScene.push_back(report.gpu->scenePass);
+                gpuOutput.push_back(report.gpu->outputPass);
+                gpuFrame.push_back(report.gpu->total);
+            }
+        });
+    std::fprintf(stderr, "\n");
+    for (std::size_t i = std::size_t(command.warmup) + 1; i < starts.size(); ++i) {
+        intervals.push_back(
+            std::chrono::duration<double, std::milli>(starts[i] - starts[i - 1]).count());
+    }
+
+    BenchResults results;
+    results.gpuTimes = !gpuFrame.empty();
+    results.gpuScene = summarize(gpuScene);
+    results.gpuOutput = summarize(gpuOutput);
+    results.gpuFrame = summarize(gpuFrame);
+    results.cpuRecord = summarize(cpuRecord);
+    results.frameInterval = summarize(intervals);
+    results.fps = results.frameInterval.median > 0 ? 1000.0 / results.frameInterval.median : 0.0;
+
+    const Scene& scene = session.scene();
+    std::printf("shadelab bench: %s, %ux%u, %s, view %s, %zu light%s, %d frames (+%d warm-up)\n",
+                scene.name.c_str(), extent.width, extent.height,
+                describeModel(session.shading().model, session.shading().terms).c_str(),
+                std::string(viewInfo(session.shading().view).name).c_str(), session.lights().size(),
+                session.lights().size() == 1 ? "" : "s", command.frames, command.warmup);
+    std::printf("device: %s (%s), commit %s\n", context.info().name.c_str(),
+                context.info().driver.c_str(), gitCommit());
+    std::printf("scene: %zu vertices, %zu triangles, %zu materials, %zu draw calls\n",
+                scene.vertices.size(), scene.triangleCount(), scene.materials.size(),
+                scene.draws.size());
+    std::printf("  %-20s %10s %10s\n", "", "median", "p95");
+    if (results.gpuTimes) {
+        printRow("GPU scene pass ms", results.gpuScene);
+        printRow("GPU output pass ms", results.gpuOutput);
+        printRow("GPU frame ms", results.gpuFrame);
+    } else {
+        std::printf("  GPU times: not available (the queue has no timestamp support)\n");
+    }
+    printRow("CPU record ms", results.cpuRecord);
+    printRow("frame interval ms", results.frameInterval);
+    std::printf("  %-20s %10.1f\n", "frames per second", results.fps);
+    std::printf("load: %s %.1f ms, process %.1f ms, upload %.1f ms\n",
+                scene.load.cacheHit ? "cache read" : "parse", scene.load.readMs,
+                scene.load.processMs, headless.renderer().uploadMilliseconds());
+    if (!command.json.empty()) {
+        writeJson(command.json, command, context, session, headless.renderer(), results);
+        std::printf("wrote %s\n", command.json.string().c_str());
+    }
+}
+
+}  // namespace
+
+int runBench(const BenchCommand& command) {
+    const auto log = std::make_shared<vk::ValidationLog>();
+    bench(command, log);
+    return reportValidation(command.device.validation, *log);
+}
+
+}  // namespace shadelab

@@ -1,0 +1,336 @@
+#include "scene/mesh_cache.hpp"
+
+#include <unistd.h>
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <stdexcept>
+#include <type_traits>
+#include <vector>
+
+#include "util/errors.hpp"
+#include "util/hash.hpp"
+
+namespace shadelab {
+
+namespace {
+
+constexpr char kMagic[8] = {'S', 'H', 'L', 'B', 'M', 'E', 'S', 'H'};
+constexpr std::uint32_t kFormatVersion = 1;
+
+struct Header {
+    char magic[8];
+    std::uint32_t formatVersion;
+    std::uint32_t loaderVersion;
+    std::uint64_t objHash;
+    std::uint64_t objSize;
+    std::uint64_t metadataBytes;
+    std::uint64_t metadataHash;
+    std::uint64_t vertexCount;
+    std::uint64_t vertexHash;
+    std::uint64_t indexCount;
+    std::uint64_t indexHash;
+};
+static_assert(std::is_trivially_copyable_v<Header> && sizeof(Header) == 80);
+static_assert(sizeof(Vertex) == 24, "the cache stores vertices as 6 floats");
+
+// The metadata section, written and read field by field.
+class Writer {
+  public:
+    template <typename T>
+    void put(const T& value) {
+        static_assert(std::is_trivially_copyable_v<T>);
+        const auto* p = reinterpret_cast<const char*>(&value);
+        bytes_.insert(bytes_.end(), p, p + sizeof(T));
+    }
+    void putString(const std::string& text) {
+        put<std::uint64_t>(text.size());
+        bytes_.insert(bytes_.end(), text.begin(), text.end());
+    }
+    const std::vector<char>& bytes() const { return bytes_; }
+
+  private:
+    std::vector<char> bytes_;
+};
+
+struct Truncated : std::runtime_error {
+    Truncated() : std::runtime_error("truncated") {}
+};
+
+class Reader {
+  public:
+    explicit Reader(const std::vector<char>& bytes) : bytes_(bytes) {}
+    template <typename T>
+    T get() {
+        static_assert(std::is_trivially_copyable_v<T>);
+        need(sizeof(T));
+        T value;
+        std::memcpy(&value, bytes_.data() + offset_, sizeof(T));
+        offset_ += sizeof(T);
+        return value;
+    }
+    std::string getString() {
+        const auto size = get<std::uint64_t>();
+        need(size);
+        std::string text(bytes_.data() + offset_, size);
+        offset_ += size;
+        return text;
+    }
+    // A count of elements of `elementBytes` each that must fit in what is left.
+    std::uint64_t getCount(std::size_t elementBytes) {
+        const auto count = get<std::uint64_t>();
+        if (count > (bytes_.size() - offset_) / elementBytes) {
+            throw Truncated();
+        }
+        return count;
+    }
+    bool atEnd() const { return offset_ == bytes_.size(); }
+
+  private:
+    void need(std::uint64_t size) const {
+        if (size > bytes_.size() - offset_) {
+            throw Truncated();
+        }
+    }
+    const std::vector<char>& bytes_;
+    std::size_t offset_ = 0;
+};
+
+std::vector<char> metadataOf(const Scene& scene) {
+    Writer out;
+    out.putString(scene.name);
+    out.put<std::uint64_t>(scene.warnings.size());
+    for (const auto& warning : scene.warnings) {
+        out.putString(warning);
+    }
+    out.put<std::uint64_t>(scene.materialFiles.size());
+    for (const auto& file : scene.materialFiles) {
+        out.putString(file.path);
+        out.put<std::uint8_t>(file.present ? 1 : 0);
+        out.put<std::uint64_t>(file.hash);
+    }
+    out.put<std::uint64_t>(scene.materials.size());
+    for (const auto& m : scene.materials) {
+        out.putString(m.name);
+        out.put(m.diffuse);
+        out.put(m.specular);
+        out.put(m.emissive);
+        out.put(m.shininess);
+        out.put(m.metalness);
+    }
+    out.put<std::uint64_t>(scene.draws.size());
+    for (const auto& draw : scene.draws) {
+        out.put(draw);
+    }
+    out.put(scene.bounds);
+    return out.bytes();
+}
+
+void readMetadata(const std::vector<char>& bytes, Scene& scene) {
+    Reader in(bytes);
+    scene.name = in.getString();
+    scene.warnings.resize(in.getCount(8));
+    for (auto& warning : scene.warnings) {
+        warning = in.getString();
+    }
+    scene.materialFiles.resize(in.getCount(17));
+    for (auto& file : scene.materialFiles) {
+        file.path = in.getString();
+        file.present = in.get<std::uint8_t>() != 0;
+        file.hash = in.get<std::uint64_t>();
+    }
+    scene.materials.resize(in.getCount(8 + 44));
+    for (auto& m : scene.materials) {
+        m.name = in.getString();
+        m.diffuse = in.get<glm::vec3>();
+        m.specular = in.get<glm::vec3>();
+        m.emissive = in.get<glm::vec3>();
+        m.shininess = in.get<float>();
+        m.metalness = in.get<float>();
+    }
+    scene.draws.resize(in.getCount(sizeof(DrawRange)));
+    for (auto& draw : scene.draws) {
+        draw = in.get<DrawRange>();
+    }
+    scene.bounds = in.get<Bounds>();
+    if (!in.atEnd()) {
+        throw Truncated();  // trailing bytes: not what this version writes
+    }
+}
+
+// True if every MTL file still has the content (or absence) the entry was built from.
+bool materialFilesUnchanged(const Scene& scene) {
+    for (const auto& file : scene.materialFiles) {
+        std::ifstream in(file.path, std::ios::binary);
+        if (!in) {
+            if (file.present) {
+                return false;
+            }
+            continue;
+        }
+        if (!file.present) {
+            return false;
+        }
+        const std::string text((std::istreambuf_iterator<char>(in)),
+                               std::istreambuf_iterator<char>());
+        if (hash64(text) != file.hash) {
+            return false;
+        }
+    }
+    return true;
+}
+
+template <typename T>
+bool readArray(std::ifstream& in, std::vector<T>& out, std::uint64_t count) {
+    out.resize(count);
+    in.read(reinterpret_cast<char*>(out.data()), std::streamsize(count * sizeof(T)));
+    return bool(in);
+}
+
+}  // namespace
+
+std::optional<std::filesystem::path> MeshCache::defaultDirectory() {
+    if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg != nullptr && *xdg != '\0') {
+        return std::filesystem::path(xdg) / "shadelab";
+    }
+    if (const char* home = std::getenv("HOME"); home != nullptr && *home != '\0') {
+        return std::filesystem::path(home) / ".cache" / "shadelab";
+    }
+    return std::nullopt;
+}
+
+std::filesystem::path MeshCache::entryPath(const std::filesystem::path& objPath,
+                                           std::uint64_t objHash) const {
+    // The absolute path is part of the key: the same text in two folders may name different
+    // MTL files.
+    std::error_code error;
+    const std::string absolute =
+        std::filesystem::absolute(objPath, error).lexically_normal().string();
+    const std::uint64_t key = hash64(absolute, objHash ^ kLoaderVersion);
+    char name[32];
+    std::snprintf(name, sizeof(name), "%016llx.mesh", static_cast<unsigned long long>(key));
+    return directory_ / name;
+}
+
+std::optional<Scene> MeshCache::load(const std::filesystem::path& objPath, std::uint64_t objHash,
+                                     std::uint64_t objSize, std::string& problem) const {
+    const std::filesystem::path path = entryPath(objPath, objHash);
+    std::ifstream in(path, std::ios::binary);
+    if (!in) {
+        return std::nullopt;  // no entry yet: not a problem
+    }
+    const auto fail = [&](const char* why) {
+        problem = "mesh cache " + path.string() + " is " + why + "; rebuilding it";
+        return std::nullopt;
+    };
+    Header header{};
+    if (!in.read(reinterpret_cast<char*>(&header), sizeof(header))) {
+        return fail("truncated");
+    }
+    if (std::memcmp(header.magic, kMagic, sizeof(kMagic)) != 0) {
+        return fail("not a shadelab mesh cache");
+    }
+    if (header.formatVersion != kFormatVersion || header.loaderVersion != kLoaderVersion) {
+        return fail("from another shadelab version");
+    }
+    if (header.objHash != objHash || header.objSize != objSize) {
+        return fail("stale (built from a different OBJ)");
+    }
+    // Sizes come from the file: refuse counts the file cannot hold before allocating.
+    std::error_code error;
+    const std::uint64_t fileSize = std::filesystem::file_size(path, error);
+    if (error || header.metadataBytes > fileSize ||
+        header.vertexCount > fileSize / sizeof(Vertex) ||
+        header.indexCount > fileSize / sizeof(std::uint32_t) ||
+        sizeof(Header) + header.metadataBytes + header.vertexCount * sizeof(Vertex) +
+                header.indexCount * sizeof(std::uint32_t) !=
+            fileSize) {
+        return fail("truncated");
+    }
+    std::vector<char> metadata(header.metadataBytes);
+    Scene scene;
+    if (!in.read(metadata.data(), std::streamsize(metadata.size())) ||
+        !readArray(in, scene.vertices, header.vertexCount) ||
+        !readArray(in, scene.indices, header.indexCount)) {
+        return fail("truncated");
+    }
+    if (hash64(metadata.data(), metadata.size()) != header.metadataHash ||
+        hash64(scene.vertices.data(), scene.vertices.size() * sizeof(Vertex)) !=
+            header.vertexHash ||
+        hash64(scene.indices.data(), scene.indices.size() * sizeof(std::uint32_t)) !=
+            header.indexHash) {
+        return fail("corrupt (checksum mismatch)");
+    }
+    try {
+        readMetadata(metadata, scene);
+    } catch (const Truncated&) {
+        return fail("corrupt (malformed metadata)");
+    }
+    // The checksums only prove the file is what was written; the draws must still fit.
+    for (const DrawRange& draw : scene.draws) {
+        if (draw.firstIndex > scene.indices.size() ||
+            draw.indexCount > scene.indices.size() - draw.firstIndex ||
+            draw.materialIndex >= scene.materials.size()) {
+            return fail("corrupt (draw out of range)");
+        }
+    }
+    for (const std::uint32_t index : scene.indices) {
+        if (index >= scene.vertices.size()) {
+            return fail("corrupt (index out of range)");
+        }
+    }
+    if (!materialFilesUnchanged(scene)) {
+        return fail("stale (its MTL files changed)");
+    }
+    return scene;
+}
+
+void MeshCache::store(const std::filesystem::path& objPath, std::uint64_t objHash,
+                      std::uint64_t objSize, const Scene& scene) const {
+    std::error_code error;
+    std::filesystem::create_directories(directory_, error);
+    if (error) {
+        throw UserError("mesh cache folder " + directory_.string() +
+                        " cannot be created: " + error.message());
+    }
+    const std::vector<char> metadata = metadataOf(scene);
+    Header header{};
+    std::memcpy(header.magic, kMagic, sizeof(kMagic));
+    header.formatVersion = kFormatVersion;
+    header.loaderVersion = kLoaderVersion;
+    header.objHash = objHash;
+    header.objSize = objSize;
+    header.metadataBytes = metadata.size();
+    header.metadataHash = hash64(metadata.data(), metadata.size());
+    header.vertexCount = scene.vertices.size();
+    header.vertexHash = hash64(scene.vertices.data(), scene.vertices.size() * sizeof(Vertex));
+    header.indexCount = scene.indices.size();
+    header.indexHash = hash64(scene.indices.data(), scene.indices.size() * sizeof(std::uint32_t));
+
+    const std::filesystem::path path = entryPath(objPath, objHash);
+    const std::filesystem::path temporary =
+        path.string() + ".tmp" + std::to_string(static_cast<long>(::getpid()));
+    {
+        std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+        out.write(reinterpret_cast<const char*>(&header), sizeof(header));
+        out.write(metadata.data(), std::streamsize(metadata.size()));
+        out.write(reinterpret_cast<const char*>(scene.vertices.data()),
+                  std::streamsize(scene.vertices.size() * sizeof(Vertex)));
+        out.write(reinterpret_cast<const char*>(scene.indices.data()),
+                  std::streamsize(scene.indices.size() * sizeof(std::uint32_t)));
+        if (!out.flush()) {
+            const std::string reason = std::strerror(errno);
+            out.close();
+            std::filesystem::remove(temporary, error);
+            throw UserError("mesh cache " + path.string() + " cannot be written: " + reason);
+        }
+    }
+    std::filesystem::rename(temporary, path, error);
+    if (error) {
+        std::filesystem::remove(temporary, error);
+        throw UserError("mesh cache " + path.string() + " cannot be written: " + error.message());
+    }
+}
+
+}  // namespace shadelab

@@ -1,0 +1,155 @@
+// Steady-state frames do no heap allocation, write no descriptors and create no pipelines:
+// the frame loop only records commands and writes the per-frame buffers. Counted by
+// replacing the global allocation functions of this test program and wrapping volk's
+// function pointers.
+//
+// This is the one GPU test without the validation layer: the layer is C++ inside this
+// process and allocates on almost every Vulkan call, which would bury the count of our own
+// allocations. The same frames run under validation in every other GPU test.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include "app/session.hpp"
+#include "gpu_fixture.hpp"
+#include "render/headless.hpp"
+#include "shared/gpu_types.h"
+
+namespace {
+
+std::atomic<bool> countAllocations{false};
+std::atomic<int> allocations{0};
+
+void* allocate(std::size_t size) {
+    if (countAllocations.load(std::memory_order_relaxed)) {
+        allocations.fetch_add(1, std::memory_order_relaxed);
+    }
+    if (void* p = std::malloc(size == 0 ? 1 : size)) {
+        return p;
+    }
+    throw std::bad_alloc();
+}
+
+}  // namespace
+
+void* operator new(std::size_t size) {
+    return allocate(size);
+}
+void* operator new[](std::size_t size) {
+    return allocate(size);
+}
+void operator delete(void* p) noexcept {
+    std::free(p);
+}
+void operator delete[](void* p) noexcept {
+    std::free(p);
+}
+void operator delete(void* p, std::size_t) noexcept {
+    std::free(p);
+}
+void operator delete[](void* p, std::size_t) noexcept {
+    std::free(p);
+}
+
+namespace shadelab::testing {
+namespace {
+
+std::atomic<int> descriptorWrites{0};
+std::atomic<int> pipelinesCreated{0};
+PFN_vkUpdateDescriptorSets realUpdateDescriptorSets = nullptr;
+PFN_vkCreateGraphicsPipelines realCreateGraphicsPipelines = nullptr;
+
+VKAPI_ATTR void VKAPI_CALL countingUpdateDescriptorSets(VkDevice device, uint32_t writeCount,
+                                                        const VkWriteDescriptorSet* writes,
+                                                        uint32_t copyCount,
+                                                        const VkCopyDescriptorSet* copies) {
+    descriptorWrites += int(writeCount + copyCount);
+    realUpdateDescriptorSets(device, writeCount, writes, copyCount, copies);
+}
+
+VKAPI_ATTR VkResult VKAPI_CALL
+countingCreateGraphicsPipelines(VkDevice device, VkPipelineCache cache, uint32_t count,
+                                const VkGraphicsPipelineCreateInfo* infos,
+                                const VkAllocationCallbacks* allocator, VkPipeline* pipelines) {
+    pipelinesCreated += int(count);
+    return realCreateGraphicsPipelines(device, cache, count, infos, allocator, pipelines);
+}
+
+class SteadyState : public ::testing::Test {
+  protected:
+    void SetUp() override {
+        vk::ContextOptions options;
+        if (const char* device = std::getenv("SHADELAB_TEST_DEVICE")) {
+            options.deviceSelector = device;
+        }
+        context_ = std::make_unique<vk::Context>(options);
+        realUpdateDescriptorSets = vkUpdateDescriptorSets;
+        realCreateGraphicsPipelines = vkCreateGraphicsPipelines;
+        vkUpdateDescriptorSets = countingUpdateDescriptorSets;
+        vkCreateGraphicsPipelines = countingCreateGraphicsPipelines;
+    }
+    void TearDown() override {
+        vkUpdateDescriptorSets = realUpdateDescriptorSets;
+        vkCreateGraphicsPipelines = realCreateGraphicsPipelines;
+        context_.reset();
+    }
+    const vk::Context& context() const { return *context_; }
+
+  private:
+    std::unique_ptr<vk::Context> context_;
+};
+
+TEST_F(SteadyState, FramesAllocateNothingWriteNoDescriptorsCreateNoPipelines) {
+    SceneOptions options;
+    options.lightCount = 9;
+    options.lightMarkers = true;
+    Session session(options);  // the built-in scene, animated lights
+    HeadlessRenderer renderer(context(), session.scene(), {96, 64});
+    constexpr int kWarmup = 10;
+    constexpr int kMeasured = 100;
+    int countedAllocations = -1;
+    int countedWrites = -1;
+    int countedPipelines = -1;
+    renderer.render(
+        [&](int frame) {
+            if (frame == kWarmup) {
+                allocations = 0;
+                descriptorWrites = 0;
+                pipelinesCreated = 0;
+                countAllocations = true;
+            }
+            if (frame == kWarmup + kMeasured) {
+                countAllocations = false;
+                countedAllocations = allocations;
+                countedWrites = descriptorWrites;
+                countedPipelines = pipelinesCreated;
+            }
+            session.advance(1.0 / 60.0);  // the animation runs, as in the viewer
+            return session.frameInput(1.5f);
+        },
+        kWarmup + kMeasured + 1);
+    EXPECT_EQ(countedAllocations, 0);
+    EXPECT_EQ(countedWrites, 0);
+    EXPECT_EQ(countedPipelines, 0);
+    // The counters work: an allocation is counted, and so is a pipeline for a new view.
+    allocations = 0;
+    countAllocations = true;
+    int* volatile planted = new int(7);  // volatile: the pair must not be optimised away
+    delete planted;
+    countAllocations = false;
+    EXPECT_EQ(allocations, 1);
+    pipelinesCreated = 0;
+    renderer.render(
+        [&](int) {
+            FrameInput input = session.frameInput(1.5f);
+            input.shading.view = SL_VIEW_NORMAL;
+            return input;
+        },
+        1);
+    EXPECT_EQ(pipelinesCreated, 1);
+}
+
+}  // namespace
+}  // namespace shadelab::testing
