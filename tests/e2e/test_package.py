@@ -1,0 +1,101 @@
+"""The submission archive: scripts/package's file list, then the README's test command run from
+the unpacked archive alone, which must build everything and pass the whole suite."""
+import os
+import subprocess
+import tarfile
+import tempfile
+import unittest
+
+import common
+
+SOURCE = common.SOURCE_DIR
+# Set for the suite run inside the unpacked archive, so that run does not package itself again.
+NESTED = "SHADELAB_INSIDE_PACKAGE_TEST"
+
+REQUIRED = [
+    "README.md", "third_party.md", "premake5.lua", "CMakeLists.txt", "CMakePresets.json",
+    "shaders/BlinnPhong.vert", "shaders/BlinnPhong.frag", "shaders/PBR.vert", "shaders/PBR.frag",
+    "assets/materialtest.obj", "assets/materialtest.mtl", "scripts/test",
+]
+
+
+def forbidden(name):
+    """Why `name` (relative to shadelab/) must not be in the archive, or None."""
+    parts = name.split("/")
+    if parts[0] in ("build", "out"):
+        return "build output"
+    if ".git" in parts:
+        return "version control"
+    if name.endswith((".spv", ".o")) or parts[-1] == "CMakeCache.txt":
+        return "build output"
+    return None
+
+
+def git(*args):
+    return subprocess.run(["git", "-C", SOURCE, *args], capture_output=True, text=True,
+                          check=True).stdout
+
+
+@unittest.skipIf(os.environ.get(NESTED), "already inside the package test's own run")
+@unittest.skipUnless(os.path.isdir(os.path.join(SOURCE, ".git")) or
+                     os.path.isfile(os.path.join(SOURCE, ".git")),
+                     "not a git checkout: the archive is built from git's file list")
+class Package(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls._temp = tempfile.TemporaryDirectory(prefix="shadelab-package-")
+        cls.temp = cls._temp.name
+        dirty = git("status", "--porcelain", "--untracked-files=no").strip() != ""
+        command = [os.path.join(SOURCE, "scripts", "package"), "--output-dir", cls.temp]
+        if dirty:
+            command.append("--allow-dirty")
+        result = subprocess.run(command, capture_output=True, text=True, timeout=120)
+        if result.returncode != 0:
+            raise AssertionError(f"scripts/package failed:\n{result.stderr}")
+        cls.archive = result.stdout.strip().splitlines()[-1]
+        with tarfile.open(cls.archive) as tar:
+            cls.members = tar.getmembers()
+
+    @classmethod
+    def tearDownClass(cls):
+        cls._temp.cleanup()
+
+    def test_archive_is_named_after_the_commit(self):
+        short_hash = git("rev-parse", "--short", "HEAD").strip()
+        self.assertEqual(os.path.basename(self.archive), f"shadelab-{short_hash}.tar.gz")
+
+    def test_archive_holds_the_tracked_files_and_nothing_else(self):
+        names = set()
+        for member in self.members:
+            self.assertTrue(member.name.startswith("shadelab/"), member.name)
+            name = member.name[len("shadelab/"):]
+            self.assertIsNone(forbidden(name), name)
+            names.add(name)
+        for name in REQUIRED:
+            self.assertIn(name, names)
+        tracked = {name for name in git("ls-files", "-z").split("\0")
+                   if name and os.path.lexists(os.path.join(SOURCE, name))
+                   and os.path.basename(name) not in (".gitignore", ".gitattributes", ".gitmodules")}
+        self.assertEqual(names, tracked)
+
+    def test_unpacked_archive_builds_and_passes_the_whole_suite(self):
+        unpacked = tempfile.TemporaryDirectory(prefix="shadelab-unpacked-")
+        self.addCleanup(unpacked.cleanup)
+        with tarfile.open(self.archive) as tar:
+            # the "data" filter (where Python has it) refuses links and paths out of the folder
+            safe = {"filter": "data"} if hasattr(tarfile, "data_filter") else {}
+            tar.extractall(unpacked.name, **safe)
+        root = os.path.join(unpacked.name, "shadelab")
+        env = dict(os.environ, **{NESTED: "1"})
+        # A fresh configure and build of everything (about 2 minutes on 2 cores), then ctest;
+        # the time limit stays below CTest's 600 s so that a slow run still shows its output.
+        result = subprocess.run([os.path.join(root, "scripts", "test")], cwd=root, env=env,
+                                stdin=subprocess.DEVNULL, capture_output=True, text=True,
+                                timeout=540)
+        output = result.stdout + result.stderr
+        self.assertEqual(result.returncode, 0, output[-6000:])
+        self.assertIn("100% tests passed", output, output[-6000:])
+
+
+if __name__ == "__main__":
+    common.main()
