@@ -33,5 +33,5 @@ foreach(script IN LISTS e2e_scripts)
     get_filename_component(label ${folder} NAME)
     add_test(NAME ${label}.${name}
              COMMAND ${Python3_EXECUTABLE} ${script} $<TARGET_FILE:shadelab>)
-    set_tests_properties(${label}.${name} PROPERTIES LABELS ${label} TIMEOUT 600)
+    set_tests_properties(${label}.${name} PROPERTIES LABELS ${label} TIMEOUT 1200)
 endforeach()

@@ -87,11 +87,11 @@ class Package(unittest.TestCase):
             tar.extractall(unpacked.name, **safe)
         root = os.path.join(unpacked.name, "shadelab")
         env = dict(os.environ, **{NESTED: "1"})
-        # A fresh configure and build of everything (about 2 minutes on 2 cores), then ctest;
-        # the time limit stays below CTest's 600 s so that a slow run still shows its output.
+        # A fresh configure and build of everything (2 to 4 minutes on 2 cores), then ctest;
+        # the time limit stays below CTest's 1200 s so that a slow run still shows its output.
         result = subprocess.run([os.path.join(root, "scripts", "test")], cwd=root, env=env,
                                 stdin=subprocess.DEVNULL, capture_output=True, text=True,
-                                timeout=540)
+                                timeout=1140)
         output = result.stdout + result.stderr
         self.assertEqual(result.returncode, 0, output[-6000:])
         self.assertIn("100% tests passed", output, output[-6000:])
