@@ -110,8 +110,11 @@ workspace "shadelab"
         optimize "Speed"
         defines { "NDEBUG" }
 
+    -- The ImGui Vulkan backend loads its functions through volk (Dependencies.cmake).
+    defines { "IMGUI_IMPL_VULKAN_NO_PROTOTYPES" }
     filter "system:not windows"
-        externalincludedirs { "/usr/include/stb" } -- Debian's libstb-dev (pkg-config stb)
+        -- Debian's libstb-dev and libimgui-dev (pkg-config stb, imgui)
+        externalincludedirs { "/usr/include/stb", "/usr/include/imgui", "/usr/include/imgui/backends" }
         buildoptions { "-Wall", "-Wextra", "-Wpedantic", "-Wshadow", "-Wno-missing-field-initializers" }
     filter "system:windows"
         architecture "x86_64"
@@ -125,11 +128,11 @@ workspace "shadelab"
 
 -- Programs link shadelab_core and volk, then the system libraries (in this order, for GNU ld).
 local function link_shadelab_core()
-    links { "shadelab_core", "volk" }
+    links { "shadelab_core", "imgui_backends", "volk" }
     filter "system:not windows"
-        links { "glfw", "tinyobjloader", "meshoptimizer", "stb", "dl", "pthread" }
+        links { "imgui", "glfw", "tinyobjloader", "meshoptimizer", "stb", "dl", "pthread" }
     filter "system:windows"
-        links { "glfw3", "tinyobjloader", "meshoptimizer" }
+        links { "imgui", "glfw3", "tinyobjloader", "meshoptimizer" }
     filter {}
 end
 
@@ -163,6 +166,17 @@ project "volk"
     language "C"
     location "build/premake"
     files { volk_dir .. "/volk.c" }
+    warnings "Off"
+
+-- Dear ImGui's GLFW and Vulkan backends: Debian ships them only as sources in libimgui-dev,
+-- compiled from where the package installs them (vcpkg's imgui port, with its glfw-binding and
+-- vulkan-binding features, installs the same files under include/ and src/ of --deps).
+local imgui_backends_dir = os.istarget("windows") and (deps .. "/src/imgui/backends")
+                           or "/usr/share/doc/libimgui-dev/examples/backends"
+project "imgui_backends"
+    kind "StaticLib"
+    location "build/premake"
+    files { imgui_backends_dir .. "/imgui_impl_glfw.cpp", imgui_backends_dir .. "/imgui_impl_vulkan.cpp" }
     warnings "Off"
 
 -- Everything but main(), so the tests link exactly the code that ships (as in CMake).

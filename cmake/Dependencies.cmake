@@ -19,5 +19,19 @@ target_compile_definitions(volk PUBLIC VK_NO_PROTOTYPES)
 target_link_libraries(volk PUBLIC Vulkan::Headers ${CMAKE_DL_LIBS})
 set_target_properties(volk PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
+# Dear ImGui: the core from Debian's libimgui.a; its GLFW and Vulkan backends ship only as
+# sources in the same package, compiled here from where Debian installs them (not copied).
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+set(IMGUI_BACKENDS_DIR /usr/share/doc/libimgui-dev/examples/backends)
+find_file(IMGUI_VULKAN_BACKEND imgui_impl_vulkan.cpp PATHS ${IMGUI_BACKENDS_DIR} NO_DEFAULT_PATH REQUIRED)
+find_file(IMGUI_GLFW_BACKEND imgui_impl_glfw.cpp PATHS ${IMGUI_BACKENDS_DIR} NO_DEFAULT_PATH REQUIRED)
+add_library(imgui_backends STATIC ${IMGUI_VULKAN_BACKEND} ${IMGUI_GLFW_BACKEND})
+target_include_directories(imgui_backends SYSTEM PUBLIC /usr/include/imgui/backends)
+# The Vulkan backend loads its entry points through ImGui_ImplVulkan_LoadFunctions, so it
+# works with volk (no prototypes from the loader).
+target_compile_definitions(imgui_backends PUBLIC IMGUI_IMPL_VULKAN_NO_PROTOTYPES VK_NO_PROTOTYPES)
+target_compile_options(imgui_backends PRIVATE -w)  # third-party code: not ours to warn about
+target_link_libraries(imgui_backends PUBLIC PkgConfig::IMGUI glfw Vulkan::Headers)
+
 add_library(cli11 INTERFACE)
 target_include_directories(cli11 SYSTEM INTERFACE ${CLI11_INCLUDE_DIR})

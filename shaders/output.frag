@@ -6,6 +6,9 @@
 
 layout(set = 0, binding = SL_BINDING_HDR_IMAGE) uniform sampler2D hdrImage;
 layout(constant_id = SL_SPEC_ENCODE_SRGB) const uint kEncodeSrgb = 0u;
+layout(push_constant) uniform OutputBlock {
+    OutputConstants constants;
+};
 
 layout(location = 0) out vec4 outColor;
 
@@ -19,5 +22,11 @@ void main() {
     vec3 linear = texelFetch(hdrImage, ivec2(gl_FragCoord.xy), 0).rgb;
     // NaN compares false everywhere; map it to 0 so it cannot reach the display.
     linear = clamp(mix(linear, vec3(0.0), isnan(linear)), 0.0, 1.0);
+    // The split view's divider: two pixel columns, drawn on the display only (the linear
+    // image stays the two halves' radiance).
+    int x = int(gl_FragCoord.x);
+    if (constants.dividerX >= 0 && (x == constants.dividerX || x == constants.dividerX - 1)) {
+        linear = vec3(1.0);
+    }
     outColor = vec4(kEncodeSrgb != 0u ? encodeSrgb(linear) : linear, 1.0);
 }

@@ -6,6 +6,7 @@ import os
 import subprocess
 import sys
 import tempfile
+import time
 
 import matplotlib
 
@@ -122,6 +123,46 @@ grid(comparison, 2, "custom_pbr_comparison.png", cell_width=5.0)
 # ---- Lights --------------------------------------------------------------------------------
 copy(render("lights9", "--lights", "9", "--light-markers", "--camera-pos", "0,22,30",
             "--camera-target", "0,3,0", size="1280x720"), "lights_9.png")
+
+# ---- The viewer with its panel, under a virtual display (Xvfb + xdotool) -------------------
+def viewer_screenshot():
+    read_fd, write_fd = os.pipe()
+    xvfb = subprocess.Popen(["Xvfb", "-displayfd", str(write_fd), "-screen", "0", "1600x1000x24",
+                             "-nolisten", "tcp"], pass_fds=(write_fd,),
+                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    os.close(write_fd)
+    with os.fdopen(read_fd) as pipe:
+        display = ":" + pipe.readline().strip()
+    env = dict(os.environ, DISPLAY=display)
+    viewer = subprocess.Popen([BINARY, "view", "--size", "1280x720", "--no-light-markers"],
+                              cwd=WORK, env=env, stdout=subprocess.PIPE, text=True)
+    try:
+        line = viewer.stdout.readline()  # "shadelab: viewing ..."
+        window = subprocess.run(["xdotool", "search", "--sync", "--name", "^shadelab"], env=env,
+                                capture_output=True, text=True, check=True).stdout.split()[0]
+        def key(*names):
+            for name in names:
+                subprocess.run(["xdotool", "windowfocus", "--sync", window], env=env, check=True)
+                subprocess.run(["xdotool", "key", name], env=env, check=True)
+                time.sleep(0.3)
+        key("3", "space", "x")
+        time.sleep(1.5)
+        key("ctrl+F12")
+        path = None
+        while path is None:
+            line = viewer.stdout.readline()
+            if line.startswith("shadelab: screenshot "):
+                path = line.split(" ", 2)[2].strip()
+        key("Escape")
+        viewer.wait(timeout=30)
+        copy(path, "viewer.png")
+    finally:
+        if viewer.poll() is None:
+            viewer.kill()
+        xvfb.terminate()
+
+
+viewer_screenshot()
 
 # ---- Directional albedo --------------------------------------------------------------------
 def albedo_curves(*args):

@@ -95,6 +95,11 @@ struct DrawConstants {
     uint materialIndex;
 };
 
+// Output pass push constants.
+struct OutputConstants {
+    int dividerX;  // pixel column of the split-view divider line; -1: none
+};
+
 #ifdef __cplusplus
 }  // namespace shadelab::gpu
 #endif

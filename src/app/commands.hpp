@@ -28,6 +28,8 @@ struct SceneOptions {
     std::optional<glm::vec3> cameraTarget;
     float fovDegrees = 50.0f;
     ShadingConfig shading{ShadingModel::Pbr, 0, {}};
+    std::optional<ShadingConfig> splitRight;  // --split A,B: B; `shading` is then A
+    float splitPosition = 0.5f;
     glm::vec3 ambient{0.02f};               // c_ambient
     std::vector<PointLight> lights;         // explicit --light lights; empty: the light rig
     std::optional<std::size_t> lightCount;  // --lights; default 1 (or all explicit lights)

@@ -41,6 +41,7 @@ class LightRig {
     // The same into `out`, reusing its storage (no allocation once it has the capacity).
     void lightsAt(double seconds, std::size_t count, std::vector<PointLight>& out) const;
     glm::vec3 axis() const { return axis_; }  // a point on the vertical orbit axis
+    void setColor(std::size_t index, const glm::vec3& color) { start_.at(index).color = color; }
 
   private:
     glm::vec3 axis_;

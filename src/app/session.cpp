@@ -22,10 +22,13 @@ LightRig makeRig(const Scene& scene, const SceneOptions& options) {
 Session::Session(const SceneOptions& options)
     : scene_(loadScene(options.scene, {options.useCache, std::nullopt})),
       shading_(options.shading),
+      splitRight_(options.splitRight),
+      splitPosition_(std::clamp(options.splitPosition, 0.0f, 1.0f)),
       rig_(makeRig(scene_, options)),
       activeLights_(
           options.lightCount.value_or(options.lights.empty() ? 1 : options.lights.size())),
       time_(options.animate ? options.time : 0.0),
+      explicitLights_(!options.lights.empty()),
       animating_(options.animate),
       lightMarkers_(options.lightMarkers),
       ambient_(options.ambient),
@@ -42,6 +45,10 @@ Session::Session(const SceneOptions& options)
     updateLights();
 }
 
+void Session::setSplitPosition(float position) {
+    splitPosition_ = std::clamp(position, 0.0f, 1.0f);
+}
+
 void Session::setActiveLights(std::size_t count) {
     activeLights_ = std::min(count, rig_.size());
     updateLights();
@@ -49,9 +56,25 @@ void Session::setActiveLights(std::size_t count) {
 
 void Session::advance(double seconds) {
     if (animating_) {
-        time_ += seconds;
+        time_ += seconds * animationSpeed_;
         updateLights();
     }
+}
+
+void Session::setLightColor(std::size_t index, const glm::vec3& color) {
+    rig_.setColor(index, color);
+    updateLights();
+}
+
+void Session::replaceScene(Scene scene) {
+    scene_ = std::move(scene);
+    if (!explicitLights_) {
+        rig_ = LightRig(scene_.bounds);
+    }
+    const float fov = camera_.fovY;
+    camera_ = FlyCamera();
+    camera_.frame(scene_.bounds, fov);
+    updateLights();
 }
 
 void Session::setTime(double seconds) {
@@ -71,6 +94,8 @@ FrameInput Session::frameInput(float aspect) const {
     input.ambient = ambient_;
     input.lights = lights_;
     input.shading = shading_;
+    input.splitRight = splitRight_;
+    input.splitPosition = splitPosition_;
     input.background = background_;
     input.lightMarkers = lightMarkers_;
     return input;

@@ -26,6 +26,11 @@ class Session {
     const FlyCamera& camera() const { return camera_; }
     ShadingConfig& shading() { return shading_; }
     const ShadingConfig& shading() const { return shading_; }
+    // The right half of the A/B split view, if on; shading() is then the left half.
+    std::optional<ShadingConfig>& splitRight() { return splitRight_; }
+    const std::optional<ShadingConfig>& splitRight() const { return splitRight_; }
+    float splitPosition() const { return splitPosition_; }
+    void setSplitPosition(float position);
 
     // The active lights at the current animation time, light 0 first.
     const std::vector<PointLight>& lights() const { return lights_; }
@@ -37,6 +42,16 @@ class Session {
     // Moves the animation clock on by `seconds` of real time if the animation runs.
     void advance(double seconds);
     void setTime(double seconds);
+
+    // Multiplies the real time the animation clock advances by (1: the documented speed).
+    double animationSpeed() const { return animationSpeed_; }
+    void setAnimationSpeed(double factor) { animationSpeed_ = factor; }
+    void setLightColor(std::size_t index, const glm::vec3& color);
+    glm::vec3& ambient() { return ambient_; }
+
+    // Replaces the scene (a model loaded at runtime): the light rig is placed anew for its
+    // bounds (unless the lights were given explicitly) and the camera frames it.
+    void replaceScene(Scene scene);
 
     bool lightMarkers() const { return lightMarkers_; }
     void setLightMarkers(bool on) { lightMarkers_ = on; }
@@ -53,9 +68,13 @@ class Session {
     Scene scene_;
     FlyCamera camera_;
     ShadingConfig shading_;
+    std::optional<ShadingConfig> splitRight_;
+    float splitPosition_;
     LightRig rig_;
     std::size_t activeLights_;
     double time_ = 0.0;
+    double animationSpeed_ = 1.0;
+    bool explicitLights_;
     bool animating_;
     bool lightMarkers_;
     std::vector<PointLight> lights_;

@@ -1,11 +1,17 @@
 #include <GLFW/glfw3.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 
 #include "app/commands.hpp"
+#include "app/scene_switch.hpp"
+#include "app/screenshot.hpp"
 #include "app/session.hpp"
+#include "app/ui/control_panel.hpp"
+#include "app/ui/ui_layer.hpp"
 #include "app/viewer_input.hpp"
 #include "app/window.hpp"
 #include "render/frame_loop.hpp"
@@ -20,14 +26,34 @@ namespace {
 
 std::string titleFor(const Session& session, double fps) {
     const std::size_t lights = session.lights().size();
-    char buffer[256];
+    std::string model = describeModel(session.shading().model, session.shading().terms);
+    if (session.splitRight()) {
+        model += " | " + describeModel(session.splitRight()->model, session.splitRight()->terms);
+    }
+    char buffer[384];
     std::snprintf(buffer, sizeof(buffer), "shadelab - %s - %s - view %s - %zu light%s%s - %.0f fps",
-                  session.scene().name.c_str(),
-                  describeModel(session.shading().model, session.shading().terms).c_str(),
+                  session.scene().name.c_str(), model.c_str(),
                   std::string(viewInfo(session.shading().view).name).c_str(), lights,
                   lights == 1 ? "" : "s", session.animating() ? "" : " (paused)", fps);
     return buffer;
 }
+
+// Smoothed frame timings for the panel and the title.
+class FrameStats {
+  public:
+    void addFrame(double milliseconds) {
+        stats_.frameMs =
+            stats_.frameMs == 0.0 ? milliseconds : 0.9 * stats_.frameMs + 0.1 * milliseconds;
+        std::rotate(stats_.frameHistory.begin(), stats_.frameHistory.begin() + 1,
+                    stats_.frameHistory.end());
+        stats_.frameHistory.back() = float(milliseconds);
+    }
+    void addGpu(const GpuFrameTimes& times) { stats_.gpu = times; }
+    const ViewerStats& stats() const { return stats_; }
+
+  private:
+    ViewerStats stats_;
+};
 
 void view(const ViewCommand& command, const std::shared_ptr<vk::ValidationLog>& log) {
     Window window(int(command.size.width), int(command.size.height), "shadelab");
@@ -46,26 +72,32 @@ void view(const ViewCommand& command, const std::shared_ptr<vk::ValidationLog>& 
         context, [&] { return window.framebufferSize(); }, command.vsync);
     Renderer renderer(context, session.scene(), swapchain.format());
     FrameLoop frames(context);
-    ViewerInput input(window, session);
+    PanelState panel;
+    ViewerInput input(window, session, panel);
+    // The window's callbacks first: the UI's GLFW backend chains to them.
+    window.setCallbacks(input.callbacks([&] { swapchain.invalidate(); }));
+    UiLayer ui(window, context, swapchain);
+    input.setUiCapture([&] { return ui.wantsKeyboard(); }, [&] { return ui.wantsMouse(); });
+    ScreenshotCapture screenshots(context);
     std::printf("shadelab: viewing %s on %s\n", session.scene().name.c_str(),
                 context.info().name.c_str());
     input.printState();
-    std::fflush(stdout);
-
-    window.setCallbacks(input.callbacks([&] { swapchain.invalidate(); }));
 
     using Clock = std::chrono::steady_clock;
     auto last = Clock::now();
     auto titleTime = last;
     int framesSinceTitle = 0;
     double fps = 0.0;
+    FrameStats stats;
     window.setTitle(titleFor(session, fps));
     while (!window.shouldClose()) {
         Window::pollEvents();
         const auto now = Clock::now();
+        const double frameMs = std::chrono::duration<double, std::milli>(now - last).count();
         // Clamp long stalls (window drag, breakpoint) so the camera does not jump.
-        const float seconds = std::min(std::chrono::duration<float>(now - last).count(), 0.25f);
+        const float seconds = std::min(float(frameMs / 1000.0), 0.25f);
         last = now;
+        stats.addFrame(frameMs);
         input.update(seconds);
 
         const VkExtent2D size = window.framebufferSize();
@@ -74,20 +106,65 @@ void view(const ViewCommand& command, const std::shared_ptr<vk::ValidationLog>& 
             continue;
         }
         const FrameLoop::Frame frame = frames.begin();
+        if (const auto gpu = renderer.collectGpuTimes(frame.slot)) {
+            stats.addGpu(*gpu);
+        }
         const auto image = swapchain.acquire(frame.acquired);
         if (!image) {
             frames.cancel(frame);
             continue;
         }
+
+        ui.beginFrame();
+        const PanelRequests requests = drawControlPanel(session, stats.stats(), panel);
+        drawHelpOverlay(panel);
+        const std::optional<ScreenshotRequest> screenshot = input.consumeScreenshot();
+
         const VkExtent2D extent = image->target.extent;
         renderer.record(frame.commands, frame.slot,
                         session.frameInput(float(extent.width) / float(extent.height)),
                         image->target);
+        if (screenshot && !screenshot->withUi) {
+            screenshots.record(frame.commands, image->target.image, swapchain.format(), extent,
+                               screenshot->linear ? &renderer : nullptr);
+        }
+        ui.record(frame.commands, swapchain, *image);
+        if (screenshot && screenshot->withUi) {
+            screenshots.record(frame.commands, image->target.image, swapchain.format(), extent,
+                               screenshot->linear ? &renderer : nullptr);
+        }
         swapchain.recordPresentTransition(frame.commands, *image);
         // Colour output waits for the acquired image; the scene pass before it does not.
         frames.submit(frame, {frame.acquired, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT},
                       image->renderFinished);
         swapchain.present(*image);
+
+        if (screenshot) {
+            frames.waitAll();  // rare: a stall is fine
+            try {
+                for (const auto& path : screenshots.write(std::filesystem::current_path())) {
+                    std::printf("shadelab: screenshot %s\n", path.c_str());
+                }
+            } catch (const std::exception& error) {
+                std::fprintf(stderr, "shadelab: screenshot failed: %s\n", error.what());
+            }
+            std::fflush(stdout);
+        }
+        std::optional<std::string> toLoad = requests.loadScene;
+        if (auto dropped = input.consumeDrop()) {
+            std::snprintf(panel.loadPath, sizeof(panel.loadPath), "%s", dropped->c_str());
+            toLoad = std::move(dropped);
+        }
+        if (toLoad) {
+            if (auto error = switchScene(session, renderer, *toLoad, command.scene.useCache)) {
+                panel.loadError = *error;
+                std::fprintf(stderr, "shadelab: cannot load %s\n", error->c_str());
+            } else {
+                panel.loadError.clear();
+                std::printf("shadelab: loaded %s\n", session.scene().name.c_str());
+                input.changed();
+            }
+        }
 
         ++framesSinceTitle;
         const double sinceTitle = std::chrono::duration<double>(now - titleTime).count();

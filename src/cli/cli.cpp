@@ -52,6 +52,8 @@ struct SceneTexts {
     bool lightMarkers = false;
     bool noLightMarkers = false;
     std::string background = "0.015,0.015,0.02";
+    std::string split;
+    std::string splitAt = "0.5";
     TermTexts terms;
 };
 
@@ -147,6 +149,42 @@ void addSceneOptions(CLI::App* command, SceneTexts& texts) {
     command->add_option("--background", texts.background,
                         "linear background colour R,G,B where no geometry is drawn");
     addTermOptions(command, texts.terms);
+    command->add_option("--split", texts.split,
+                        "A/B split view A,B: the left part shaded with A, the right with B; "
+                        "each MODEL[:NDF[:MASKING[:DIFFUSE]]], terms for pbr-custom, e.g. "
+                        "pbr,pbr-custom:beckmann:smith-ggx");
+    command->add_option("--split-at", texts.splitAt,
+                        "where the split view divides, as a fraction of the width");
+}
+
+// "MODEL[:NDF[:MASKING[:DIFFUSE]]]" of --split.
+ShadingConfig parseSplitPart(const std::string& whole, const std::string& part,
+                             std::uint32_t view) {
+    std::vector<std::string> fields;
+    std::size_t start = 0;
+    while (true) {
+        const std::size_t colon = part.find(':', start);
+        fields.push_back(part.substr(start, colon == std::string::npos ? colon : colon - start));
+        if (colon == std::string::npos) {
+            break;
+        }
+        start = colon + 1;
+    }
+    if (fields.size() > 4) {
+        throw UsageError("--split " + whole + ": expected MODEL[:NDF[:MASKING[:DIFFUSE]]]");
+    }
+    ShadingConfig config;
+    config.model = toModel(fields[0]);
+    TermTexts terms;
+    terms.ndf = fields.size() > 1 ? fields[1] : "";
+    terms.masking = fields.size() > 2 ? fields[2] : "";
+    terms.diffuse = fields.size() > 3 ? fields[3] : "";
+    config.terms = toTerms(terms, config.model);
+    if (!viewAvailable(view, config.model)) {
+        throw UsageError("--split " + whole + ": the view needs a PBR model on both sides");
+    }
+    config.view = view;
+    return config;
 }
 
 DeviceOptions toDeviceOptions(const DeviceTexts& texts) {
@@ -200,6 +238,17 @@ SceneOptions toSceneOptions(const SceneTexts& texts, bool markersByDefault) {
     options.useCache = !texts.noCache;
     options.lightMarkers = markersByDefault ? !texts.noLightMarkers : texts.lightMarkers;
     options.background = parseVec3("--background", texts.background);
+    if (!texts.split.empty()) {
+        const std::size_t comma = texts.split.find(',');
+        if (comma == std::string::npos || texts.split.find(',', comma + 1) != std::string::npos) {
+            throw UsageError("--split " + texts.split + ": expected two configurations A,B");
+        }
+        options.shading =
+            parseSplitPart(texts.split, texts.split.substr(0, comma), options.shading.view);
+        options.splitRight =
+            parseSplitPart(texts.split, texts.split.substr(comma + 1), options.shading.view);
+    }
+    options.splitPosition = float(parseNumber("--split-at", texts.splitAt, 0.0, 1.0));
     return options;
 }
 

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <optional>
 #include <span>
 
 #include <glm/glm.hpp>
@@ -20,6 +21,10 @@ struct FrameInput {
     glm::vec3 ambient{0.0f};
     std::span<const PointLight> lights;  // the active lights, light 0 first
     ShadingConfig shading;
+    // A/B split view: the right part of the image uses this configuration instead; the left
+    // part, up to splitPosition (a fraction of the width), uses `shading`.
+    std::optional<ShadingConfig> splitRight;
+    float splitPosition = 0.5f;
     glm::vec3 background{0.0f};  // linear colour where no geometry is drawn
     bool lightMarkers = false;   // draw a dot in each active light's colour at its position
 };

@@ -27,5 +27,6 @@ static_assert(offsetof(GpuMaterial, params) == 48);
 static_assert(sizeof(GpuMaterial) == 64);
 
 static_assert(sizeof(DrawConstants) == 4);
+static_assert(sizeof(OutputConstants) == 4);
 
 }  // namespace shadelab::gpu

@@ -1,7 +1,9 @@
 #include "render/renderer.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
+#include <cmath>
 #include <cstring>
 #include <string>
 
@@ -146,9 +148,13 @@ void Renderer::createLayouts() {
     outputSetLayout_ = {device, outputSet};
     context_.setName(outputSet, "output set layout");
 
+    const VkPushConstantRange outputConstants{VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+                                              sizeof(gpu::OutputConstants)};
     VkPipelineLayoutCreateInfo outputLayoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
     outputLayoutInfo.setLayoutCount = 1;
     outputLayoutInfo.pSetLayouts = &outputSet;
+    outputLayoutInfo.pushConstantRangeCount = 1;
+    outputLayoutInfo.pPushConstantRanges = &outputConstants;
     VkPipelineLayout outputLayout = VK_NULL_HANDLE;
     VK_CHECK(vkCreatePipelineLayout(device, &outputLayoutInfo, nullptr, &outputLayout));
     outputPipelineLayout_ = {device, outputLayout};
@@ -216,6 +222,23 @@ void Renderer::createFrameSlots() {
     allocateInfo.pSetLayouts = &layout;
     VK_CHECK(vkAllocateDescriptorSets(device, &allocateInfo, &outputSet_));
     context_.setName(outputSet_, "output set");
+}
+
+void Renderer::setScene(const Scene& scene) {
+    // Upload first: if it fails (out of memory) the current scene stays intact.
+    GpuScene replacement = timedUpload(context_, scene, uploadMs_);
+    context_.waitIdle();
+    scene_ = std::move(replacement);
+    for (FrameSlot& slot : slots_) {
+        const VkDescriptorBufferInfo materialInfo{scene_.materials.get(), 0, VK_WHOLE_SIZE};
+        VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+        write.dstSet = slot.set;
+        write.dstBinding = SL_BINDING_MATERIALS;
+        write.descriptorCount = 1;
+        write.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+        write.pBufferInfo = &materialInfo;
+        vkUpdateDescriptorSets(context_.device(), 1, &write, 0, nullptr);
+    }
 }
 
 void Renderer::ensureTargets(VkExtent2D extent) {
@@ -295,13 +318,39 @@ void Renderer::record(VkCommandBuffer commands, std::uint32_t slotIndex, const F
     timer_.begin(commands, slotIndex);
     recordScenePass(commands, slot, input);
     timer_.mark(commands, slotIndex, GpuTimer::kScenePassEnd);
-    recordOutputPass(commands, target);
+    recordOutputPass(commands, target, input.splitRight ? splitColumn(input) : -1);
     timer_.mark(commands, slotIndex, GpuTimer::kOutputPassEnd);
+}
+
+int Renderer::splitColumn(const FrameInput& input) const {
+    const float position = std::clamp(input.splitPosition, 0.0f, 1.0f);
+    return int(std::lround(position * float(hdr_.extent.width)));
 }
 
 void Renderer::recordScenePass(VkCommandBuffer commands, const FrameSlot& slot,
                                const FrameInput& input) {
-    const VkPipeline pipeline = scenePipeline(input.shading);
+    // Each half of a split view draws the scene with its own pipeline inside its own scissor
+    // rectangle, so neither half pays for the other's shading.
+    struct Part {
+        VkPipeline pipeline;
+        VkRect2D scissor;
+    };
+    std::array<Part, 2> parts{};
+    std::size_t partCount = 0;
+    const std::uint32_t width = hdr_.extent.width;
+    const std::uint32_t height = hdr_.extent.height;
+    if (input.splitRight) {
+        const auto column = std::uint32_t(splitColumn(input));
+        if (column > 0) {
+            parts[partCount++] = {scenePipeline(input.shading), {{0, 0}, {column, height}}};
+        }
+        if (column < width) {
+            parts[partCount++] = {scenePipeline(*input.splitRight),
+                                  {{std::int32_t(column), 0}, {width - column, height}}};
+        }
+    } else {
+        parts[partCount++] = {scenePipeline(input.shading), {{0, 0}, hdr_.extent}};
+    }
     vk::barrier(
         commands,
         {// The previous frame's output pass (and any readback copy) read this image:
@@ -345,22 +394,25 @@ void Renderer::recordScenePass(VkCommandBuffer commands, const FrameSlot& slot,
     const VkViewport viewport{
         0.0f, float(hdr_.extent.height), float(hdr_.extent.width), -float(hdr_.extent.height), 0.0f,
         1.0f};
-    const VkRect2D scissor{{0, 0}, hdr_.extent};
     vkCmdSetViewport(commands, 0, 1, &viewport);
-    vkCmdSetScissor(commands, 0, 1, &scissor);
-    vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
     vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, scenePipelineLayout_, 0, 1,
                             &slot.set, 0, nullptr);
     const VkDeviceSize offset = 0;
     const VkBuffer vertexBuffer = scene_.vertices.get();
     vkCmdBindVertexBuffers(commands, 0, 1, &vertexBuffer, &offset);
     vkCmdBindIndexBuffer(commands, scene_.indices.get(), 0, VK_INDEX_TYPE_UINT32);
-    for (const DrawRange& draw : scene_.draws) {
-        const gpu::DrawConstants constants{draw.materialIndex};
-        vkCmdPushConstants(commands, scenePipelineLayout_, VK_SHADER_STAGE_FRAGMENT_BIT, 0,
-                           sizeof(constants), &constants);
-        vkCmdDrawIndexed(commands, draw.indexCount, 1, draw.firstIndex, 0, 0);
+    for (std::size_t p = 0; p < partCount; ++p) {
+        vkCmdSetScissor(commands, 0, 1, &parts[p].scissor);
+        vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, parts[p].pipeline);
+        for (const DrawRange& draw : scene_.draws) {
+            const gpu::DrawConstants constants{draw.materialIndex};
+            vkCmdPushConstants(commands, scenePipelineLayout_, VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+                               sizeof(constants), &constants);
+            vkCmdDrawIndexed(commands, draw.indexCount, 1, draw.firstIndex, 0, 0);
+        }
     }
+    const VkRect2D fullScissor{{0, 0}, hdr_.extent};
+    vkCmdSetScissor(commands, 0, 1, &fullScissor);
     if (input.lightMarkers && !input.lights.empty()) {
         vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, lightMarkerPipeline_);
         vkCmdDraw(commands, 6, u32(std::min<std::size_t>(input.lights.size(), SL_MAX_LIGHTS)), 0,
@@ -369,7 +421,8 @@ void Renderer::recordScenePass(VkCommandBuffer commands, const FrameSlot& slot,
     vkCmdEndRendering(commands);
 }
 
-void Renderer::recordOutputPass(VkCommandBuffer commands, const OutputTarget& target) {
+void Renderer::recordOutputPass(VkCommandBuffer commands, const OutputTarget& target,
+                                int dividerColumn) {
     vk::barrier(
         commands,
         {// The scene pass's colour writes must be visible to the output pass's reads.
@@ -403,6 +456,9 @@ void Renderer::recordOutputPass(VkCommandBuffer commands, const OutputTarget& ta
     vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, outputPipeline_);
     vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, outputPipelineLayout_, 0, 1,
                             &outputSet_, 0, nullptr);
+    const gpu::OutputConstants constants{dividerColumn};
+    vkCmdPushConstants(commands, outputPipelineLayout_, VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+                       sizeof(constants), &constants);
     vkCmdDraw(commands, 3, 1, 0, 0);
     vkCmdEndRendering(commands);
 }

@@ -47,6 +47,10 @@ class Renderer {
     void record(VkCommandBuffer commands, std::uint32_t slot, const FrameInput& input,
                 const OutputTarget& target);
 
+    // Replaces the scene's buffers (a model loaded at runtime). Waits for the device: frames
+    // in flight still read the old buffers.
+    void setScene(const Scene& scene);
+
     // GPU times of the frame last recorded in `slot`; call after waiting for its fence.
     std::optional<GpuFrameTimes> collectGpuTimes(std::uint32_t slot) {
         return timer_.collect(slot);
@@ -76,7 +80,8 @@ class Renderer {
     VkPipeline scenePipeline(const ShadingConfig& config);
     void writeFrameData(FrameSlot& slot, const FrameInput& input) const;
     void recordScenePass(VkCommandBuffer commands, const FrameSlot& slot, const FrameInput& input);
-    void recordOutputPass(VkCommandBuffer commands, const OutputTarget& target);
+    void recordOutputPass(VkCommandBuffer commands, const OutputTarget& target, int dividerColumn);
+    int splitColumn(const FrameInput& input) const;
 
     const vk::Context& context_;
     VkFormat outputFormat_;

@@ -34,6 +34,7 @@ class Swapchain {
     VkExtent2D extent() const { return extent_; }
     std::uint32_t imageCount() const { return static_cast<std::uint32_t>(images_.size()); }
     std::uint64_t recreations() const { return recreations_; }
+    VkImageView view(std::uint32_t index) const { return views_[index]; }
 
     // Acquires the next image, signalling `acquired`. Returns nullopt when there is nothing
     // to draw into now (zero-size window, or the swapchain was out of date and recreated).

@@ -41,6 +41,11 @@ class CommandLine(common.TempDirTestCase):
             ["render", "-o", out, "--shading", "pbr-custom", "--ndf", "phong"],
             ["render", "-o", out, "--shading", "pbr-custom", "--masking", "smith"],
             ["render", "-o", out, "--shading", "pbr-custom", "--diffuse", "oren-nayar"],
+            ["render", "-o", out, "--split", "pbr"],
+            ["render", "-o", out, "--split", "pbr,phong"],
+            ["render", "-o", out, "--split", "pbr,pbr:ggx"],  # terms need pbr-custom
+            ["render", "-o", out, "--split", "blinn-phong,pbr", "--view", "D"],
+            ["render", "-o", out, "--split", "pbr,pbr-custom", "--split-at", "1.5"],
             ["albedo", "--n-dot-v", "1.5"],
             ["albedo", "--shininess", "-1"],
         ]
@@ -165,6 +170,24 @@ class CommandLine(common.TempDirTestCase):
         self.assertEqual(no_cache.returncode, 0, no_cache.stderr)
         with open(report) as f:
             self.assertFalse(json.load(f)["load"]["cache_hit"])
+
+    def test_split_render_halves_match_full_renders(self):
+        args = ["render", "--size", "60x40", "--lights", "3", "--camera-pos", "0,6,12",
+                "--camera-target", "0,0,0"]
+        paths = {}
+        for name, extra in (("a", ["--shading", "blinn-phong"]),
+                            ("b", ["--shading", "pbr-custom", "--ndf", "beckmann"]),
+                            ("split", ["--split", "blinn-phong,pbr-custom:beckmann",
+                                       "--split-at", "0.25", "--validation"])):
+            paths[name] = self.path(name + ".pfm")
+            result = run(*args, *extra, "-o", paths[name])
+            self.assertEqual(result.returncode, 0, result.stderr)
+        _, _, a = common.read_pfm(paths["a"])
+        _, _, b = common.read_pfm(paths["b"])
+        _, _, split = common.read_pfm(paths["split"])
+        for y in range(40):
+            for x in range(60):
+                self.assertEqual(split[y][x], (a if x < 15 else b)[y][x], (x, y))
 
     def test_missing_scene_is_an_input_error(self):
         result = run("render", os.path.join(self.temp, "missing.obj"), "-o", self.path("x.png"))

@@ -31,13 +31,13 @@ class VirtualDisplay:
 class Viewer:
     """shadelab view in the virtual display; collects its output lines as they come."""
 
-    def __init__(self, display, *args):
-        env = dict(os.environ, DISPLAY=display)
+    def __init__(self, display, *args, cwd=None):
+        env = common.test_environment({"DISPLAY": display})
         env.pop("WAYLAND_DISPLAY", None)
         self.display = display
         self.process = subprocess.Popen([common.BINARY, "view", "--validation", *args],
                                         stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                                        text=True, env=env)
+                                        text=True, env=env, cwd=cwd)
         self.stdout = []
         self.stderr = []
         self._threads = [threading.Thread(target=self._collect, args=(self.process.stdout, self.stdout)),
@@ -94,12 +94,47 @@ class Viewer:
         return code
 
 
-class ViewerWindow(unittest.TestCase):
+class ViewerWindow(common.TempDirTestCase):
     def setUp(self):
+        super().setUp()
         self.display = VirtualDisplay()
 
     def tearDown(self):
         self.display.close()
+        super().tearDown()
+
+    def test_panel_screenshots_and_split_view(self):
+        viewer = Viewer(self.display.display, "--size", "400x300", cwd=self.temp)
+        try:
+            viewer.wait_for_line(r"panel=on split=off")
+            window = viewer.window()
+            viewer.key(window, "F1")
+            viewer.wait_for_line(r"panel=off")
+            viewer.key(window, "m")  # keys work with the panel hidden
+            viewer.wait_for_line(r"shading=pbr-custom .* panel=off")
+            viewer.key(window, "x")
+            viewer.wait_for_line(r"split=blinn-phong")
+            viewer.key(window, "F12")
+            shot = viewer.wait_for_line(r"^shadelab: screenshot .*\.png$").split(" ", 2)[2]
+            viewer.key(window, "shift+F12")
+            linear = viewer.wait_for_line(r"^shadelab: screenshot .*\.pfm$").split(" ", 2)[2]
+            viewer.key(window, "F1", "ctrl+F12")
+            viewer.wait_for_line(r"panel=on")
+            viewer.key(window, "Escape")
+            code = viewer.finish()
+        finally:
+            if viewer.process.poll() is None:
+                viewer.process.kill()
+        self.assertEqual(code, 0, viewer.stderr)
+        self.assertEqual([line for line in viewer.stderr if "validation" in line], [])
+        self.assertEqual(os.path.dirname(shot), self.temp)  # written into the working directory
+        width, height, rows = common.read_png(shot)
+        self.assertEqual((width, height), (400, 300))
+        self.assertGreater(len({pixel for row in rows for pixel in row}), 50)  # a real image
+        pfm_width, pfm_height, _ = common.read_pfm(linear)
+        self.assertEqual((pfm_width, pfm_height), (400, 300))
+        shots = [name for name in os.listdir(self.temp) if name.endswith(".png")]
+        self.assertEqual(len(shots), 3)
 
     def test_frames_resizes_keys_and_escape(self):
         viewer = Viewer(self.display.display, "--size", "480x320")

@@ -1,0 +1,232 @@
+#include "app/ui/control_panel.hpp"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <string>
+
+#include "app/key_bindings.hpp"
+#include "app/session.hpp"
+#include "render/views.hpp"
+
+namespace shadelab {
+
+namespace {
+
+// A combo box over one of the name tables; returns true when the choice changed.
+bool nameCombo(const char* label, const std::vector<NamedValue>& table, std::uint32_t& value) {
+    bool changed = false;
+    if (ImGui::BeginCombo(label, std::string(nameOf(table, value)).c_str())) {
+        for (const auto& entry : table) {
+            const bool selected = entry.value == value;
+            if (ImGui::Selectable(std::string(entry.name).c_str(), selected)) {
+                value = entry.value;
+                changed = true;
+            }
+            if (ImGui::IsItemHovered()) {
+                ImGui::SetTooltip("%s", std::string(entry.description).c_str());
+            }
+        }
+        ImGui::EndCombo();
+    }
+    return changed;
+}
+
+void shadingControls(const char* id, ShadingConfig& config) {
+    ImGui::PushID(id);
+    std::uint32_t model = std::uint32_t(config.model);
+    if (nameCombo("model", shadingModelNames(), model)) {
+        config.model = ShadingModel(model);
+        if (!viewAvailable(config.view, config.model)) {
+            config.view = viewsFor(config.model).front();
+        }
+    }
+    ImGui::BeginDisabled(config.model != ShadingModel::PbrCustom);
+    const PbrTerms terms = effectiveTerms(config.model, config.terms);
+    std::uint32_t ndf = std::uint32_t(terms.ndf);
+    std::uint32_t masking = std::uint32_t(terms.masking);
+    std::uint32_t diffuse = std::uint32_t(terms.diffuse);
+    if (nameCombo("NDF (D)", ndfNames(), ndf)) {
+        config.terms.ndf = Ndf(ndf);
+    }
+    if (nameCombo("masking (G)", maskingNames(), masking)) {
+        config.terms.masking = Masking(masking);
+    }
+    if (nameCombo("diffuse", diffuseNames(), diffuse)) {
+        config.terms.diffuse = DiffuseTerm(diffuse);
+    }
+    ImGui::EndDisabled();
+    ImGui::PopID();
+}
+
+void viewControls(Session& session) {
+    ShadingConfig& shading = session.shading();
+    const ViewInfo& current = viewInfo(shading.view);
+    if (ImGui::BeginCombo("view", std::string(current.name).c_str())) {
+        for (const std::uint32_t id : viewsFor(shading.model)) {
+            // With a split view, a view must exist for both halves' models.
+            if (session.splitRight() && !viewAvailable(id, session.splitRight()->model)) {
+                continue;
+            }
+            const ViewInfo& view = viewInfo(id);
+            if (ImGui::Selectable(std::string(view.name).c_str(), id == shading.view)) {
+                shading.view = id;
+            }
+            if (ImGui::IsItemHovered()) {
+                ImGui::SetTooltip("%s", std::string(view.description).c_str());
+            }
+        }
+        ImGui::EndCombo();
+    }
+    if (session.splitRight()) {
+        session.splitRight()->view = shading.view;
+    }
+}
+
+void lightControls(Session& session) {
+    int count = int(session.lights().size());
+    if (ImGui::SliderInt("active lights", &count, 0, 9)) {
+        session.setActiveLights(std::size_t(count));
+    }
+    bool animating = session.animating();
+    if (ImGui::Checkbox("animate (Space)", &animating)) {
+        session.setAnimating(animating);
+    }
+    ImGui::SameLine();
+    bool markers = session.lightMarkers();
+    if (ImGui::Checkbox("markers (L)", &markers)) {
+        session.setLightMarkers(markers);
+    }
+    float speed = float(session.animationSpeed());
+    if (ImGui::SliderFloat("speed", &speed, 0.0f, 8.0f, "%.2fx")) {
+        session.setAnimationSpeed(speed);
+    }
+    ImGui::Text("animation time %.2f s", session.time());
+    const std::size_t shown = std::min<std::size_t>(session.lights().size(), 16);
+    for (std::size_t i = 0; i < shown; ++i) {
+        const PointLight& light = session.lights()[i];
+        glm::vec3 color = light.color;
+        ImGui::PushID(int(i));
+        if (ImGui::ColorEdit3("##colour", &color.x,
+                              ImGuiColorEditFlags_NoInputs | ImGuiColorEditFlags_Float |
+                                  ImGuiColorEditFlags_HDR)) {
+            session.setLightColor(i, glm::max(color, glm::vec3(0.0f)));
+        }
+        ImGui::SameLine();
+        ImGui::Text("light %zu  (%.2f, %.2f, %.2f)", i, light.position.x, light.position.y,
+                    light.position.z);
+        ImGui::PopID();
+    }
+    if (session.lights().size() > shown) {
+        ImGui::Text("... and %zu more", session.lights().size() - shown);
+    }
+}
+
+}  // namespace
+
+PanelRequests drawControlPanel(Session& session, const ViewerStats& stats, PanelState& state) {
+    PanelRequests requests;
+    if (!state.visible) {
+        return requests;
+    }
+    ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(360, 620), ImGuiCond_FirstUseEver);
+    if (!ImGui::Begin("shadelab (F1 hides, H for help)", &state.visible)) {
+        ImGui::End();
+        return requests;
+    }
+    const Scene& scene = session.scene();
+    if (ImGui::CollapsingHeader("Scene", ImGuiTreeNodeFlags_DefaultOpen)) {
+        ImGui::Text("%s", scene.name.c_str());
+        ImGui::Text("%zu vertices, %zu triangles", scene.vertices.size(), scene.triangleCount());
+        ImGui::Text("%zu materials, %zu draw calls", scene.materials.size(), scene.draws.size());
+        ImGui::InputText("##path", state.loadPath, sizeof(state.loadPath));
+        ImGui::SameLine();
+        if (ImGui::Button("Load OBJ") && state.loadPath[0] != '\0') {
+            requests.loadScene = std::string(state.loadPath);
+        }
+        ImGui::TextDisabled("or drop an .obj file on the window");
+        if (!state.loadError.empty()) {
+            ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.4f, 0.4f, 1.0f));
+            ImGui::TextWrapped("%s", state.loadError.c_str());
+            ImGui::PopStyleColor();
+        }
+    }
+    if (ImGui::CollapsingHeader("Shading", ImGuiTreeNodeFlags_DefaultOpen)) {
+        shadingControls(session.splitRight() ? "left" : "main", session.shading());
+        bool split = session.splitRight().has_value();
+        if (ImGui::Checkbox("A/B split view (X)", &split)) {
+            if (split) {
+                session.splitRight() = session.shading();
+            } else {
+                session.splitRight().reset();
+            }
+        }
+        if (session.splitRight()) {
+            ImGui::TextDisabled("right half:");
+            shadingControls("right", *session.splitRight());
+            float position = session.splitPosition();
+            if (ImGui::SliderFloat("divider", &position, 0.0f, 1.0f)) {
+                session.setSplitPosition(position);
+            }
+        }
+        viewControls(session);
+    }
+    if (ImGui::CollapsingHeader("Lights", ImGuiTreeNodeFlags_DefaultOpen)) {
+        lightControls(session);
+        ImGui::ColorEdit3("ambient", &session.ambient().x, ImGuiColorEditFlags_Float);
+    }
+    if (ImGui::CollapsingHeader("Camera")) {
+        FlyCamera& camera = session.camera();
+        ImGui::DragFloat3("position", &camera.position.x, 0.05f);
+        ImGui::SliderFloat("speed##camera", &camera.speed, 0.01f, 100.0f, "%.2f",
+                           ImGuiSliderFlags_Logarithmic);
+        float fov = glm::degrees(camera.fovY);
+        if (ImGui::SliderFloat("fov", &fov, 10.0f, 120.0f, "%.0f deg")) {
+            camera.fovY = glm::radians(fov);
+        }
+    }
+    if (ImGui::CollapsingHeader("Timings", ImGuiTreeNodeFlags_DefaultOpen)) {
+        ImGui::Text("CPU frame %.2f ms (%.0f fps)", stats.frameMs,
+                    stats.frameMs > 0 ? 1000.0 / stats.frameMs : 0.0);
+        if (stats.gpu) {
+            ImGui::Text("GPU %.3f ms: scene %.3f, output %.3f", stats.gpu->total,
+                        stats.gpu->scenePass, stats.gpu->outputPass);
+        } else {
+            ImGui::TextDisabled("GPU times: no timestamp support");
+        }
+        ImGui::PlotLines("##frames", stats.frameHistory.data(), int(stats.frameHistory.size()), 0,
+                         "frame ms", 0.0f, FLT_MAX, ImVec2(0, 50));
+    }
+    ImGui::End();
+    return requests;
+}
+
+void drawHelpOverlay(PanelState& state) {
+    if (!state.help) {
+        return;
+    }
+    const ImGuiViewport* viewport = ImGui::GetMainViewport();
+    ImGui::SetNextWindowPos(ImVec2(viewport->WorkPos.x + viewport->WorkSize.x * 0.5f,
+                                   viewport->WorkPos.y + viewport->WorkSize.y * 0.5f),
+                            ImGuiCond_Always, ImVec2(0.5f, 0.5f));
+    ImGui::SetNextWindowBgAlpha(0.9f);
+    if (ImGui::Begin("Keys (H closes)", &state.help,
+                     ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse)) {
+        if (ImGui::BeginTable("keys", 2, ImGuiTableFlags_RowBg)) {
+            for (const KeyBinding& binding : keyBindings()) {
+                ImGui::TableNextRow();
+                ImGui::TableNextColumn();
+                ImGui::TextUnformatted(binding.keys.data(),
+                                       binding.keys.data() + binding.keys.size());
+                ImGui::TableNextColumn();
+                ImGui::TextUnformatted(binding.action.data(),
+                                       binding.action.data() + binding.action.size());
+            }
+            ImGui::EndTable();
+        }
+    }
+    ImGui::End();
+}
+
+}  // namespace shadelab

@@ -1,0 +1,39 @@
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+
+#include "render/gpu_timer.hpp"
+
+namespace shadelab {
+
+class Session;
+
+// Frame timings the panel shows, smoothed over recent frames.
+struct ViewerStats {
+    double frameMs = 0.0;  // CPU time from one frame to the next
+    std::optional<GpuFrameTimes> gpu;
+    std::array<float, 120> frameHistory{};  // ms, oldest first
+};
+
+// What the panel asks the viewer to do that the session cannot do itself.
+struct PanelRequests {
+    std::optional<std::string> loadScene;  // a path typed into the panel
+};
+
+struct PanelState {
+    bool visible = true;
+    bool help = false;
+    char loadPath[1024] = {};
+    std::string loadError;  // shown in red until the next successful load
+};
+
+// The control panel: shading model, each PBR term, view, split view, lights (count, colours,
+// animation), ambient light, camera, scene statistics and timings.
+PanelRequests drawControlPanel(Session& session, const ViewerStats& stats, PanelState& state);
+
+// The help overlay: every key binding.
+void drawHelpOverlay(PanelState& state);
+
+}  // namespace shadelab
