@@ -6,6 +6,7 @@
 
 #include "util/errors.hpp"
 #include "vk/check.hpp"
+#include "vk/fault_injection.hpp"
 
 namespace shadelab {
 
@@ -97,8 +98,8 @@ VkExtent2D Window::framebufferSize() const {
     int width = 0;
     int height = 0;
     glfwGetFramebufferSize(window_, &width, &height);
-    return {static_cast<std::uint32_t>(width > 0 ? width : 0),
-            static_cast<std::uint32_t>(height > 0 ? height : 0)};
+    return vk::faultAdjustedFramebuffer({static_cast<std::uint32_t>(width > 0 ? width : 0),
+                                         static_cast<std::uint32_t>(height > 0 ? height : 0)});
 }
 
 bool Window::shouldClose() const {

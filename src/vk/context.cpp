@@ -6,6 +6,7 @@
 #include "util/errors.hpp"
 #include "vk/check.hpp"
 #include "vk/device_select.hpp"
+#include "vk/fault_injection.hpp"
 
 namespace shadelab::vk {
 
@@ -334,6 +335,8 @@ void Context::createDevice() {
     VK_CHECK(vkCreateDevice(physicalDevice_, &info, nullptr, &device_));
     // Device-level entry points through volk skip the loader's dispatch trampoline.
     volkLoadDevice(device_);
+    // After loading: the faults replace the loaded entry points (testing only; see there).
+    installFaultsFromEnvironment();
     vkGetDeviceQueue(device_, queueFamily_, 0, &queue_);
     setObjectName(VK_OBJECT_TYPE_QUEUE, reinterpret_cast<std::uint64_t>(queue_), "main queue");
 }

@@ -13,7 +13,14 @@ Unique<VkDeviceMemory> allocate(const Context& context, const VkMemoryRequiremen
     info.allocationSize = requirements.size;
     info.memoryTypeIndex = context.memoryType(requirements.memoryTypeBits, properties);
     VkDeviceMemory memory = VK_NULL_HANDLE;
-    VK_CHECK(vkAllocateMemory(context.device(), &info, nullptr, &memory));
+    const VkResult result = vkAllocateMemory(context.device(), &info, nullptr, &memory);
+    if (result != VK_SUCCESS) {
+        // Name what did not fit: out-of-memory is a user-facing failure of big scenes.
+        const std::string call = "vkAllocateMemory of " +
+                                 std::to_string((requirements.size + (1 << 20) - 1) >> 20) +
+                                 " MiB for " + name;
+        throwVulkanError(call.c_str(), result, __FILE__, __LINE__);
+    }
     context.setName(memory, name + " memory");
     return {context.device(), memory};
 }

@@ -31,8 +31,8 @@ class VirtualDisplay:
 class Viewer:
     """shadelab view in the virtual display; collects its output lines as they come."""
 
-    def __init__(self, display, *args, cwd=None):
-        env = common.test_environment({"DISPLAY": display})
+    def __init__(self, display, *args, cwd=None, env_extra=None):
+        env = common.test_environment(dict({"DISPLAY": display}, **(env_extra or {})))
         env.pop("WAYLAND_DISPLAY", None)
         self.display = display
         self.process = subprocess.Popen([common.BINARY, "view", "--validation", *args],
@@ -80,6 +80,11 @@ class Viewer:
                 return title
             time.sleep(0.1)
         raise AssertionError(f"window title {title!r} never matched {pattern!r}")
+
+    def title_fps(self, window):
+        """The frame rate the window title shows (0 if none yet)."""
+        match = re.search(r"- (\d+) fps$", self.xdotool("getwindowname", window))
+        return int(match.group(1)) if match else 0
 
     def key(self, window, *keys):
         self.xdotool("windowfocus", "--sync", window)

@@ -1,0 +1,60 @@
+"""Swapchain stress under Xvfb: many resizes (down to 1x1), injected OUT_OF_DATE/SUBOPTIMAL
+results from acquire and present, a stretch of zero-size (minimised) framebuffers, and key
+presses during all of it. The viewer must keep rendering, report no validation message and
+exit cleanly."""
+import os
+import random
+import re
+import sys
+import time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "e2e"))
+import common  # noqa: E402
+from test_viewer import Viewer, VirtualDisplay  # noqa: E402
+
+FAULTS = ",".join([
+    "acquire=out-of-date@15", "acquire=suboptimal@30", "acquire=out-of-date@31",
+    "present=out-of-date@45", "present=suboptimal@60", "framebuffer=zero@200:40",
+])
+
+
+class SwapchainStress(common.TempDirTestCase):
+    def test_resizes_faults_and_keys(self):
+        display = VirtualDisplay()
+        viewer = Viewer(display.display, "--size", "320x240", cwd=self.temp,
+                        env_extra={"SHADELAB_FAULTS": FAULTS})
+        try:
+            viewer.wait_for_line(r"^shadelab: state ")
+            window = viewer.window()
+            rng = random.Random(5822)
+            sizes = [(1, 1), (2, 300), (300, 1)] + [(rng.randint(1, 900), rng.randint(1, 700))
+                                                    for _ in range(47)]
+            keys = ["m", "v", "shift+v", "1", "3", "space", "x", "l", "n", "g", "b", "F1", "h"]
+            viewer.xdotool("windowfocus", "--sync", window)
+            for i, (width, height) in enumerate(sizes):
+                viewer.xdotool("windowsize", window, str(width), str(height))
+                viewer.xdotool("key", "--delay", "0", rng.choice(keys), rng.choice(keys))
+                time.sleep(0.05 if i % 5 else 0.3)
+            viewer.xdotool("windowsize", "--sync", window, "320", "240")
+            time.sleep(1.5)  # frames must still come after the stress
+            frames_before_quit = viewer.title_fps(window)
+            viewer.xdotool("windowfocus", "--sync", window)
+            viewer.xdotool("key", "Escape")
+            code = viewer.finish(timeout=120)
+        finally:
+            if viewer.process.poll() is None:
+                viewer.process.kill()
+            display.close()
+        self.assertEqual(code, 0, "\n".join(viewer.stderr[-20:]))
+        self.assertEqual([line for line in viewer.stderr if "validation" in line], [])
+        self.assertTrue(any("injecting faults" in line for line in viewer.stderr))
+        summary = viewer.wait_for_line(r"frames, \d+ swapchain recreations")
+        frames, recreations = map(int, re.findall(r"\d+", summary))
+        self.assertGreater(frames, 100)
+        self.assertGreaterEqual(recreations, 5)  # the injected results alone force five
+        self.assertGreater(frames_before_quit, 0)
+
+
+if __name__ == "__main__":
+    common.main()
