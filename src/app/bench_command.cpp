@@ -111,7 +111,7 @@ void bench(const BenchCommand& command, const std::shared_ptr<vk::ValidationLog>
     const vk::Context context(contextOptions);
     Session session(command.scene);
     const VkExtent2D extent{command.size.width, command.size.height};
-    HeadlessRenderer headless(context, session.scene(), extent);
+    HeadlessRenderer headless(context, session.scene(), extent, command.scene.hdrPrecision);
     const float aspect = float(extent.width) / float(extent.height);
 
     using Clock = std::chrono::steady_clock;

@@ -37,6 +37,7 @@ struct SceneOptions {
     int frames = 1;                         // --frames: headless frames to reach `time`
     bool animate = true;                    // false: lights stay at their start positions
     bool lightMarkers = false;              // draw a dot at each active light
+    HdrPrecision hdrPrecision = HdrPrecision::Float32;  // --hdr-format
     glm::vec3 background{0.015f, 0.015f, 0.02f};
 };
 

@@ -5,6 +5,7 @@
 #include <ctime>
 
 #include "io/image_files.hpp"
+#include "render/offscreen_target.hpp"
 #include "util/errors.hpp"
 #include "vk/barriers.hpp"
 #include "vk/context.hpp"
@@ -44,6 +45,9 @@ void ScreenshotCapture::record(VkCommandBuffer commands, VkImage image, VkFormat
     format_ = format;
     extent_ = extent;
     withLinear_ = linear != nullptr;
+    if (linear != nullptr) {
+        precision_ = linear->hdrPrecision();
+    }
     const VkDeviceSize pixels = VkDeviceSize(extent.width) * extent.height;
     if (display_.size != pixels * 4) {
         display_ = vk::createBuffer(context_, pixels * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
@@ -98,7 +102,7 @@ std::vector<std::string> ScreenshotCapture::write(const std::filesystem::path& d
     if (withLinear_) {
         vk::invalidate(context_, linear_);
         std::vector<float> values(pixels * 4);
-        std::memcpy(values.data(), linear_.mapped, values.size() * sizeof(float));
+        copyLinear(linear_.mapped, precision_, values);
         const std::filesystem::path pfm = directory / (name + ".pfm");
         writePfm(pfm, extent_.width, extent_.height, values);
         paths.push_back(pfm.string());

@@ -34,6 +34,7 @@ class ScreenshotCapture {
     VkFormat format_ = VK_FORMAT_UNDEFINED;
     VkExtent2D extent_{};
     bool withLinear_ = false;
+    HdrPrecision precision_ = HdrPrecision::Float32;
 };
 
 }  // namespace shadelab

@@ -70,7 +70,7 @@ void view(const ViewCommand& command, const std::shared_ptr<vk::ValidationLog>& 
     Session session(command.scene);
     Swapchain swapchain(
         context, [&] { return window.framebufferSize(); }, command.vsync);
-    Renderer renderer(context, session.scene(), swapchain.format());
+    Renderer renderer(context, session.scene(), swapchain.format(), command.scene.hdrPrecision);
     FrameLoop frames(context);
     PanelState panel;
     ViewerInput input(window, session, panel);

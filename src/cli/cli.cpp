@@ -54,6 +54,7 @@ struct SceneTexts {
     std::string background = "0.015,0.015,0.02";
     std::string split;
     std::string splitAt = "0.5";
+    std::string hdrFormat = "rgba32f";
     TermTexts terms;
 };
 
@@ -155,6 +156,9 @@ void addSceneOptions(CLI::App* command, SceneTexts& texts) {
                         "pbr,pbr-custom:beckmann:smith-ggx");
     command->add_option("--split-at", texts.splitAt,
                         "where the split view divides, as a fraction of the width");
+    command->add_option("--hdr-format", texts.hdrFormat,
+                        "the scene pass's target: rgba32f (exact), or rgba16f (half the bytes "
+                        "per pixel; PFM values rounded to half precision)");
 }
 
 // "MODEL[:NDF[:MASKING[:DIFFUSE]]]" of --split.
@@ -249,6 +253,11 @@ SceneOptions toSceneOptions(const SceneTexts& texts, bool markersByDefault) {
             parseSplitPart(texts.split, texts.split.substr(comma + 1), options.shading.view);
     }
     options.splitPosition = float(parseNumber("--split-at", texts.splitAt, 0.0, 1.0));
+    if (texts.hdrFormat == "rgba16f") {
+        options.hdrPrecision = HdrPrecision::Float16;
+    } else if (texts.hdrFormat != "rgba32f") {
+        throw UsageError("--hdr-format " + texts.hdrFormat + ": expected rgba32f or rgba16f");
+    }
     return options;
 }
 

@@ -9,6 +9,11 @@
 
 namespace shadelab {
 
+// Precision of the scene pass's HDR target. 32-bit floats are exact enough for the tests'
+// per-pixel comparisons and PFM output; 16-bit halves the bytes every pixel writes and reads,
+// which is what bounds simple scenes on fill-rate-limited GPUs.
+enum class HdrPrecision { Float32, Float16 };
+
 struct PointLight {
     glm::vec3 position{0.0f};
     glm::vec3 color{1.0f};

@@ -1,6 +1,7 @@
 #include "render/gpu_scene.hpp"
 
 #include <cstring>
+#include <limits>
 
 #include "shared/gpu_types.h"
 #include "util/errors.hpp"
@@ -48,6 +49,16 @@ GpuScene uploadScene(const vk::Context& context, const Scene& scene) {
                          VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                          vk::MemoryUse::DeviceLocal, scene.name + " materials");
     gpuScene.draws = scene.draws;
+    for (const DrawRange& draw : scene.draws) {
+        Bounds bounds{glm::vec3(std::numeric_limits<float>::max()),
+                      glm::vec3(std::numeric_limits<float>::lowest())};
+        for (std::uint32_t i = draw.firstIndex; i < draw.firstIndex + draw.indexCount; ++i) {
+            const glm::vec3& p = scene.vertices[scene.indices[i]].position;
+            bounds.min = glm::min(bounds.min, p);
+            bounds.max = glm::max(bounds.max, p);
+        }
+        gpuScene.drawBounds.push_back(bounds);
+    }
     gpuScene.materialCount = static_cast<std::uint32_t>(materials.size());
 
     // One staging buffer holds all three arrays back to back.

@@ -17,6 +17,7 @@ struct GpuScene {
     vk::Buffer indices;
     vk::Buffer materials;  // GpuMaterial[], all materials in one storage buffer
     std::vector<DrawRange> draws;
+    std::vector<Bounds> drawBounds;  // of each draw's vertices, for front-to-back ordering
     std::uint32_t materialCount = 0;
 };
 

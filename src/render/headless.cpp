@@ -7,10 +7,10 @@
 namespace shadelab {
 
 HeadlessRenderer::HeadlessRenderer(const vk::Context& context, const Scene& scene,
-                                   VkExtent2D extent)
+                                   VkExtent2D extent, HdrPrecision precision)
     : context_(context),
-      renderer_(context, scene, OffscreenTarget::kFormat),
-      target_(context, extent),
+      renderer_(context, scene, OffscreenTarget::kFormat, precision),
+      target_(context, extent, precision),
       frames_(context) {}
 
 FrameImages HeadlessRenderer::render(const std::function<FrameInput(int)>& inputFor, int frameCount,

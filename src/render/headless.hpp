@@ -13,7 +13,8 @@ namespace shadelab {
 // OffscreenTarget in place of the swapchain.
 class HeadlessRenderer {
   public:
-    HeadlessRenderer(const vk::Context& context, const Scene& scene, VkExtent2D extent);
+    HeadlessRenderer(const vk::Context& context, const Scene& scene, VkExtent2D extent,
+                     HdrPrecision precision = HdrPrecision::Float32);
 
     // What happened in one frame, for benchmarks.
     struct FrameReport {

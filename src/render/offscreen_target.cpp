@@ -2,13 +2,31 @@
 
 #include <cstring>
 
+#include <glm/gtc/packing.hpp>
+
 #include "vk/barriers.hpp"
 #include "vk/context.hpp"
 
 namespace shadelab {
 
-OffscreenTarget::OffscreenTarget(const vk::Context& context, VkExtent2D extent)
-    : context_(context) {
+void copyLinear(const void* texels, HdrPrecision precision, std::vector<float>& out) {
+    if (precision == HdrPrecision::Float32) {
+        std::memcpy(out.data(), texels, out.size() * sizeof(float));
+        return;
+    }
+    const auto* halves = static_cast<const std::uint16_t*>(texels);
+    for (std::size_t i = 0; i < out.size(); i += 2) {
+        std::uint32_t pair;
+        std::memcpy(&pair, halves + i, sizeof(pair));
+        const glm::vec2 values = glm::unpackHalf2x16(pair);
+        out[i] = values.x;
+        out[i + 1] = values.y;
+    }
+}
+
+OffscreenTarget::OffscreenTarget(const vk::Context& context, VkExtent2D extent,
+                                 HdrPrecision precision)
+    : context_(context), precision_(precision) {
     image_ = vk::createImage(context, extent, kFormat,
                              VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
                              VK_IMAGE_ASPECT_COLOR_BIT, "offscreen display image");
@@ -58,7 +76,7 @@ FrameImages OffscreenTarget::read() const {
     images.display.resize(pixels * 4);
     images.linear.resize(pixels * 4);
     std::memcpy(images.display.data(), displayReadback_.mapped, images.display.size());
-    std::memcpy(images.linear.data(), linearReadback_.mapped, images.linear.size() * sizeof(float));
+    copyLinear(linearReadback_.mapped, precision_, images.linear);
     return images;
 }
 

@@ -39,9 +39,13 @@ GpuScene timedUpload(const vk::Context& context, const Scene& scene, double& mil
 }
 }  // namespace
 
-Renderer::Renderer(const vk::Context& context, const Scene& scene, VkFormat outputFormat)
+Renderer::Renderer(const vk::Context& context, const Scene& scene, VkFormat outputFormat,
+                   HdrPrecision precision)
     : context_(context),
       outputFormat_(outputFormat),
+      precision_(precision),
+      hdrFormat_(precision == HdrPrecision::Float16 ? VK_FORMAT_R16G16B16A16_SFLOAT
+                                                    : VK_FORMAT_R32G32B32A32_SFLOAT),
       scene_(timedUpload(context, scene, uploadMs_)),
       timer_(context, kFramesInFlight) {
     const VkDevice device = context.device();
@@ -88,7 +92,7 @@ Renderer::Renderer(const vk::Context& context, const Scene& scene, VkFormat outp
     markers.layout = scenePipelineLayout_;
     markers.vertexShader = lightMarkerVert_;
     markers.fragmentShader = lightMarkerFrag_;
-    markers.colorFormat = kHdrFormat;
+    markers.colorFormat = hdrFormat_;
     markers.depthFormat = kDepthFormat;
     lightMarkerPipeline_ =
         vk::createGraphicsPipeline(context, pipelineCache_, markers, "light marker pipeline");
@@ -248,7 +252,7 @@ void Renderer::ensureTargets(VkExtent2D extent) {
     // The old images may still be read by the frame in flight, and the output set is about
     // to be rewritten: both need an idle device. This happens only on resize.
     context_.waitIdle();
-    hdr_ = vk::createImage(context_, extent, kHdrFormat,
+    hdr_ = vk::createImage(context_, extent, hdrFormat_,
                            VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT |
                                VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
                            VK_IMAGE_ASPECT_COLOR_BIT, "HDR scene image");
@@ -281,7 +285,7 @@ VkPipeline Renderer::scenePipeline(const ShadingConfig& config) {
     // variants, so no fragment branches on them.
     desc.fragmentConstants = {config.view, u32(terms.ndf), u32(terms.masking), u32(terms.diffuse)};
     desc.vertexInput = vk::VertexInput::Mesh;
-    desc.colorFormat = kHdrFormat;
+    desc.colorFormat = hdrFormat_;
     desc.depthFormat = kDepthFormat;
     const std::string name = std::string(nameOf(shadingModelNames(), u32(config.model))) +
                              " view " + std::to_string(config.view) + " pipeline";
@@ -315,11 +319,32 @@ void Renderer::record(VkCommandBuffer commands, std::uint32_t slotIndex, const F
     FrameSlot& slot = slots_[slotIndex];
     // Safe to overwrite: the caller waited for this slot's fence, so the GPU is done with it.
     writeFrameData(slot, input);
+    sortDrawsFrontToBack(input.cameraPosition);
     timer_.begin(commands, slotIndex);
     recordScenePass(commands, slot, input);
     timer_.mark(commands, slotIndex, GpuTimer::kScenePassEnd);
     recordOutputPass(commands, target, input.splitRight ? splitColumn(input) : -1);
     timer_.mark(commands, slotIndex, GpuTimer::kOutputPassEnd);
+}
+
+// Nearer draws first, so that the depth test rejects hidden fragments before they are shaded
+// (the material test's ground would otherwise be shaded under every sphere). The order is
+// by distance to each draw's bounding-box centre (a large ground plane, whose box the camera
+// is nearly inside, still goes after the objects standing on it); it cannot change the
+// image, only the work.
+void Renderer::sortDrawsFrontToBack(const glm::vec3& camera) {
+    const std::size_t count = scene_.draws.size();
+    drawOrder_.resize(count);  // no allocation after the first frame of a scene
+    drawDistance_.resize(count);
+    for (std::uint32_t d = 0; d < count; ++d) {
+        const Bounds& bounds = scene_.drawBounds[d];
+        const glm::vec3 toCenter = bounds.center() - camera;
+        drawDistance_[d] = glm::dot(toCenter, toCenter);
+        drawOrder_[d] = d;
+    }
+    std::sort(drawOrder_.begin(), drawOrder_.end(), [&](std::uint32_t a, std::uint32_t b) {
+        return drawDistance_[a] < drawDistance_[b];
+    });
 }
 
 int Renderer::splitColumn(const FrameInput& input) const {
@@ -404,7 +429,8 @@ void Renderer::recordScenePass(VkCommandBuffer commands, const FrameSlot& slot,
     for (std::size_t p = 0; p < partCount; ++p) {
         vkCmdSetScissor(commands, 0, 1, &parts[p].scissor);
         vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, parts[p].pipeline);
-        for (const DrawRange& draw : scene_.draws) {
+        for (const std::uint32_t d : drawOrder_) {
+            const DrawRange& draw = scene_.draws[d];
             const gpu::DrawConstants constants{draw.materialIndex};
             vkCmdPushConstants(commands, scenePipelineLayout_, VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                                sizeof(constants), &constants);
@@ -464,6 +490,7 @@ void Renderer::recordOutputPass(VkCommandBuffer commands, const OutputTarget& ta
 }
 
 void Renderer::recordHdrReadback(VkCommandBuffer commands, VkBuffer buffer) const {
+    // Tightly packed texels of the HDR format: 16 bytes (RGBA32F) or 8 (RGBA16F) each.
     vk::barrier(commands,
                 {// The output pass has sampled the image; the copy only reads too, but the
                  // layout changes, which must wait for those reads.

@@ -33,10 +33,10 @@ struct OutputTarget {
 // headless paths, which differ only in what the target image is and what happens after.
 class Renderer {
   public:
-    static constexpr VkFormat kHdrFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
     static constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
 
-    Renderer(const vk::Context& context, const Scene& scene, VkFormat outputFormat);
+    Renderer(const vk::Context& context, const Scene& scene, VkFormat outputFormat,
+             HdrPrecision precision = HdrPrecision::Float32);
     ~Renderer();
     Renderer(const Renderer&) = delete;
     Renderer& operator=(const Renderer&) = delete;
@@ -62,6 +62,7 @@ class Renderer {
     void recordHdrReadback(VkCommandBuffer commands, VkBuffer buffer) const;
 
     VkExtent2D extent() const { return hdr_.extent; }
+    HdrPrecision hdrPrecision() const { return precision_; }
     const GpuScene& gpuScene() const { return scene_; }
     // Number of scene-pass pipelines created so far (they are created on first use).
     std::size_t pipelineCount() const { return scenePipelines_.size(); }
@@ -74,6 +75,7 @@ class Renderer {
     };
     using PipelineKey = std::tuple<ShadingModel, std::uint32_t, Ndf, Masking, DiffuseTerm>;
 
+    void sortDrawsFrontToBack(const glm::vec3& camera);
     void createLayouts();
     void createFrameSlots();
     void ensureTargets(VkExtent2D extent);
@@ -85,6 +87,8 @@ class Renderer {
 
     const vk::Context& context_;
     VkFormat outputFormat_;
+    HdrPrecision precision_;
+    VkFormat hdrFormat_;
     double uploadMs_ = 0.0;
     GpuScene scene_;
     GpuTimer timer_;
@@ -106,6 +110,8 @@ class Renderer {
     vk::Unique<VkPipeline> outputPipeline_;
     vk::Unique<VkPipeline> lightMarkerPipeline_;
     std::map<PipelineKey, vk::Unique<VkPipeline>> scenePipelines_;
+    std::vector<std::uint32_t> drawOrder_;  // this frame's order of scene_.draws
+    std::vector<float> drawDistance_;
     std::array<FrameSlot, kFramesInFlight> slots_;
     VkDescriptorSet outputSet_ = VK_NULL_HANDLE;
     vk::Image hdr_;

@@ -111,3 +111,42 @@ TEST_F(SceneSwitch, AGoodFileReplacesTheSceneAndABadOneKeepsIt) {
 
 }  // namespace
 }  // namespace shadelab::testing
+
+namespace shadelab::testing {
+namespace {
+
+class HalfPrecisionTarget : public GpuTest {};
+
+// The rgba16f target holds the same radiance in half precision: 11 significant bits, so within
+// one unit in the last place, 2^-10 relative (Vulkan lets the conversion round either way),
+// or 2^-24 absolute near zero.
+TEST_F(HalfPrecisionTarget, MatchesTheFullPrecisionTargetToHalfPrecision) {
+    Material material;
+    material.name = "test";
+    material.diffuse = {0.7f, 0.4f, 0.2f};
+    material.shininess = 200.0f;
+    material.metalness = 0.2f;
+    const Scene scene = makeSphereAndPlane({}, material, material);
+    const FlyCamera camera = makeCamera({0.3f, 2.4f, 4.6f}, {0.0f, 0.8f, 0.0f});
+    const std::vector<PointLight> lights = {{{2.5f, 4.0f, 3.5f}, {3.0f, 3.0f, 3.0f}}};
+    const FrameInput input = makeInput(camera, 1.5f, lights, {ShadingModel::Pbr, SL_VIEW_FINAL, {}},
+                                       {0.05f, 0.05f, 0.05f});
+    HeadlessRenderer full(context(), scene, {96, 64}, HdrPrecision::Float32);
+    HeadlessRenderer half(context(), scene, {96, 64}, HdrPrecision::Float16);
+    const FrameImages a = full.render(input);
+    const FrameImages b = half.render(input);
+    int differing = 0;
+    float brightest = 0.0f;
+    for (std::size_t i = 0; i < a.linear.size(); ++i) {
+        const float tolerance = std::abs(a.linear[i]) * (1.0f / 1024.0f) + 1e-7f;
+        ASSERT_NEAR(a.linear[i], b.linear[i], tolerance) << "value " << i;
+        differing += a.linear[i] != b.linear[i];
+        brightest = std::max(brightest, a.linear[i]);
+    }
+    EXPECT_GT(differing, 100);   // really rounded, so really a half-precision target
+    EXPECT_GT(brightest, 1.0f);  // and unclamped
+    EXPECT_EQ(a.display.size(), b.display.size());
+}
+
+}  // namespace
+}  // namespace shadelab::testing

@@ -80,6 +80,7 @@ countingCreateGraphicsPipelines(VkDevice device, VkPipelineCache cache, uint32_t
 class SteadyState : public ::testing::Test {
   protected:
     void SetUp() override {
+        keepDriverLoaded();
         vk::ContextOptions options;
         if (const char* device = std::getenv("SHADELAB_TEST_DEVICE")) {
             options.deviceSelector = device;

@@ -4,6 +4,7 @@
 
 #include <memory>
 
+#include "gpu_fixture.hpp"
 #include "vk/barriers.hpp"
 #include "vk/commands.hpp"
 #include "vk/context.hpp"
@@ -13,6 +14,7 @@ namespace shadelab::testing {
 namespace {
 
 std::unique_ptr<vk::Context> validatedContext(const std::shared_ptr<vk::ValidationLog>& log) {
+    keepDriverLoaded();
     vk::ContextOptions options;
     options.validation = true;
     options.log = log;

@@ -4,7 +4,47 @@
 
 namespace shadelab::testing {
 
+namespace {
+
+// One bare instance alive for the whole test program. The Vulkan loader unloads a driver when
+// its last instance goes; NVIDIA's driver library uses initial-exec TLS, and glibc does not
+// give that back on unload, so after some thirty instance lifetimes in one process
+// vkCreateInstance finds no driver. Keeping one instance alive keeps the driver loaded.
+class DriverKeepAlive {
+  public:
+    DriverKeepAlive() {
+        if (volkInitialize() != VK_SUCCESS) {
+            return;
+        }
+        VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
+        app.apiVersion = VK_API_VERSION_1_3;
+        VkInstanceCreateInfo info{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO};
+        info.pApplicationInfo = &app;
+        if (vkCreateInstance(&info, nullptr, &instance_) != VK_SUCCESS) {
+            instance_ = VK_NULL_HANDLE;
+        }
+    }
+    ~DriverKeepAlive() {
+        if (instance_ != VK_NULL_HANDLE) {
+            // vkCreateInstance is a global entry point, but vkDestroyInstance is not.
+            const auto destroy = reinterpret_cast<PFN_vkDestroyInstance>(
+                vkGetInstanceProcAddr(instance_, "vkDestroyInstance"));
+            destroy(instance_, nullptr);
+        }
+    }
+
+  private:
+    VkInstance instance_ = VK_NULL_HANDLE;
+};
+
+}  // namespace
+
+void keepDriverLoaded() {
+    static DriverKeepAlive keepAlive;
+}
+
 void GpuTest::SetUp() {
+    keepDriverLoaded();
     log_ = std::make_shared<vk::ValidationLog>();
     vk::ContextOptions options;
     options.validation = true;

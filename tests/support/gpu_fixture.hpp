@@ -33,6 +33,10 @@ class GpuTest : public ::testing::Test {
     std::unique_ptr<vk::Context> context_;
 };
 
+// Keeps the Vulkan driver loaded for the whole test program (see gpu_fixture.cpp); every GPU
+// test that makes its own Context calls it first.
+void keepDriverLoaded();
+
 // A camera looking from `eye` at `target` with a vertical field of view in degrees.
 FlyCamera makeCamera(const glm::vec3& eye, const glm::vec3& target, float fovDegrees = 40.0f);
 
