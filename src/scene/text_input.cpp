@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cerrno>
-#include <cstring>
 #include <system_error>
 
 #include <fcntl.h>
@@ -56,6 +55,11 @@ std::string readTextFile(const std::filesystem::path& path, const std::string& l
     if (S_ISDIR(info.st_mode)) {
         throw UserError(label + ": is a directory");
     }
+    // A device never ends (/dev/zero, /dev/urandom) or waits for a person (a terminal): reading
+    // it would exhaust memory or hang. Pipes stay readable, they end when their writer does.
+    if (S_ISCHR(info.st_mode) || S_ISBLK(info.st_mode)) {
+        throw UserError(label + ": is a device, not a file");
+    }
 
     std::string content;
     // st_size is only a hint (pipes and some special files report 0), so read until EOF.
@@ -89,9 +93,9 @@ std::string_view checkTextEncoding(std::string_view raw, const std::string& labe
     if (raw.size() >= 3 && raw.substr(0, 3) == "\xEF\xBB\xBF") {
         raw.remove_prefix(3);
     }
-    // memchr is much faster than checking every byte in the line scanner.
-    if (const void* nul = std::memchr(raw.data(), '\0', raw.size())) {
-        const auto offset = static_cast<std::size_t>(static_cast<const char*>(nul) - raw.data());
+    // find() is a memchr, much faster than checking every byte in the line scanner, and unlike
+    // a bare memchr it is defined for an empty view whose data() is null.
+    if (const std::size_t offset = raw.find('\0'); offset != std::string_view::npos) {
         const auto lineEnds = std::count(raw.begin(), raw.begin() + offset, '\n');
         throw UserError(label + ":" + std::to_string(lineEnds + 1) +
                         ": contains a NUL byte; is it a binary file, or UTF-16 text?");

@@ -6,9 +6,9 @@
 
 namespace shadelab {
 
-// Reads a whole file. Throws UserError "<label>: no such file", "<label>: is a directory" or
-// "<label>: cannot be read: <reason>". An empty file is returned as an empty string; what that
-// means is up to the caller.
+// Reads a whole file (or pipe). Throws UserError "<label>: no such file", "<label>: is a
+// directory", "<label>: is a device, not a file" or "<label>: cannot be read: <reason>". An empty
+// file is returned as an empty string; what that means is up to the caller.
 std::string readTextFile(const std::filesystem::path& path, const std::string& label);
 
 // Returns `raw` without a UTF-8 byte order mark. Throws UserError for text that is not UTF-8 or
