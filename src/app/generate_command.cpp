@@ -1,9 +1,7 @@
-#include <cerrno>
 #include <cstdio>
-#include <cstring>
-#include <fstream>
 
 #include "app/commands.hpp"
+#include "io/replacing_file.hpp"
 #include "scene/materialtest.hpp"
 #include "util/errors.hpp"
 
@@ -12,11 +10,9 @@ namespace shadelab {
 namespace {
 
 void writeText(const std::filesystem::path& path, const std::string& text) {
-    std::ofstream out(path, std::ios::binary | std::ios::trunc);
-    out << text;
-    if (!out.flush()) {
-        throw UserError(path.string() + ": cannot be written: " + std::strerror(errno));
-    }
+    ReplacingFile out(path);
+    out.write(text);
+    out.commit();
     std::printf("%s\n", path.string().c_str());
 }
 

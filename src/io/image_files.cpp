@@ -8,6 +8,7 @@
 
 #include <stb_image_write.h>
 
+#include "io/replacing_file.hpp"
 #include "util/errors.hpp"
 
 namespace shadelab {
@@ -18,14 +19,6 @@ std::string label(const std::filesystem::path& path) {
     return path.string();
 }
 
-std::ofstream openForWriting(const std::filesystem::path& path) {
-    std::ofstream out(path, std::ios::binary | std::ios::trunc);
-    if (!out) {
-        throw UserError(label(path) + ": cannot be written: " + std::strerror(errno));
-    }
-    return out;
-}
-
 }  // namespace
 
 void writePng(const std::filesystem::path& path, std::uint32_t width, std::uint32_t height,
@@ -34,7 +27,7 @@ void writePng(const std::filesystem::path& path, std::uint32_t width, std::uint3
     for (std::size_t i = 0, n = std::size_t(width) * height; i < n; ++i) {
         std::memcpy(&rgb[i * 3], &rgba[i * 4], 3);
     }
-    // Encode in memory, then write with our own stream so failures report errno.
+    // Encode in memory, then write it ourselves so that failures report errno.
     std::vector<char> encoded;
     const auto append = [](void* context, void* data, int size) {
         auto* bytes = static_cast<std::vector<char>*>(context);
@@ -44,31 +37,26 @@ void writePng(const std::filesystem::path& path, std::uint32_t width, std::uint3
                                 int(width) * 3)) {
         throw UserError(label(path) + ": PNG encoding failed");
     }
-    std::ofstream out = openForWriting(path);
-    out.write(encoded.data(), std::streamsize(encoded.size()));
-    if (!out.flush()) {
-        throw UserError(label(path) + ": write failed: " + std::strerror(errno));
-    }
+    ReplacingFile out(path);
+    out.write(encoded.data(), encoded.size());
+    out.commit();
 }
 
 void writePfm(const std::filesystem::path& path, std::uint32_t width, std::uint32_t height,
               const std::vector<float>& rgba) {
     static_assert(std::endian::native == std::endian::little, "PFM writer assumes little endian");
-    std::ofstream out = openForWriting(path);
+    ReplacingFile out(path);
     // A negative scale marks little-endian data.
-    out << "PF\n" << width << " " << height << "\n-1.0\n";
+    out.write("PF\n" + std::to_string(width) + " " + std::to_string(height) + "\n-1.0\n");
     std::vector<float> row(std::size_t(width) * 3);
     for (std::uint32_t y = height; y-- > 0;) {
         for (std::uint32_t x = 0; x < width; ++x) {
             std::memcpy(&row[std::size_t(x) * 3], &rgba[(std::size_t(y) * width + x) * 4],
                         3 * sizeof(float));
         }
-        out.write(reinterpret_cast<const char*>(row.data()),
-                  std::streamsize(row.size() * sizeof(float)));
+        out.write(row.data(), row.size() * sizeof(float));
     }
-    if (!out.flush()) {
-        throw UserError(label(path) + ": write failed: " + std::strerror(errno));
-    }
+    out.commit();
 }
 
 PfmImage readPfm(const std::filesystem::path& path) {
