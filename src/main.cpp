@@ -5,15 +5,17 @@
 
 #include "cli/cli.hpp"
 #include "util/errors.hpp"
+#include "util/printable.hpp"
 
 int main(int argc, char** argv) {
     try {
         return shadelab::runCli(argc, argv);
     } catch (const shadelab::UsageError& error) {
-        std::fprintf(stderr, "shadelab: %s\n", error.what());
+        std::fprintf(stderr, "shadelab: %s\n", shadelab::printableLine(error.what()).c_str());
         return 2;
     } catch (const std::exception& error) {
-        std::fprintf(stderr, "shadelab: error: %s\n", error.what());
+        std::fprintf(stderr, "shadelab: error: %s\n",
+                     shadelab::printableLine(error.what()).c_str());
         return 1;
     }
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "render/views.hpp"
+#include "util/printable.hpp"
 #include "vk/context.hpp"
 
 namespace shadelab {
@@ -30,7 +31,7 @@ Session::Session(const SceneOptions& options)
       ambient_(options.ambient),
       background_(options.background) {
     for (const auto& warning : scene_.warnings) {
-        std::fprintf(stderr, "shadelab: warning: %s\n", warning.c_str());
+        std::fprintf(stderr, "shadelab: warning: %s\n", printableLine(warning).c_str());
     }
     activeLights_ = std::min(activeLights_, rig_.size());
     camera_.frame(scene_.bounds, glm::radians(options.fovDegrees));
