@@ -183,7 +183,7 @@ SceneOptions toSceneOptions(const SceneTexts& texts, bool markersByDefault) {
                          " needs a PBR model (--shading pbr or pbr-custom)");
     }
     options.shading.view = view->id;
-    options.ambient = parseVec3("--ambient", texts.ambient);
+    options.ambient = parseColor("--ambient", texts.ambient);
     for (const auto& light : texts.lights) {
         options.lights.push_back(parseLight("--light", light));
     }
@@ -195,7 +195,7 @@ SceneOptions toSceneOptions(const SceneTexts& texts, bool markersByDefault) {
     options.frames = int(parseInteger("--frames", texts.frames, 1, 100000));
     options.animate = !texts.noAnimate;
     options.lightMarkers = markersByDefault ? !texts.noLightMarkers : texts.lightMarkers;
-    options.background = parseVec3("--background", texts.background);
+    options.background = parseColor("--background", texts.background);
     return options;
 }
 
@@ -297,8 +297,8 @@ int runCli(int argc, char** argv) {
         AlbedoCommand command;
         command.model = toModel(albedoShading);
         command.terms = toTerms(albedoTerms, command.model);
-        command.material.diffuse = parseVec3("--color", albedoColor);
-        command.material.specular = parseVec3("--specular", albedoSpecular);
+        command.material.diffuse = parseColor("--color", albedoColor);
+        command.material.specular = parseColor("--specular", albedoSpecular);
         command.material.metalness = float(parseNumber("--metalness", albedoMetalness, 0, 1));
         command.shininess = parseNumberList("--shininess", albedoShininess, 0, 1e6);
         command.nDotV = parseNumberList("--n-dot-v", albedoNDotV, 0, 1);

@@ -61,6 +61,14 @@ glm::vec3 parseVec3(std::string_view option, std::string_view text) {
     return parseTriple(option, text, text, "a vector");
 }
 
+glm::vec3 parseColor(std::string_view option, std::string_view text) {
+    const glm::vec3 color = parseTriple(option, text, text, "a colour");
+    if (color.r < 0 || color.g < 0 || color.b < 0) {
+        fail(option, text, "colour components must not be negative");
+    }
+    return color;
+}
+
 ImageSize parseSize(std::string_view option, std::string_view text) {
     const auto parts = split(text, 'x');
     if (parts.size() != 2) {

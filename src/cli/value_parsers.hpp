@@ -16,6 +16,9 @@ namespace shadelab {
 // "X,Y,Z": three finite numbers.
 glm::vec3 parseVec3(std::string_view option, std::string_view text);
 
+// "R,G,B": three finite numbers, none negative (light and reflectance cannot be).
+glm::vec3 parseColor(std::string_view option, std::string_view text);
+
 struct ImageSize {
     std::uint32_t width = 0;
     std::uint32_t height = 0;
