@@ -62,7 +62,12 @@ void FlyCamera::update(const CameraControls& controls, float seconds) {
 }
 
 glm::mat4 FlyCamera::view() const {
-    return glm::lookAt(position, position + forward(), glm::vec3(0.0f, 1.0f, 0.0f));
+    // The rotation comes from the forward vector itself, then the translation is applied: the
+    // shorter lookAt(position, position + forward) rounds the direction away once the position
+    // is large (beyond about 1e6 units a float cannot hold position + forward precisely), and
+    // the view turned off the scene or NaN.
+    const glm::mat4 rotation = glm::lookAt(glm::vec3(0.0f), forward(), glm::vec3(0.0f, 1.0f, 0.0f));
+    return glm::translate(rotation, -position);
 }
 
 glm::mat4 FlyCamera::projection(float aspect) const {
