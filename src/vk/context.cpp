@@ -188,15 +188,26 @@ Context::Context(const ContextOptions& options)
         throw UserError("the Vulkan loader supports only Vulkan " +
                         versionString(volkGetInstanceVersion()) + "; shadelab needs 1.3");
     }
-    createInstance(options);
-    if (options.createSurface) {
-        surface_ = options.createSurface(instance_);
+    // A constructor that throws runs no destructor: without this, a failure after the instance
+    // exists (no fitting device, --device naming none) would leak it and the window surface.
+    try {
+        createInstance(options);
+        if (options.createSurface) {
+            surface_ = options.createSurface(instance_);
+        }
+        pickPhysicalDevice(options.deviceSelector);
+        createDevice();
+    } catch (...) {
+        destroy();
+        throw;
     }
-    pickPhysicalDevice(options.deviceSelector);
-    createDevice();
 }
 
 Context::~Context() {
+    destroy();
+}
+
+void Context::destroy() noexcept {
     if (device_ != VK_NULL_HANDLE) {
         vkDeviceWaitIdle(device_);
         vkDestroyDevice(device_, nullptr);

@@ -90,6 +90,7 @@ class Context {
     void createInstance(const ContextOptions& options);
     void pickPhysicalDevice(const std::string& selector);
     void createDevice();
+    void destroy() noexcept;  // whatever exists so far, newest first
 
     bool validation_ = false;
     bool debugUtils_ = false;
