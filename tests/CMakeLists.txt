@@ -35,3 +35,5 @@ foreach(script IN LISTS e2e_scripts)
              COMMAND ${Python3_EXECUTABLE} ${script} $<TARGET_FILE:shadelab>)
     set_tests_properties(${label}.${name} PROPERTIES LABELS ${label} TIMEOUT 600)
 endforeach()
+
+add_subdirectory(robustness)

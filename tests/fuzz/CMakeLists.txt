@@ -1,0 +1,47 @@
+# libFuzzer targets, built only with SHADELAB_BUILD_FUZZERS=ON and clang, in a build folder of
+# their own (scripts/test uses build/fuzz):
+#   CC=clang CXX=clang++ cmake -S . -B build/fuzz -G Ninja -DSHADELAB_BUILD_FUZZERS=ON
+#   cmake --build build/fuzz --target shadelab_fuzzers
+# The code under test is compiled into each fuzzer with the fuzzer's instrumentation, rather
+# than linked from shadelab_core, so coverage guidance and the sanitizers see all of it.
+option(SHADELAB_BUILD_FUZZERS "Build the libFuzzer targets (clang only)" OFF)
+if(NOT SHADELAB_BUILD_FUZZERS)
+    return()
+endif()
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "SHADELAB_BUILD_FUZZERS needs clang (libFuzzer); configure with "
+                        "CC=clang CXX=clang++")
+endif()
+
+set(SHADELAB_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
+    -fno-omit-frame-pointer -g -O1)
+
+# All fuzzers, for `cmake --build ... --target shadelab_fuzzers`. scripts/test runs every one
+# listed in <build>/fuzzers.txt ("<binary> <seed folder>" per line).
+add_custom_target(shadelab_fuzzers)
+set(SHADELAB_FUZZER_LIST "")
+
+# shadelab_add_fuzzer(NAME SOURCES...): fuzz_NAME from SOURCES, seeded from corpus/NAME.
+function(shadelab_add_fuzzer name)
+    add_executable(fuzz_${name} ${ARGN})
+    target_compile_options(fuzz_${name} PRIVATE ${SHADELAB_FUZZ_FLAGS})
+    target_link_options(fuzz_${name} PRIVATE ${SHADELAB_FUZZ_FLAGS})
+    add_dependencies(shadelab_fuzzers fuzz_${name})
+    set(SHADELAB_FUZZER_LIST
+        "${SHADELAB_FUZZER_LIST}$<TARGET_FILE:fuzz_${name}> ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name}\n"
+        PARENT_SCOPE)
+endfunction()
+
+# The OBJ/MTL loader: src/scene plus the number formatting it uses, nothing of Vulkan.
+file(GLOB scene_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/scene/*.cpp)
+shadelab_add_fuzzer(obj fuzz_obj_loader.cpp obj_fuzz_case.cpp ${scene_sources}
+                    ${PROJECT_SOURCE_DIR}/src/util/format.cpp)
+target_include_directories(fuzz_obj PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_compile_definitions(fuzz_obj PRIVATE GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS)
+target_link_libraries(fuzz_obj PRIVATE glm::glm tinyobjloader::tinyobjloader)
+
+# A second target, e.g. for a mesh-cache reader, goes here the same way:
+#   shadelab_add_fuzzer(mesh_cache fuzz_mesh_cache.cpp <sources>)
+# with its seeds in corpus/mesh_cache/.
+
+file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/fuzzers.txt CONTENT "${SHADELAB_FUZZER_LIST}")

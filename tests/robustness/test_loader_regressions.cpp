@@ -1,0 +1,76 @@
+// Regressions the fuzzer and the bad-input matrix found in loading, each with the fix it led to.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <string_view>
+
+#include "app/scene_setup.hpp"
+#include "scene/obj_loader.hpp"
+#include "scene/text_input.hpp"
+#include "util/errors.hpp"
+
+namespace shadelab {
+namespace {
+
+constexpr std::string_view kTriangle = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+
+std::string userErrorOf(const auto& load) {
+    try {
+        load();
+    } catch (const UserError& error) {
+        return error.what();
+    }
+    ADD_FAILURE() << "expected a UserError";
+    return {};
+}
+
+std::filesystem::path writeModel(const std::string& name, std::string_view text) {
+    const auto folder = std::filesystem::path(::testing::TempDir()) / "shadelab_robustness";
+    std::filesystem::create_directories(folder);
+    const auto path = folder / name;
+    std::ofstream(path, std::ios::binary) << text;
+    return path;
+}
+
+// Found by fuzz_obj (UndefinedBehaviorSanitizer): the NUL check passed an empty view's null
+// data() to memchr, which is undefined even for length 0. A default string_view is what a
+// caller without a material library passes.
+TEST(LoaderRegressions, EmptyMaterialTextWithNullData) {
+    const std::string_view noMaterials;
+    ASSERT_EQ(noMaterials.data(), nullptr);
+    const Scene scene = loadObjFromText(kTriangle, noMaterials, "model");
+    EXPECT_EQ(scene.triangleCount(), 1u);
+    EXPECT_EQ(checkTextEncoding(noMaterials, "empty"), "");
+    EXPECT_EQ(userErrorOf([] { loadObjFromText(std::string_view(), "", "model"); }),
+              "model: is empty, no faces to render");
+}
+
+// Reading a device never ends (/dev/zero) or waits for input (a terminal): it is refused
+// instead of exhausting memory.
+TEST(LoaderRegressions, DevicesAreRefused) {
+    EXPECT_EQ(userErrorOf([] { readTextFile("/dev/zero", "/dev/zero"); }),
+              "/dev/zero: is a device, not a file");
+    EXPECT_EQ(userErrorOf([] { loadObjFile("/dev/null"); }), "/dev/null: is a device, not a file");
+}
+
+// The loader takes any float, but single-precision framing and shading overflow long before
+// FLT_MAX: such models rendered silently empty, with a NaN camera. They are refused with one
+// line; models up to the limit work (test_large_scenes.cpp shows they render correctly).
+TEST(LoaderRegressions, CoordinatesBeyondTheRenderRangeAreRefused) {
+    const auto huge = writeModel("huge.obj", "v 3.4e38 0 0\nv 0 1 0\nv 0 0 1\nf 1 2 3\n");
+    EXPECT_EQ(userErrorOf([&] { loadSceneOrBuiltin(huge.string()); }),
+              huge.string() +
+                  ": coordinates reach 3.4e+38; shadelab renders models within 1e16 units of "
+                  "the origin");
+    const auto negative = writeModel("negative.obj", "v 0 0 0\nv -2e16 0 0\nv 0 1 0\nf 1 2 3\n");
+    EXPECT_NE(userErrorOf([&] { loadSceneOrBuiltin(negative.string()); }).find("reach 2e+16"),
+              std::string::npos);
+    const auto limit = writeModel("limit.obj", "v 1e16 0 0\nv 0 -1e16 0\nv 0 0 1e16\nf 1 2 3\n");
+    EXPECT_EQ(loadSceneOrBuiltin(limit.string()).triangleCount(), 1u);
+    EXPECT_GT(loadSceneOrBuiltin("").triangleCount(), 0u);  // the built-in scene
+}
+
+}  // namespace
+}  // namespace shadelab
