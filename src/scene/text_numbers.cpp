@@ -55,6 +55,35 @@ bool outOfRangeMeansHuge(std::string_view token) {
     return leadExponent + (negativeExponent ? -exponent : exponent) > 0;
 }
 
+// tinyobjloader computes mantissa * 5^e * 2^e in double. With more than about 308 digits before
+// the point the mantissa is infinite, and from an exponent of 442 on 5^e is: a number as
+// harmless as 0e500 then reads as 0 * inf = NaN, 1<320 zeros>e-300 as inf. No file writes
+// numbers like these; they are refused rather than handed over as NaN or inf.
+constexpr std::size_t kMaxDigits = 300;
+constexpr std::int64_t kMaxExponent = 400;
+
+bool tinyobjReadsCorrectly(std::string_view token) {
+    std::size_t i = 0;
+    std::size_t digits = 0;
+    for (; i < token.size() && token[i] != 'e' && token[i] != 'E'; ++i) {
+        digits += isDigit(token[i]) ? 1 : 0;
+    }
+    if (digits > kMaxDigits) {
+        return false;
+    }
+    if (i == token.size() || ++i == token.size() || token[i] == '-') {
+        return true;  // no exponent, or a negative one: 5^e only shrinks towards 0
+    }
+    if (token[i] == '+') {
+        ++i;
+    }
+    std::int64_t exponent = 0;
+    for (; i < token.size(); ++i) {
+        exponent = std::min<std::int64_t>(exponent * 10 + (token[i] - '0'), kMaxExponent + 1);
+    }
+    return exponent <= kMaxExponent;
+}
+
 }  // namespace
 
 NumberStatus checkFloatToken(std::string_view token, double* value) {
@@ -86,6 +115,9 @@ NumberStatus checkFloatToken(std::string_view token, double* value) {
     }
     if (std::fabs(parsed) > static_cast<double>(FLT_MAX)) {
         return NumberStatus::tooLarge;
+    }
+    if (!tinyobjReadsCorrectly(digits)) {
+        return NumberStatus::tooLong;
     }
     if (value != nullptr) {
         *value = parsed;
@@ -140,6 +172,9 @@ std::string describeBadNumber(std::string_view token, NumberStatus status) {
     if (status == NumberStatus::tooLarge) {
         return std::string(token.substr(0, 40)) + (token.size() > 40 ? "..." : "") +
                " does not fit in a float";
+    }
+    if (status == NumberStatus::tooLong) {
+        return quoteToken(token) + " has more than 300 digits or an exponent above 400";
     }
     if (!token.empty() && token.front() == '#') {
         return quoteToken(token) + " is not a number (comments must be on a line of their own)";

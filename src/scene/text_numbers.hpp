@@ -10,10 +10,12 @@ enum class NumberStatus {
     ok,
     notANumber,  // text, hex, nan, inf, "1.#IND", trailing junk...
     tooLarge,    // a decimal number whose magnitude exceeds FLT_MAX
+    tooLong,     // more digits or a larger exponent than tinyobjloader reads correctly
 };
 
-// Checks that `token` is a whole decimal number that a float can hold. An optional leading '+'
-// is accepted (tinyobjloader reads it); values too small for a float simply become zero.
+// Checks that `token` is a whole decimal number that a float can hold, and that tinyobjloader
+// reads as that number. An optional leading '+' is accepted (tinyobjloader reads it); values
+// too small for a float simply become zero.
 NumberStatus checkFloatToken(std::string_view token, double* value = nullptr);
 
 // Checks that `token` is a whole decimal integer that fits in an int.

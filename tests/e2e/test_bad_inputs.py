@@ -296,6 +296,9 @@ class ObjContent(BadInputCase):
             ("0x10", "'0x10' is not a number"),
             ("1,5", "'1,5' is not a number"),
             ("--1", "'--1' is not a number"),
+            # tinyobjloader would read these as NaN (0 * 5^3804) and inf.
+            ("0e3804", "'0e3804' has more than 300 digits or an exponent above 400"),
+            ("1" + "0" * 320 + "e-300", "has more than 300 digits or an exponent above 400"),
         ]
         for number, fragment in cases:
             with self.subTest(number=number):
@@ -427,6 +430,7 @@ class MtlContent(BadInputCase):
             ("Kd inf 0 0", "'inf' is not a number"),
             ("Ke 1 1 -inf", "'-inf' is not a number"),
             ("Pr 1e39", "1e39 does not fit in a float"),
+            ("Kd 0e999 0 0", "'0e999' has more than 300 digits or an exponent above 400"),
             ("Pm 1.#IND", "'1.#IND' is not a number"),
             ("Pr shiny", "'shiny' is not a number"),
             ("Kd red", "'red' is not a number"),

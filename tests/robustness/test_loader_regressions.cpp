@@ -47,6 +47,32 @@ TEST(LoaderRegressions, EmptyMaterialTextWithNullData) {
               "model: is empty, no faces to render");
 }
 
+// Found by fuzz_obj (a NaN vertex position): "0e3804" is 0 to us, but tinyobjloader computes
+// 0 * 5^3804 = 0 * inf = NaN, and 1<320 zeros>e-300 (1e20) as inf. Numbers with an exponent above
+// 400 or more than 300 digits are refused; everything before that reads correctly there.
+TEST(LoaderRegressions, NumbersTinyobjloaderWouldReadAsNanOrInf) {
+    const std::string tooLong = "1" + std::string(320, '0') + "e-300";
+    for (const std::string& number : {std::string("0e3804"), std::string("0.0e+442"), tooLong}) {
+        SCOPED_TRACE(number);
+        const std::string obj = "v " + number + " 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+        EXPECT_EQ(userErrorOf([&] { loadObjFromText(obj, "", "model"); }),
+                  "model:1: '" + number.substr(0, 40) + (number.size() > 40 ? "..." : "") +
+                      "' has more than 300 digits or an exponent above 400");
+        const std::string mtl = "newmtl a\nKd " + number + " 0 0\n";
+        EXPECT_NE(userErrorOf([&] {
+                      loadObjFromText("usemtl a\n" + std::string(kTriangle), mtl, "model");
+                  }),
+                  "");
+    }
+    // At the limits tinyobjloader still gets the value right.
+    const Scene scene = loadObjFromText(
+        "v 0e400 1e-400 1" + std::string(299, '0') + "e-300\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", "",
+        "model");
+    ASSERT_EQ(scene.vertices.size(), 3u);
+    EXPECT_EQ(scene.bounds.min, glm::vec3(0.0f));
+    EXPECT_FLOAT_EQ(scene.bounds.max.z, 0.1f);
+}
+
 // Reading a device never ends (/dev/zero) or waits for input (a terminal): it is refused
 // instead of exhausting memory.
 TEST(LoaderRegressions, DevicesAreRefused) {
