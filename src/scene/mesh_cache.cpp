@@ -1,6 +1,7 @@
 #include "scene/mesh_cache.hpp"
 
 #include <unistd.h>
+#include <algorithm>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
@@ -9,6 +10,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "scene/text_input.hpp"
 #include "util/errors.hpp"
 #include "util/hash.hpp"
 
@@ -189,6 +191,30 @@ bool readArray(std::ifstream& in, std::vector<T>& out, std::uint64_t count) {
 }
 
 }  // namespace
+
+void MeshCache::sealEntry(std::vector<char>& bytes, std::uint64_t objHash, std::uint64_t objSize) {
+    if (bytes.size() < sizeof(Header)) {
+        return;
+    }
+    Header header;
+    std::memcpy(&header, bytes.data(), sizeof(header));
+    header.objHash = objHash;
+    header.objSize = objSize;
+    // Checksums of whatever the header's sizes select, as far as the bytes reach.
+    const std::uint64_t available = bytes.size() - sizeof(Header);
+    const char* body = bytes.data() + sizeof(Header);
+    const auto section = [&](std::uint64_t offset, std::uint64_t size) {
+        if (offset > available) {
+            return hash64("", 0);
+        }
+        return hash64(body + offset, std::min(size, available - offset));
+    };
+    const std::uint64_t vertexBytes = header.vertexCount * sizeof(Vertex);
+    header.metadataHash = section(0, header.metadataBytes);
+    header.vertexHash = section(header.metadataBytes, vertexBytes);
+    header.indexHash = section(header.metadataBytes + vertexBytes, header.indexCount * 4);
+    std::memcpy(bytes.data(), &header, sizeof(header));
+}
 
 std::optional<std::filesystem::path> MeshCache::defaultDirectory() {
     if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg != nullptr && *xdg != '\0') {

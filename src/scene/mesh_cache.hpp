@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "scene/scene.hpp"
 
@@ -43,6 +44,11 @@ class MeshCache {
     // Stores `scene`. Throws UserError if the entry cannot be written.
     void store(const std::filesystem::path& objPath, std::uint64_t objHash, std::uint64_t objSize,
                const Scene& scene) const;
+
+    // Rewrites the OBJ fields and section checksums of an entry's bytes so that only their
+    // content decides whether load() accepts them: lets tests and the fuzzer craft entries.
+    // Bytes too short for a header are left as they are.
+    static void sealEntry(std::vector<char>& bytes, std::uint64_t objHash, std::uint64_t objSize);
 
   private:
     std::filesystem::path directory_;

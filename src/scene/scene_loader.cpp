@@ -1,6 +1,9 @@
 #include "scene/scene_loader.hpp"
 
+#include <algorithm>
+#include <charconv>
 #include <chrono>
+#include <cmath>
 
 #include "scene/materialtest.hpp"
 #include "scene/mesh_cache.hpp"
@@ -30,6 +33,27 @@ void optimizeTimed(Scene& scene, Clock::time_point start) {
     scene.load.processMs += millisecondsSince(optimizeStart);
 }
 
+// The loader accepts any coordinate a float holds, but framing, the light rig and the shaders
+// work in single precision and square distances (lengths, normalize): beyond about 1e19 those
+// overflow, the camera turns NaN and the image comes out silently empty. The camera may stand
+// some hundred model sizes away (at a 1 degree field of view), hence the margin.
+constexpr float kMaxCoordinate = 1e16f;
+
+void checkCoordinateRange(const Scene& scene, const std::string& label) {
+    float reach = 0.0f;
+    for (int axis = 0; axis < 3; ++axis) {
+        reach =
+            std::max({reach, std::abs(scene.bounds.min[axis]), std::abs(scene.bounds.max[axis])});
+    }
+    if (reach <= kMaxCoordinate) {
+        return;
+    }
+    char number[32];
+    const auto end = std::to_chars(number, number + sizeof(number), reach).ptr;
+    throw UserError(label + ": coordinates reach " + std::string(number, end) +
+                    "; shadelab renders models within 1e16 units of the origin");
+}
+
 }  // namespace
 
 Scene loadScene(const std::string& path, const SceneLoadOptions& options) {
@@ -41,6 +65,14 @@ Scene loadScene(const std::string& path, const SceneLoadOptions& options) {
         return scene;
     }
 
+    // A pipe can be read only once, and has no content to key a cache entry by: parse it.
+    std::error_code statusError;
+    if (!std::filesystem::is_regular_file(path, statusError)) {
+        Scene scene = loadObjFileText(path, readTextFile(path, path));
+        checkCoordinateRange(scene, path);
+        optimizeTimed(scene, start);
+        return scene;
+    }
     // The cache check streams the file through a small buffer; only a cache miss maps it
     // whole for parsing. Peak memory on a hit stays close to the scene itself.
     const FileDigest digest = hashFile(path, path);
@@ -56,12 +88,14 @@ Scene loadScene(const std::string& path, const SceneLoadOptions& options) {
         if (std::optional<Scene> cached =
                 cache->load(path, digest.hash, digest.size, cacheProblem)) {
             cached->load = {true, millisecondsSince(start), 0.0};
+            checkCoordinateRange(*cached, path);
             return std::move(*cached);
         }
     }
 
     const MappedText file(path, path);
     Scene scene = loadObjFileText(path, file.text());
+    checkCoordinateRange(scene, path);
     optimizeTimed(scene, start);
     if (cache) {
         try {

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cerrno>
-#include <cstring>
 #include <system_error>
 #include <vector>
 
@@ -17,7 +16,7 @@
 namespace shadelab {
 namespace {
 
-// Closes the descriptor on every way out of readTextFile.
+// Closes the descriptor on every way out.
 class FileDescriptor {
   public:
     explicit FileDescriptor(int fd) : fd_(fd) {}
@@ -28,6 +27,7 @@ class FileDescriptor {
     }
     FileDescriptor(const FileDescriptor&) = delete;
     FileDescriptor& operator=(const FileDescriptor&) = delete;
+    FileDescriptor(FileDescriptor&& other) noexcept : fd_(other.fd_) { other.fd_ = -1; }
     int get() const { return fd_; }
 
   private:
@@ -44,21 +44,34 @@ class FileDescriptor {
     throw UserError(label + ": cannot be read: " + std::generic_category().message(error));
 }
 
-}  // namespace
-
-std::string readTextFile(const std::filesystem::path& path, const std::string& label) {
-    // POSIX calls rather than iostreams: they tell us *why* a file cannot be read.
+// Opens `path` for reading and checks what it is. POSIX calls rather than iostreams: they
+// tell us *why* a file cannot be read. Throws UserError for anything but a readable file or
+// pipe.
+FileDescriptor openChecked(const std::filesystem::path& path, const std::string& label,
+                           struct stat& info) {
     FileDescriptor file(::open(path.c_str(), O_RDONLY | O_CLOEXEC));
     if (file.get() < 0) {
         throwCannotRead(label, errno);
     }
-    struct stat info {};
     if (::fstat(file.get(), &info) != 0) {
         throwCannotRead(label, errno);
     }
     if (S_ISDIR(info.st_mode)) {
         throw UserError(label + ": is a directory");
     }
+    // A device never ends (/dev/zero, /dev/urandom) or waits for a person (a terminal): reading
+    // it would exhaust memory or hang. Pipes stay readable, they end when their writer does.
+    if (S_ISCHR(info.st_mode) || S_ISBLK(info.st_mode)) {
+        throw UserError(label + ": is a device, not a file");
+    }
+    return file;
+}
+
+}  // namespace
+
+std::string readTextFile(const std::filesystem::path& path, const std::string& label) {
+    struct stat info {};
+    const FileDescriptor file = openChecked(path, label, info);
 
     std::string content;
     // st_size is only a hint (pipes and some special files report 0), so read until EOF.
@@ -85,17 +98,8 @@ std::string readTextFile(const std::filesystem::path& path, const std::string& l
 }
 
 FileDigest hashFile(const std::filesystem::path& path, const std::string& label) {
-    FileDescriptor file(::open(path.c_str(), O_RDONLY | O_CLOEXEC));
-    if (file.get() < 0) {
-        throwCannotRead(label, errno);
-    }
     struct stat info {};
-    if (::fstat(file.get(), &info) != 0) {
-        throwCannotRead(label, errno);
-    }
-    if (S_ISDIR(info.st_mode)) {
-        throw UserError(label + ": is a directory");
-    }
+    const FileDescriptor file = openChecked(path, label, info);
     std::vector<char> buffer(1 << 20);
     Hasher hasher;
     FileDigest digest;
@@ -118,17 +122,8 @@ FileDigest hashFile(const std::filesystem::path& path, const std::string& label)
 }
 
 MappedText::MappedText(const std::filesystem::path& path, const std::string& label) {
-    FileDescriptor file(::open(path.c_str(), O_RDONLY | O_CLOEXEC));
-    if (file.get() < 0) {
-        throwCannotRead(label, errno);
-    }
     struct stat info {};
-    if (::fstat(file.get(), &info) != 0) {
-        throwCannotRead(label, errno);
-    }
-    if (S_ISDIR(info.st_mode)) {
-        throw UserError(label + ": is a directory");
-    }
+    const FileDescriptor file = openChecked(path, label, info);
     if (S_ISREG(info.st_mode) && info.st_size > 0) {
         size_ = static_cast<std::size_t>(info.st_size);
         // MAP_POPULATE maps every page now: one pass instead of a fault per 4 KiB page.
@@ -157,9 +152,9 @@ std::string_view checkTextEncoding(std::string_view raw, const std::string& labe
     if (raw.size() >= 3 && raw.substr(0, 3) == "\xEF\xBB\xBF") {
         raw.remove_prefix(3);
     }
-    // memchr is much faster than checking every byte in the line scanner.
-    if (const void* nul = std::memchr(raw.data(), '\0', raw.size())) {
-        const auto offset = static_cast<std::size_t>(static_cast<const char*>(nul) - raw.data());
+    // find() is a memchr, much faster than checking every byte in the line scanner, and unlike
+    // a bare memchr it is defined for an empty view whose data() is null.
+    if (const std::size_t offset = raw.find('\0'); offset != std::string_view::npos) {
         const auto lineEnds = std::count(raw.begin(), raw.begin() + offset, '\n');
         throw UserError(label + ":" + std::to_string(lineEnds + 1) +
                         ": contains a NUL byte; is it a binary file, or UTF-16 text?");

@@ -51,6 +51,9 @@ Hasher::Hasher(std::uint64_t seed)
     : seed_(seed), lanes_{seed + kPrime1 + kPrime2, seed + kPrime2, seed, seed - kPrime1} {}
 
 void Hasher::update(const void* data, std::size_t size) {
+    if (size == 0) {
+        return;  // data may be null then, which memcpy must not see
+    }
     const auto* p = static_cast<const unsigned char*>(data);
     total_ += size;
     if (buffered_ > 0) {

@@ -86,7 +86,9 @@ class Package(unittest.TestCase):
             safe = {"filter": "data"} if hasattr(tarfile, "data_filter") else {}
             tar.extractall(unpacked.name, **safe)
         root = os.path.join(unpacked.name, "shadelab")
-        env = dict(os.environ, **{NESTED: "1"})
+        # The unpacked copy proves it builds and passes; the sanitizer and fuzzing stages add
+        # nothing about the archive and would triple the time.
+        env = dict(os.environ, **{NESTED: "1", "SHADELAB_TEST_STAGES": "release"})
         # A fresh configure and build of everything (2 to 4 minutes on 2 cores), then ctest;
         # the time limit stays below CTest's 1200 s so that a slow run still shows its output.
         result = subprocess.run([os.path.join(root, "scripts", "test")], cwd=root, env=env,

@@ -175,8 +175,10 @@ TEST(ReferenceModels, BrdfsAreReciprocal) {
             const glm::dvec3 forward = brdf(variant.model, m, variant.terms, frame.n, v, l);
             const glm::dvec3 backward = brdf(variant.model, m, variant.terms, frame.n, l, v);
             for (int c = 0; c < 3; ++c) {
+                // Relative, with an absolute floor far below any shading value: values near
+                // zero differ in their last bits with the compiler's contraction choices.
                 ASSERT_LE(std::abs(forward[c] - backward[c]),
-                          1e-12 * std::max(std::abs(forward[c]), std::abs(backward[c])))
+                          1e-12 * std::max(std::abs(forward[c]), std::abs(backward[c])) + 1e-14)
                     << variant.name << " sample " << sample << " channel " << c;
             }
         }

@@ -1,0 +1,53 @@
+# libFuzzer targets, built only with SHADELAB_BUILD_FUZZERS=ON and clang, in a build folder of
+# their own (scripts/test uses build/fuzz):
+#   CC=clang CXX=clang++ cmake -S . -B build/fuzz -G Ninja -DSHADELAB_BUILD_FUZZERS=ON
+#   cmake --build build/fuzz --target shadelab_fuzzers
+# The code under test is compiled into each fuzzer with the fuzzer's instrumentation, rather
+# than linked from shadelab_core, so coverage guidance and the sanitizers see all of it.
+option(SHADELAB_BUILD_FUZZERS "Build the libFuzzer targets (clang only)" OFF)
+if(NOT SHADELAB_BUILD_FUZZERS)
+    return()
+endif()
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "SHADELAB_BUILD_FUZZERS needs clang (libFuzzer); configure with "
+                        "CC=clang CXX=clang++")
+endif()
+
+set(SHADELAB_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
+    -fno-omit-frame-pointer -g -O1)
+
+# All fuzzers, for `cmake --build ... --target shadelab_fuzzers`. scripts/test runs every one
+# listed in <build>/fuzzers.txt ("<binary> <seed folder>" per line).
+add_custom_target(shadelab_fuzzers)
+set(SHADELAB_FUZZER_LIST "")
+
+# shadelab_add_fuzzer(NAME SOURCES...): fuzz_NAME from SOURCES, seeded from corpus/NAME.
+function(shadelab_add_fuzzer name)
+    add_executable(fuzz_${name} ${ARGN})
+    target_compile_options(fuzz_${name} PRIVATE ${SHADELAB_FUZZ_FLAGS})
+    target_link_options(fuzz_${name} PRIVATE ${SHADELAB_FUZZ_FLAGS})
+    add_dependencies(shadelab_fuzzers fuzz_${name})
+    set(SHADELAB_FUZZER_LIST
+        "${SHADELAB_FUZZER_LIST}$<TARGET_FILE:fuzz_${name}> ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name}\n"
+        PARENT_SCOPE)
+endfunction()
+
+# src/scene (the OBJ/MTL loader, the mesh cache) and the utilities it uses, nothing of Vulkan.
+file(GLOB scene_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/scene/*.cpp)
+set(scene_support ${PROJECT_SOURCE_DIR}/src/util/format.cpp ${PROJECT_SOURCE_DIR}/src/util/hash.cpp)
+function(shadelab_scene_fuzzer_settings target)
+    target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/src)
+    target_compile_definitions(${target} PRIVATE GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS)
+    target_link_libraries(${target} PRIVATE glm::glm tinyobjloader::tinyobjloader
+                                            meshoptimizer::meshoptimizer)
+endfunction()
+
+# The OBJ/MTL loader.
+shadelab_add_fuzzer(obj fuzz_obj_loader.cpp obj_fuzz_case.cpp ${scene_sources} ${scene_support})
+shadelab_scene_fuzzer_settings(fuzz_obj)
+
+# The mesh-cache reader; seeds are real entries (see README.md).
+shadelab_add_fuzzer(mesh_cache fuzz_mesh_cache.cpp ${scene_sources} ${scene_support})
+shadelab_scene_fuzzer_settings(fuzz_mesh_cache)
+
+file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/fuzzers.txt CONTENT "${SHADELAB_FUZZER_LIST}")
