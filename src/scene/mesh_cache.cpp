@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <optional>
 #include <stdexcept>
 #include <type_traits>
 #include <vector>
@@ -161,22 +162,20 @@ void readMetadata(const std::vector<char>& bytes, Scene& scene) {
     }
 }
 
-// True if every MTL file still has the content (or absence) the entry was built from.
+// True if every MTL file still has the content (or absence) the entry was built from. A file
+// that cannot be read now (gone, a directory, a device, no permission) counts as absent, as the
+// loader would have seen it.
 bool materialFilesUnchanged(const Scene& scene) {
     for (const auto& file : scene.materialFiles) {
-        std::ifstream in(file.path, std::ios::binary);
-        if (!in) {
-            if (file.present) {
-                return false;
-            }
-            continue;
+        std::optional<FileDigest> digest;
+        try {
+            digest = hashFile(file.path, file.path);
+        } catch (const UserError&) {
         }
-        if (!file.present) {
+        if (digest.has_value() != file.present) {
             return false;
         }
-        const std::string text((std::istreambuf_iterator<char>(in)),
-                               std::istreambuf_iterator<char>());
-        if (hash64(text) != file.hash) {
+        if (digest && digest->hash != file.hash) {
             return false;
         }
     }

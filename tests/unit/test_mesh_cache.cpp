@@ -178,6 +178,17 @@ TEST_F(MeshCacheTest, AMaterialLibraryThatAppearsInvalidatesTheEntry) {
     EXPECT_GT(withMtl.materials.size(), 1u);
 }
 
+TEST_F(MeshCacheTest, AMaterialLibraryReplacedByAFolderInvalidatesTheEntry) {
+    load();
+    // Reading a folder fails only once reading starts; the check must not throw from there.
+    fs::remove(root_ / "model" / "city.mtl");
+    fs::create_directory(root_ / "model" / "city.mtl");
+    Scene scene;
+    ASSERT_NO_THROW(scene = load());
+    EXPECT_FALSE(scene.load.cacheHit);
+    EXPECT_EQ(countContaining(scene.warnings, "stale (its MTL files changed)"), 1);
+}
+
 TEST_F(MeshCacheTest, AnUnwritableCacheFolderIsAWarning) {
     write(cacheDir_, "a file where the folder should be");
     const Scene scene = load();
