@@ -131,7 +131,10 @@ class BadInputCase(common.TempDirTestCase):
             return True
         os.chmod(self.temp, 0o755)
         os.chmod(self.out_dir, 0o777)
-        probe = run_binary(["--version"], preexec_fn=as_nobody)
+        try:
+            probe = run_binary(["--version"], preexec_fn=as_nobody)
+        except OSError:
+            return False  # the binary sits in a folder nobody may not enter
         return probe.returncode == 0
 
 

@@ -95,8 +95,19 @@ class Package(unittest.TestCase):
                                 stdin=subprocess.DEVNULL, capture_output=True, text=True,
                                 timeout=1140)
         output = result.stdout + result.stderr
-        self.assertEqual(result.returncode, 0, output[-6000:])
-        self.assertIn("100% tests passed", output, output[-6000:])
+        self.assertEqual(result.returncode, 0, failure_report(output))
+        self.assertIn("100% tests passed", output, failure_report(output))
+
+
+def failure_report(output):
+    """What a failed nested run needs to show: the failing tests' own output and the end."""
+    lines = output.splitlines()
+    marks = [i for i, line in enumerate(lines)
+             if "FAIL" in line or "Error" in line or "Traceback" in line]
+    picked = []
+    for i in marks[:20]:
+        picked.extend(lines[max(0, i - 3):i + 12])
+    return "\n".join(picked)[-12000:] + "\n...\n" + output[-3000:]
 
 
 if __name__ == "__main__":

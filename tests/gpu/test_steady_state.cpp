@@ -22,6 +22,17 @@ namespace {
 std::atomic<bool> countAllocations{false};
 std::atomic<int> allocations{0};
 
+}  // namespace
+
+// AddressSanitizer replaces the allocation functions itself; replacing them again would mix
+// its bookkeeping with ours. Under it, allocations are not counted (the release build does).
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kCountingAllocations = false;
+#else
+constexpr bool kCountingAllocations = true;
+
+namespace {
+
 void* allocate(std::size_t size) {
     if (countAllocations.load(std::memory_order_relaxed)) {
         allocations.fetch_add(1, std::memory_order_relaxed);
@@ -52,6 +63,7 @@ void operator delete(void* p, std::size_t) noexcept {
 void operator delete[](void* p, std::size_t) noexcept {
     std::free(p);
 }
+#endif
 
 namespace shadelab::testing {
 namespace {
@@ -131,7 +143,9 @@ TEST_F(SteadyState, FramesAllocateNothingWriteNoDescriptorsCreateNoPipelines) {
             return session.frameInput(1.5f);
         },
         kWarmup + kMeasured + 1);
-    EXPECT_EQ(countedAllocations, 0);
+    if (kCountingAllocations) {
+        EXPECT_EQ(countedAllocations, 0);
+    }
     EXPECT_EQ(countedWrites, 0);
     EXPECT_EQ(countedPipelines, 0);
     // The counters work: an allocation is counted, and so is a pipeline for a new view.
@@ -140,7 +154,7 @@ TEST_F(SteadyState, FramesAllocateNothingWriteNoDescriptorsCreateNoPipelines) {
     int* volatile planted = new int(7);  // volatile: the pair must not be optimised away
     delete planted;
     countAllocations = false;
-    EXPECT_EQ(allocations, 1);
+    EXPECT_EQ(allocations, kCountingAllocations ? 1 : 0);
     pipelinesCreated = 0;
     renderer.render(
         [&](int) {
