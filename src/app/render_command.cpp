@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "app/commands.hpp"
+#include "app/context_options.hpp"
 #include "app/session.hpp"
 #include "io/image_files.hpp"
 #include "render/headless.hpp"
@@ -24,11 +25,7 @@ bool hasExtension(const std::filesystem::path& path, const char* extension) {
 void render(const RenderCommand& command, const std::shared_ptr<vk::ValidationLog>& log) {
     using Clock = std::chrono::steady_clock;
     const auto start = Clock::now();
-    vk::ContextOptions contextOptions;
-    contextOptions.validation = command.device.validation;
-    contextOptions.deviceSelector = command.device.device;
-    contextOptions.log = log;
-    const vk::Context context(contextOptions);
+    const vk::Context context(contextOptionsFor(command.device, log));
 
     Session session(command.scene);
     const VkExtent2D extent{command.size.width, command.size.height};

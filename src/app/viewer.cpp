@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "app/commands.hpp"
+#include "app/context_options.hpp"
 #include "app/scene_switch.hpp"
 #include "app/screenshot.hpp"
 #include "app/session.hpp"
@@ -57,14 +58,11 @@ class FrameStats {
 
 void view(const ViewCommand& command, const std::shared_ptr<vk::ValidationLog>& log) {
     Window window(int(command.size.width), int(command.size.height), "shadelab");
-    vk::ContextOptions contextOptions;
-    contextOptions.validation = command.device.validation;
-    contextOptions.deviceSelector = command.device.device;
+    vk::ContextOptions contextOptions = contextOptionsFor(command.device, log);
     contextOptions.instanceExtensions = Window::requiredInstanceExtensions();
     contextOptions.createSurface = [&](VkInstance instance) {
         return window.createSurface(instance);
     };
-    contextOptions.log = log;
     const vk::Context context(contextOptions);
 
     Session session(command.scene);

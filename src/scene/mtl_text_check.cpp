@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 
+#include "scene/line_checker.hpp"
 #include "scene/text_input.hpp"
 #include "scene/text_lines.hpp"
 #include "scene/text_numbers.hpp"
@@ -25,29 +26,20 @@ bool isTextureKey(std::string_view key) {
     return key.starts_with("map_") || isOneOf(key, kTextureKeys);
 }
 
-class MtlChecker {
+class MtlChecker : LineChecker {
   public:
-    explicit MtlChecker(const std::string& label) : label_(label) {}
+    explicit MtlChecker(const std::string& label) : LineChecker(label) {}
 
     MtlTextCheck run(std::string_view text) {
         result_.body = checkTextEncoding(text, label_);
-        LineReader lines(result_.body);
-        std::string_view line;
-        while (lines.next(line)) {
-            line_ = lines.lineNumber();
-            checkLine(line);
-        }
+        forEachLine(result_.body, [this](std::string_view line) { checkLine(line); });
         addSummaryWarnings();
         return std::move(result_);
     }
 
   private:
-    [[noreturn]] void fail(const std::string& what) const {
-        throw UserError(label_ + ":" + std::to_string(line_) + ": " + what);
-    }
-
     void warn(std::size_t line, const std::string& what) {
-        result_.warnings.push_back(label_ + ":" + std::to_string(line) + ": " + what);
+        result_.warnings.push_back(at(line, what));
     }
 
     void checkLine(std::string_view line) {
@@ -152,9 +144,7 @@ class MtlChecker {
         }
     }
 
-    const std::string& label_;
     MtlTextCheck result_;
-    std::size_t line_ = 0;
     std::size_t textureLines_ = 0;
     std::size_t firstTextureLine_ = 0;
     std::size_t unknownLines_ = 0;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <climits>
 
+#include "scene/line_checker.hpp"
 #include "scene/text_input.hpp"
 #include "scene/text_lines.hpp"
 #include "scene/text_numbers.hpp"
@@ -35,22 +36,17 @@ std::string countOf(std::size_t n, const ElementKind& kind) {
     return std::to_string(n) + " " + (n == 1 ? kind.singular : kind.plural);
 }
 
-class ObjChecker {
+class ObjChecker : LineChecker {
   public:
     ObjChecker(const std::string& label, const ObjTextCheckOptions& options)
-        : label_(label), options_(options) {}
+        : LineChecker(label), options_(options) {}
 
     ObjTextCheck run(std::string_view text) {
         result_.body = checkTextEncoding(text, label_);
         if (result_.body.empty()) {
             throw UserError(label_ + ": is empty, no faces to render");
         }
-        LineReader lines(result_.body);
-        std::string_view line;
-        while (lines.next(line)) {
-            line_ = lines.lineNumber();
-            checkLine(line);
-        }
+        forEachLine(result_.body, [this](std::string_view line) { checkLine(line); });
         addSummaryWarnings();
         if (result_.faceCount == 0) {
             throw UserError(label_ + ": no faces to render");
@@ -59,12 +55,8 @@ class ObjChecker {
     }
 
   private:
-    [[noreturn]] void fail(const std::string& what) const {
-        throw UserError(label_ + ":" + std::to_string(line_) + ": " + what);
-    }
-
     void warn(std::size_t line, const std::string& what) {
-        result_.warnings.push_back(label_ + ":" + std::to_string(line) + ": " + what);
+        result_.warnings.push_back(at(line, what));
     }
 
     void checkLine(std::string_view line) {
@@ -274,10 +266,8 @@ class ObjChecker {
         }
     }
 
-    const std::string& label_;
     const ObjTextCheckOptions& options_;
     ObjTextCheck result_;
-    std::size_t line_ = 0;
     Occurrences shortFaces_;
     Occurrences linesAndPoints_;
     Occurrences unknown_;

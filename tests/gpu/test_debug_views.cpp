@@ -53,6 +53,24 @@ class DebugViews : public GpuTest {
         return Surface::None;
     }
 
+    // The largest distance, over the covered pixels, between the vector a view shows and the
+    // one `expected` computes from the pixel's world position.
+    template <typename Expected>
+    static float worstVectorError(const FrameImages& positions, const FrameImages& shown,
+                                  Expected expected) {
+        float worst = 0.0f;
+        for (std::uint32_t y = 0; y < kHeight; ++y) {
+            for (std::uint32_t x = 0; x < kWidth; ++x) {
+                if (covered(positions, x, y)) {
+                    const glm::vec3 p = glm::vec3(linearAt(positions, x, y));
+                    worst = std::max(worst,
+                                     glm::length(glm::vec3(linearAt(shown, x, y)) - expected(p)));
+                }
+            }
+        }
+        return worst;
+    }
+
     SphereAndPlane shape_;
     Scene scene_;
     FlyCamera camera_ = makeCamera({0.3f, 2.4f, 4.6f}, {0.0f, 0.8f, 0.0f});
@@ -93,20 +111,10 @@ TEST_F(DebugViews, PositionsLieOnTheSurfacesAndReprojectOntoTheirPixels) {
 TEST_F(DebugViews, NormalsMatchTheAnalyticNormals) {
     const FrameImages positions = renderView(SL_VIEW_POSITION);
     const FrameImages normals = renderView(SL_VIEW_NORMAL);
-    float worst = 0.0f;
-    for (std::uint32_t y = 0; y < kHeight; ++y) {
-        for (std::uint32_t x = 0; x < kWidth; ++x) {
-            if (!covered(positions, x, y)) {
-                continue;
-            }
-            const glm::vec3 p = glm::vec3(linearAt(positions, x, y));
-            const glm::vec3 n = glm::vec3(linearAt(normals, x, y));
-            const glm::vec3 expected = classify(p) == Surface::Sphere
-                                           ? glm::normalize(p - shape_.center)
-                                           : glm::vec3(0.0f, 1.0f, 0.0f);
-            worst = std::max(worst, glm::length(n - expected));
-        }
-    }
+    const float worst = worstVectorError(positions, normals, [&](const glm::vec3& p) {
+        return classify(p) == Surface::Sphere ? glm::normalize(p - shape_.center)
+                                              : glm::vec3(0.0f, 1.0f, 0.0f);
+    });
     // Exact vertex normals make the interpolated normal parallel to p - c (see
     // test_scenes.hpp): what remains is float rounding, about 1e-6; 1e-4 leaves margin
     // while catching any real error (a wrong space or missing normalisation is > 1e-2).
@@ -116,17 +124,8 @@ TEST_F(DebugViews, NormalsMatchTheAnalyticNormals) {
 TEST_F(DebugViews, ViewDirectionPointsFromThePositionToTheCamera) {
     const FrameImages positions = renderView(SL_VIEW_POSITION);
     const FrameImages views = renderView(SL_VIEW_VIEW_DIR);
-    float worst = 0.0f;
-    for (std::uint32_t y = 0; y < kHeight; ++y) {
-        for (std::uint32_t x = 0; x < kWidth; ++x) {
-            if (!covered(positions, x, y)) {
-                continue;
-            }
-            const glm::vec3 p = glm::vec3(linearAt(positions, x, y));
-            const glm::vec3 expected = glm::normalize(camera_.position - p);
-            worst = std::max(worst, glm::length(glm::vec3(linearAt(views, x, y)) - expected));
-        }
-    }
+    const float worst = worstVectorError(
+        positions, views, [&](const glm::vec3& p) { return glm::normalize(camera_.position - p); });
     EXPECT_LT(worst, 1e-5f);  // the same float arithmetic as the shader, up to rounding
 }
 
@@ -134,35 +133,19 @@ TEST_F(DebugViews, LightDirectionPointsFromThePositionToLightZero) {
     lights_.push_back({{-4.0f, 1.0f, 0.0f}, {1.0f, 0.0f, 0.0f}});  // must not matter
     const FrameImages positions = renderView(SL_VIEW_POSITION);
     const FrameImages directions = renderView(SL_VIEW_LIGHT_DIR);
-    float worst = 0.0f;
-    for (std::uint32_t y = 0; y < kHeight; ++y) {
-        for (std::uint32_t x = 0; x < kWidth; ++x) {
-            if (!covered(positions, x, y)) {
-                continue;
-            }
-            const glm::vec3 p = glm::vec3(linearAt(positions, x, y));
-            const glm::vec3 expected = glm::normalize(lights_[0].position - p);
-            worst = std::max(worst, glm::length(glm::vec3(linearAt(directions, x, y)) - expected));
-        }
-    }
+    const float worst = worstVectorError(positions, directions, [&](const glm::vec3& p) {
+        return glm::normalize(lights_[0].position - p);
+    });
     EXPECT_LT(worst, 1e-5f);
 }
 
 TEST_F(DebugViews, HalfVectorBisectsLightAndViewDirections) {
     const FrameImages positions = renderView(SL_VIEW_POSITION);
     const FrameImages halves = renderView(SL_VIEW_HALF_DIR);
-    float worst = 0.0f;
-    for (std::uint32_t y = 0; y < kHeight; ++y) {
-        for (std::uint32_t x = 0; x < kWidth; ++x) {
-            if (!covered(positions, x, y)) {
-                continue;
-            }
-            const glm::vec3 p = glm::vec3(linearAt(positions, x, y));
-            const glm::vec3 expected = glm::normalize(glm::normalize(lights_[0].position - p) +
-                                                      glm::normalize(camera_.position - p));
-            worst = std::max(worst, glm::length(glm::vec3(linearAt(halves, x, y)) - expected));
-        }
-    }
+    const float worst = worstVectorError(positions, halves, [&](const glm::vec3& p) {
+        return glm::normalize(glm::normalize(lights_[0].position - p) +
+                              glm::normalize(camera_.position - p));
+    });
     EXPECT_LT(worst, 1e-5f);
 }
 

@@ -1,0 +1,22 @@
+#pragma once
+
+#include <memory>
+#include <utility>
+
+#include "app/commands.hpp"
+#include "vk/context.hpp"
+
+namespace shadelab {
+
+// The Vulkan context every command opens, as --validation and --device ask for it; the viewer
+// adds what its window needs.
+inline vk::ContextOptions contextOptionsFor(const DeviceOptions& device,
+                                            std::shared_ptr<vk::ValidationLog> log) {
+    vk::ContextOptions options;
+    options.validation = device.validation;
+    options.deviceSelector = device.device;
+    options.log = std::move(log);
+    return options;
+}
+
+}  // namespace shadelab
