@@ -47,7 +47,8 @@ shadelab_add_fuzzer(obj fuzz_obj_loader.cpp obj_fuzz_case.cpp ${scene_sources} $
 shadelab_scene_fuzzer_settings(fuzz_obj)
 
 # The mesh-cache reader; seeds are real entries (see README.md).
-shadelab_add_fuzzer(mesh_cache fuzz_mesh_cache.cpp ${scene_sources} ${scene_support})
+shadelab_add_fuzzer(mesh_cache fuzz_mesh_cache.cpp mesh_cache_fuzz_case.cpp ${scene_sources}
+                    ${scene_support})
 shadelab_scene_fuzzer_settings(fuzz_mesh_cache)
 
 file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/fuzzers.txt CONTENT "${SHADELAB_FUZZER_LIST}")

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "mesh_cache_fuzz_case.hpp"
 #include "obj_fuzz_case.hpp"
 
 namespace shadelab {
@@ -44,6 +45,26 @@ TEST(FuzzCorpus, EveryObjInputKeepsTheLoaderContract) {
         loaded += result.loaded ? 1 : 0;
     }
     // The seeds mix valid and invalid models; both kinds must be there to steer the fuzzer.
+    EXPECT_GT(loaded, 0u);
+    EXPECT_LT(loaded, files.size());
+}
+
+TEST(FuzzCorpus, EveryMeshCacheInputKeepsTheCacheContract) {
+    const auto files = corpusFiles("mesh_cache");
+    ASSERT_GE(files.size(), 3u) << "the seed corpus went missing";
+    const std::filesystem::path folder =
+        std::filesystem::path(::testing::TempDir()) / "shadelab-mesh-cache-corpus";
+    std::filesystem::remove_all(folder);
+    std::size_t loaded = 0;
+    for (const auto& file : files) {
+        SCOPED_TRACE(file.filename().string());
+        fuzz::MeshCacheFuzzResult result;
+        ASSERT_NO_THROW(result = fuzz::runMeshCacheFuzzCase(readBytes(file), folder));
+        EXPECT_EQ(result.violation, "");
+        loaded += result.loaded ? 1 : 0;
+    }
+    std::filesystem::remove_all(folder);
+    // Real entries among the seeds load; broken ones are refused with a reason.
     EXPECT_GT(loaded, 0u);
     EXPECT_LT(loaded, files.size());
 }
