@@ -30,9 +30,17 @@ glm::vec3 hueColor(double hue) {
     return {channel(5.0), channel(3.0), channel(1.0)};
 }
 
-bool inside(const Bounds& bounds, const glm::vec3& p, float margin) {
-    return glm::all(glm::greaterThanEqual(p, bounds.min - margin)) &&
-           glm::all(glm::lessThanEqual(p, bounds.max + margin));
+// Whether a light starting at p passes through the bounds (grown by margin) at some time of
+// its orbit around the vertical axis through the bounds' centre. The orbit is a horizontal
+// circle centred on the footprint's centre, so it enters the footprint exactly when its
+// radius is at most the footprint's half diagonal.
+bool orbitCrosses(const Bounds& bounds, const glm::vec3& p, float margin) {
+    if (p.y < bounds.min.y - margin || p.y > bounds.max.y + margin) {
+        return false;
+    }
+    const glm::vec2 center(bounds.center().x, bounds.center().z);
+    const glm::vec2 halfSize = 0.5f * glm::vec2(bounds.size().x, bounds.size().z) + margin;
+    return glm::length(glm::vec2(p.x, p.z) - center) <= glm::length(halfSize);
 }
 
 }  // namespace
@@ -46,8 +54,9 @@ LightRig::LightRig(const Bounds& bounds) : axis_(bounds.center().x, 0.0f, bounds
     const float extent = std::max({size.x, size.y, size.z, 1e-3f});
     const float margin = 0.05f * extent;
 
+    // Light 0 keeps the spec's position unless its orbit would take it into the model.
     PointLight first = specLight();
-    if (inside(bounds, first.position, margin)) {
+    if (orbitCrosses(bounds, first.position, margin)) {
         first.position.y = bounds.max.y + 0.5f * extent;
     }
     start_.push_back(first);

@@ -29,8 +29,14 @@ void expectWellPlaced(const Bounds& bounds, const char* what) {
     const LightRig rig(bounds);
     ASSERT_EQ(rig.size(), LightRig::kMaxLights) << what;
     const auto& lights = rig.startLights();
-    for (std::size_t i = 0; i < lights.size(); ++i) {
-        EXPECT_TRUE(strictlyOutside(bounds, lights[i].position)) << what << ": light " << i;
+    // Outside at every time of the orbit, not only at the start: 48 steps of a full turn.
+    const double turn = 2.0 * std::numbers::pi / LightRig::kAngularSpeed;
+    for (int step = 0; step < 48; ++step) {
+        const auto moved = rig.lightsAt(turn * step / 48.0, LightRig::kMaxLights);
+        for (std::size_t i = 0; i < moved.size(); ++i) {
+            ASSERT_TRUE(strictlyOutside(bounds, moved[i].position))
+                << what << ": light " << i << " at step " << step << " of 48";
+        }
     }
     // The lights the number keys choose (1-9) keep a clear distance from each other.
     const float extent = extentOf(bounds);
@@ -63,6 +69,8 @@ TEST(LightRig, LightsAreOutsideTheModelAndApartForModelsOfAnySize) {
     expectWellPlaced({{100, 200, 300}, {101, 201, 301}}, "box far from the origin");
     // A model containing the spec light's position moves light 0 out of it.
     expectWellPlaced({{-20, -20, -20}, {20, 20, 20}}, "box around [0, 9.3, -3]");
+    // A thin wall the spec light starts beside but would orbit through.
+    expectWellPlaced({{-5, 0, -0.1f}, {5, 10, 0.1f}}, "thin wall");
 }
 
 TEST(LightRig, RingLightsHaveClearlyDifferentColours) {
