@@ -2,11 +2,14 @@
 // timestamp queries, CPU times per frame and the load split, as a table and optionally JSON.
 #include <chrono>
 #include <cstdio>
-#include <fstream>
 #include <memory>
+#include <optional>
+#include <sstream>
 
 #include "app/commands.hpp"
+#include "app/context_options.hpp"
 #include "app/session.hpp"
+#include "io/replacing_file.hpp"
 #include "render/headless.hpp"
 #include "render/views.hpp"
 #include "util/build_info.hpp"
@@ -55,12 +58,11 @@ std::string jsonSummary(const Summary& s) {
     return buffer;
 }
 
-void writeJson(const std::filesystem::path& path, const BenchCommand& command,
-               const vk::Context& context, const Session& session, const Renderer& renderer,
-               const BenchResults& results) {
+void writeJson(ReplacingFile& file, const BenchCommand& command, const vk::Context& context,
+               const Session& session, const Renderer& renderer, const BenchResults& results) {
     const Scene& scene = session.scene();
     const vk::DeviceInfo& device = context.info();
-    std::ofstream out(path, std::ios::trunc);
+    std::ostringstream out;
     out << "{\n";
     out << "  \"git_commit\": " << jsonString(gitCommit()) << ",\n";
     out << "  \"device\": {\"name\": " << jsonString(device.name)
@@ -94,9 +96,8 @@ void writeJson(const std::filesystem::path& path, const BenchCommand& command,
     out << "  \"cpu_ms\": {\"record\": " << jsonSummary(results.cpuRecord)
         << ", \"frame_interval\": " << jsonSummary(results.frameInterval) << "},\n";
     out << "  \"fps\": " << results.fps << "\n}\n";
-    if (!out.flush()) {
-        throw UserError(path.string() + ": cannot be written");
-    }
+    file.write(out.str());
+    file.commit();
 }
 
 void printRow(const char* name, const Summary& s) {
@@ -104,11 +105,12 @@ void printRow(const char* name, const Summary& s) {
 }
 
 void bench(const BenchCommand& command, const std::shared_ptr<vk::ValidationLog>& log) {
-    vk::ContextOptions contextOptions;
-    contextOptions.validation = command.device.validation;
-    contextOptions.deviceSelector = command.device.device;
-    contextOptions.log = log;
-    const vk::Context context(contextOptions);
+    // Opened first, so an unwritable path is reported before the run, not after it.
+    std::optional<ReplacingFile> jsonFile;
+    if (!command.json.empty()) {
+        jsonFile.emplace(command.json);
+    }
+    const vk::Context context(contextOptionsFor(command.device, log));
     Session session(command.scene);
     const VkExtent2D extent{command.size.width, command.size.height};
     HeadlessRenderer headless(context, session.scene(), extent, command.scene.hdrPrecision);
@@ -185,7 +187,7 @@ void bench(const BenchCommand& command, const std::shared_ptr<vk::ValidationLog>
                 scene.load.cacheHit ? "cache read" : "parse", scene.load.readMs,
                 scene.load.processMs, headless.renderer().uploadMilliseconds());
     if (!command.json.empty()) {
-        writeJson(command.json, command, context, session, headless.renderer(), results);
+        writeJson(*jsonFile, command, context, session, headless.renderer(), results);
         std::printf("wrote %s\n", command.json.string().c_str());
     }
 }

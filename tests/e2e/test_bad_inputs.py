@@ -532,6 +532,34 @@ class CommandLine(BadInputCase):
         self.assert_fails(run_binary(["albedo", "--color", "-1,0,0"]), 2,
                           "colour components must not be negative")
 
+    def test_bench_and_generator_values_are_usage_errors(self):
+        cases = [
+            (["bench", "--frames", "0"], "--frames 0: must be between 1 and 1000000"),
+            (["bench", "--frames", "1.5"], "--frames 1.5: not a whole number"),
+            (["bench", "--warmup", "-1"], "--warmup -1: must be between 0 and 1000000"),
+            (["bench", "--size", "0x1"], "width and height must be 1..16384"),
+            (["bench", "--lights", "1025"], "must be between 0 and 1024"),
+            (["generate-city", self.out_dir, "--triangles", "0"],
+             "--triangles 0: must be between 1 and 100000000"),
+            (["generate-city", self.out_dir, "--triangles", "1e9"], "not a whole number"),
+            (["generate-city", self.out_dir, "--triangles", "999999999999"],
+             "must be between 1 and 100000000"),
+            (["generate-city", self.out_dir, "--materials", "0"],
+             "--materials 0: must be between 1 and 100000"),
+            (["albedo", "--shininess", "-1"], "--shininess -1: must be between 0 and 1000000"),
+            (["albedo", "--n-dot-v", "2"], "--n-dot-v 2: must be between 0 and 1"),
+            (["albedo", "--n-dot-v", "nan"], "--n-dot-v nan: not a finite number"),
+        ]
+        for args, fragment in cases:
+            with self.subTest(args=args):
+                self.assert_fails(run_binary(args), 2, fragment)
+
+    def test_an_unwritable_bench_report_fails_before_the_run(self):
+        result = run_binary(["bench", "--size", "8x8", "--frames", "1", "--warmup", "0",
+                             "--json", os.path.join(self.out_dir, "missing", "report.json")])
+        self.assert_fails(result, 1, "report.json: cannot be written")
+        self.assertNotIn("bench frame", result.stderr)  # no progress: nothing was rendered
+
     def test_view_options_are_checked_before_a_window_opens(self):
         # No display is needed: the command line is refused first.
         cases = [
