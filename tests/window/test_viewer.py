@@ -48,8 +48,9 @@ class Viewer:
 
     @staticmethod
     def _collect(stream, lines):
-        for line in stream:
-            lines.append(line.rstrip("\n"))
+        with stream:  # closed once the viewer has exited and the pipe is drained
+            for line in stream:
+                lines.append(line.rstrip("\n"))
 
     def wait_for_line(self, pattern, timeout=60):
         deadline = time.monotonic() + timeout
@@ -140,6 +141,34 @@ class ViewerWindow(common.TempDirTestCase):
         self.assertEqual((pfm_width, pfm_height), (400, 300))
         shots = [name for name in os.listdir(self.temp) if name.endswith(".png")]
         self.assertEqual(len(shots), 3)
+
+    def test_scene_screenshots_leave_out_the_panel(self):
+        viewer = Viewer(self.display.display, "--size", "400x300", cwd=self.temp)
+        try:
+            viewer.wait_for_line(r"panel=on split=off")
+            window = viewer.window()
+            viewer.key(window, "space")  # paused: every frame shows the same scene
+            viewer.wait_for_line(r"animation=off")
+            def shots():
+                return [line.split(" ", 2)[2] for line in list(viewer.stdout)
+                        if re.match(r"^shadelab: screenshot .*\.png$", line)]
+
+            for count, keys in enumerate((["F12"], ["F1", "F12"], ["F1", "ctrl+F12"]), 1):
+                viewer.key(window, *keys)
+                deadline = time.monotonic() + 60
+                while len(shots()) < count and time.monotonic() < deadline:
+                    time.sleep(0.05)
+                self.assertEqual(len(shots()), count, viewer.stderr)
+            paths = shots()
+            viewer.key(window, "Escape")
+            code = viewer.finish()
+        finally:
+            if viewer.process.poll() is None:
+                viewer.process.kill()
+        self.assertEqual(code, 0, viewer.stderr)
+        with_panel, without_panel, window_shot = (common.read_png(path)[2] for path in paths)
+        self.assertEqual(with_panel, without_panel, "the panel leaked into a scene screenshot")
+        self.assertNotEqual(window_shot, with_panel, "Ctrl+F12 must capture the panel too")
 
     def test_frames_resizes_keys_and_escape(self):
         viewer = Viewer(self.display.display, "--size", "480x320")
