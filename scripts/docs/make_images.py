@@ -177,12 +177,15 @@ def albedo_curves(*args):
 
 
 panels = [
+    ("spec Blinn-Phong lobe (c_diff = 0, c_spec = 1)",
+     albedo_curves("--shading", "blinn-phong", "--color", "0,0,0")),
     ("spec PBR, white dielectric (M = 0)", albedo_curves("--shading", "pbr")),
     ("spec PBR, white metal (M = 1)", albedo_curves("--shading", "pbr", "--metalness", "1")),
     ("pbr-custom (GGX), white dielectric", albedo_curves("--shading", "pbr-custom")),
     ("pbr-custom (GGX), white metal", albedo_curves("--shading", "pbr-custom", "--metalness", "1")),
 ]
-figure, axes = plt.subplots(1, len(panels), figsize=(4.2 * len(panels), 3.6), sharey=True)
+# Blinn-Phong's lobe reaches pi, the PBR panels stay below 1.6: each panel gets its own scale.
+figure, axes = plt.subplots(1, len(panels), figsize=(4.0 * len(panels), 3.6))
 for axis, (title, curves) in zip(axes, panels):
     for shininess, points in sorted(curves.items()):
         axis.plot([p[0] for p in points], [p[1] for p in points], label="shininess %g" % shininess)

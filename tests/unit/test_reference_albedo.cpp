@@ -234,6 +234,34 @@ TEST(ReferenceAlbedo, SpecDielectricMeasuredValues) {
     }
 }
 
+TEST(ReferenceAlbedo, BlinnPhongMeasuredValues) {
+    // The spec's Blinn-Phong lobe, c_spec = 1: its (alpha + 2) / 8 factor has no 1 / pi, so at
+    // normal incidence it reflects up to pi as alpha grows (the closed form above); at grazing
+    // views most of a sharp lobe lies below the horizon and is cut off by (n.l)+. The diffuse
+    // part is c_diff for every view. Measured with the default resolution (~1e-7), printed
+    // to 6 decimals.
+    struct Pin {
+        double nDotV, shininess, specular;
+    };
+    const std::array<Pin, 9> pins{{
+        {0.1, 1.0, 0.685597},
+        {0.5, 1.0, 0.878409},
+        {1.0, 1.0, 1.072607},
+        {0.1, 32.0, 0.160077},
+        {0.5, 32.0, 0.833676},
+        {1.0, 32.0, 2.792528},
+        {0.1, 1000.0, 0.037611},
+        {0.5, 1000.0, 0.786963},
+        {1.0, 1000.0, 3.129076},
+    }};
+    for (const Pin& pin : pins) {
+        const Albedo a = directionalAlbedo(ShadingModel::BlinnPhong,
+                                           whiteMaterial(0.0, pin.shininess), {}, pin.nDotV);
+        EXPECT_NEAR(a.diffuse.x, 1.0, 1e-12) << pin.nDotV << " " << pin.shininess;
+        EXPECT_NEAR(a.specular.x, pin.specular, 2e-6) << pin.nDotV << " " << pin.shininess;
+    }
+}
+
 TEST(ReferenceAlbedo, TableListsEveryShininessThenEveryView) {
     const std::array nDotVs{0.2, 0.6, 1.0};
     const std::array shininesses{4.0, 64.0};
