@@ -70,8 +70,10 @@ std::string viewHelp() {
 void addDeviceOptions(CLI::App* command, DeviceTexts& texts) {
     command->add_flag("--validation", texts.validation,
                       "turn on the Khronos validation layer with synchronization validation; "
-                      "any message makes the exit code non-zero");
-    command->add_flag("--no-validation", texts.noValidation, "turn validation off");
+                      "any message makes the exit code non-zero (default: off, on in debug "
+                      "builds)");
+    command->add_flag("--no-validation", texts.noValidation,
+                      "turn validation off (for debug builds, where it is on by default)");
     command->add_option("--device", texts.device,
                         "Vulkan device: index or part of its name (default: the best "
                         "fitting; discrete > integrated > virtual > CPU)");
@@ -145,7 +147,8 @@ void addSceneOptions(CLI::App* command, SceneTexts& texts) {
                       "parse the OBJ even if the mesh cache ($XDG_CACHE_HOME/shadelab) has it");
     command->add_flag("--no-animate", texts.noAnimate, "keep the lights at their start positions");
     command->add_flag("--light-markers", texts.lightMarkers,
-                      "draw a dot in each light's colour at its position (default in the viewer)");
+                      "draw a dot in each light's colour at its position (default: on in the "
+                      "viewer, off in headless renders)");
     command->add_flag("--no-light-markers", texts.noLightMarkers, "do not draw light markers");
     command->add_option("--background", texts.background,
                         "linear background colour R,G,B where no geometry is drawn");
@@ -274,6 +277,10 @@ int runCli(int argc, char** argv) {
     app.set_version_flag("--version", "shadelab 0.1.0");
     app.require_subcommand(0, 1);
     app.option_defaults()->always_capture_default();
+    app.footer(
+        "Without a command, shadelab runs `view` with the arguments given (`shadelab "
+        "model.obj --validation`). Each command's options and their defaults: shadelab "
+        "COMMAND --help.");
 
     DeviceTexts viewDevice;
     SceneTexts viewScene;
