@@ -29,7 +29,11 @@ std::string timestampedName() {
         std::chrono::duration_cast<std::chrono::milliseconds>(now.time_since_epoch()).count() %
         1000;
     std::tm local{};
+#if defined(_WIN32)
+    localtime_s(&local, &seconds);  // the C runtime's thread-safe form, arguments swapped
+#else
     localtime_r(&seconds, &local);
+#endif
     char name[64];
     std::strftime(name, sizeof(name), "shadelab-%Y%m%d-%H%M%S", &local);
     return std::string(name) + "-" + std::to_string(1000 + millis).substr(1);

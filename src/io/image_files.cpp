@@ -2,6 +2,7 @@
 
 #include <bit>
 #include <cerrno>
+#include <cstdint>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -14,6 +15,11 @@
 namespace shadelab {
 
 namespace {
+
+// std::byteswap is C++23; compilers turn this into one instruction.
+std::uint32_t byteSwapped(std::uint32_t v) {
+    return (v >> 24) | ((v >> 8) & 0x0000FF00u) | ((v << 8) & 0x00FF0000u) | (v << 24);
+}
 
 std::string label(const std::filesystem::path& path) {
     return path.string();
@@ -89,7 +95,7 @@ PfmImage readPfm(const std::filesystem::path& path) {
     const bool fileLittleEndian = scale < 0;
     if (fileLittleEndian != (std::endian::native == std::endian::little)) {
         for (float& value : image.rgb) {
-            value = std::bit_cast<float>(__builtin_bswap32(std::bit_cast<std::uint32_t>(value)));
+            value = std::bit_cast<float>(byteSwapped(std::bit_cast<std::uint32_t>(value)));
         }
     }
     return image;

@@ -2,61 +2,48 @@
 
 #include <atomic>
 #include <cerrno>
-#include <cstdio>
-#include <cstring>
 #include <string>
+#include <system_error>
 
-#include <fcntl.h>
-#include <unistd.h>
-
+#include "io/file_descriptor.hpp"
 #include "util/errors.hpp"
 
 namespace shadelab {
-namespace {
-
-std::string reason(int error) {
-    return std::strerror(error);
-}
-
-}  // namespace
 
 ReplacingFile::ReplacingFile(const std::filesystem::path& path) : path_(path) {
     static std::atomic<unsigned> counter{0};
     // Hidden, in the same folder (rename only replaces atomically within one file system), and
-    // unique per process and call; O_EXCL never reuses a file that is already there.
+    // unique per process and call; creating it exclusively never reuses a file already there.
     // The name is shortened so that a name near the length limit still gets a temporary.
     std::string prefix = ".";
     prefix += path.filename().string().substr(0, 200);
-    prefix += ".tmp-" + std::to_string(::getpid()) + "-";
+    prefix += ".tmp-" + std::to_string(currentProcessId()) + "-";
     for (int attempt = 0; attempt < 100; ++attempt) {
         temporary_ = path.parent_path() / (prefix + std::to_string(counter++));
-        // 0666 before the umask, as for any newly created file.
-        fd_ = ::open(temporary_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-        if (fd_ >= 0 || errno != EEXIST) {
+        file_ = FileDescriptor::createNew(temporary_);
+        if (file_.valid() || errno != EEXIST) {
             break;
         }
     }
-    if (fd_ < 0) {
-        throw UserError(path_.string() + ": cannot be written: " + reason(errno));
+    if (!file_.valid()) {
+        throw UserError(path_.string() + ": cannot be written: " + errnoMessage(errno));
     }
 }
 
 ReplacingFile::~ReplacingFile() {
     if (!committed_) {
-        closeTemporary();
-        ::unlink(temporary_.c_str());
+        file_.close();
+        std::error_code ignored;
+        std::filesystem::remove(temporary_, ignored);
     }
 }
 
 void ReplacingFile::write(const void* data, std::size_t size) {
     const auto* bytes = static_cast<const char*>(data);
     while (size > 0) {
-        const ssize_t written = ::write(fd_, bytes, size);
+        const long long written = file_.write(bytes, size);
         if (written < 0) {
-            if (errno == EINTR) {
-                continue;
-            }
-            throw UserError(path_.string() + ": write failed: " + reason(errno));
+            throw UserError(path_.string() + ": write failed: " + errnoMessage(errno));
         }
         bytes += written;
         size -= static_cast<std::size_t>(written);
@@ -64,23 +51,17 @@ void ReplacingFile::write(const void* data, std::size_t size) {
 }
 
 void ReplacingFile::commit() {
-    const int fd = fd_;
-    fd_ = -1;
     // close() is where some file systems (NFS) report a failed write.
-    if (::close(fd) != 0) {
-        throw UserError(path_.string() + ": write failed: " + reason(errno));
+    if (!file_.close()) {
+        throw UserError(path_.string() + ": write failed: " + errnoMessage(errno));
     }
-    if (::rename(temporary_.c_str(), path_.c_str()) != 0) {
-        throw UserError(path_.string() + ": cannot be written: " + reason(errno));
+    // std::filesystem::rename replaces an existing file on POSIX and on Windows alike.
+    std::error_code error;
+    std::filesystem::rename(temporary_, path_, error);
+    if (error) {
+        throw UserError(path_.string() + ": cannot be written: " + error.message());
     }
     committed_ = true;
-}
-
-void ReplacingFile::closeTemporary() {
-    if (fd_ >= 0) {
-        ::close(fd_);
-        fd_ = -1;
-    }
 }
 
 }  // namespace shadelab

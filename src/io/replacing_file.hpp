@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <string_view>
 
+#include "io/file_descriptor.hpp"
+
 namespace shadelab {
 
 // Writes a file so that, whatever goes wrong (disk full, a file size limit, an exception while
@@ -25,11 +27,9 @@ class ReplacingFile {
     void commit();
 
   private:
-    void closeTemporary();
-
     std::filesystem::path path_;
     std::filesystem::path temporary_;
-    int fd_ = -1;
+    FileDescriptor file_;
     bool committed_ = false;
 };
 

@@ -1,6 +1,5 @@
 #include "scene/mesh_cache.hpp"
 
-#include <unistd.h>
 #include <algorithm>
 #include <cerrno>
 #include <cstdlib>
@@ -11,6 +10,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "io/file_descriptor.hpp"
 #include "scene/text_input.hpp"
 #include "util/errors.hpp"
 #include "util/hash.hpp"
@@ -222,6 +222,12 @@ std::optional<std::filesystem::path> MeshCache::defaultDirectory() {
     if (const char* home = std::getenv("HOME"); home != nullptr && *home != '\0') {
         return std::filesystem::path(home) / ".cache" / "shadelab";
     }
+#if defined(_WIN32)
+    // Where Windows programs keep caches: %LOCALAPPDATA%/shadelab.
+    if (const char* local = std::getenv("LOCALAPPDATA"); local != nullptr && *local != '\0') {
+        return std::filesystem::path(local) / "shadelab";
+    }
+#endif
     return std::nullopt;
 }
 
@@ -335,7 +341,7 @@ void MeshCache::store(const std::filesystem::path& objPath, std::uint64_t objHas
 
     const std::filesystem::path path = entryPath(objPath, objHash);
     const std::filesystem::path temporary =
-        path.string() + ".tmp" + std::to_string(static_cast<long>(::getpid()));
+        path.string() + ".tmp" + std::to_string(currentProcessId());
     {
         std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
         out.write(reinterpret_cast<const char*>(&header), sizeof(header));

@@ -30,7 +30,8 @@ class MeshCache {
 
     explicit MeshCache(std::filesystem::path directory) : directory_(std::move(directory)) {}
 
-    // $XDG_CACHE_HOME/shadelab, else $HOME/.cache/shadelab; nullopt if neither is set.
+    // $XDG_CACHE_HOME/shadelab, else $HOME/.cache/shadelab (on Windows then
+    // %LOCALAPPDATA%/shadelab); nullopt if none is set.
     static std::optional<std::filesystem::path> defaultDirectory();
 
     std::filesystem::path entryPath(const std::filesystem::path& objPath,

@@ -5,34 +5,16 @@
 #include <system_error>
 #include <vector>
 
-#include <fcntl.h>
-#include <sys/mman.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
+#include "io/file_descriptor.hpp"
 #include "util/errors.hpp"
 #include "util/hash.hpp"
 
+#if !defined(_WIN32)
+#include <sys/mman.h>
+#endif
+
 namespace shadelab {
 namespace {
-
-// Closes the descriptor on every way out.
-class FileDescriptor {
-  public:
-    explicit FileDescriptor(int fd) : fd_(fd) {}
-    ~FileDescriptor() {
-        if (fd_ >= 0) {
-            ::close(fd_);
-        }
-    }
-    FileDescriptor(const FileDescriptor&) = delete;
-    FileDescriptor& operator=(const FileDescriptor&) = delete;
-    FileDescriptor(FileDescriptor&& other) noexcept : fd_(other.fd_) { other.fd_ = -1; }
-    int get() const { return fd_; }
-
-  private:
-    int fd_;
-};
 
 [[noreturn]] void throwCannotRead(const std::string& label, int error) {
     if (error == ENOENT) {
@@ -41,27 +23,32 @@ class FileDescriptor {
     if (error == EISDIR) {
         throw UserError(label + ": is a directory");
     }
-    throw UserError(label + ": cannot be read: " + std::generic_category().message(error));
+    throw UserError(label + ": cannot be read: " + errnoMessage(error));
 }
 
-// Opens `path` for reading and checks what it is. POSIX calls rather than iostreams: they
-// tell us *why* a file cannot be read. Throws UserError for anything but a readable file or
-// pipe.
+// Opens `path` for reading and checks what it is. Throws UserError for anything but a readable
+// file or pipe.
 FileDescriptor openChecked(const std::filesystem::path& path, const std::string& label,
-                           struct stat& info) {
-    FileDescriptor file(::open(path.c_str(), O_RDONLY | O_CLOEXEC));
-    if (file.get() < 0) {
+                           FileKind& kind) {
+    FileDescriptor file = FileDescriptor::openForReading(path);
+    if (!file.valid()) {
+        const int error = errno;
+        // Windows refuses to open a folder at all (EACCES); say what it is instead.
+        std::error_code ignored;
+        if (std::filesystem::is_directory(path, ignored)) {
+            throw UserError(label + ": is a directory");
+        }
+        throwCannotRead(label, error);
+    }
+    if (!file.kind(kind)) {
         throwCannotRead(label, errno);
     }
-    if (::fstat(file.get(), &info) != 0) {
-        throwCannotRead(label, errno);
-    }
-    if (S_ISDIR(info.st_mode)) {
+    if (kind.directory) {
         throw UserError(label + ": is a directory");
     }
     // A device never ends (/dev/zero, /dev/urandom) or waits for a person (a terminal): reading
     // it would exhaust memory or hang. Pipes stay readable, they end when their writer does.
-    if (S_ISCHR(info.st_mode) || S_ISBLK(info.st_mode)) {
+    if (kind.device) {
         throw UserError(label + ": is a device, not a file");
     }
     return file;
@@ -70,22 +57,19 @@ FileDescriptor openChecked(const std::filesystem::path& path, const std::string&
 }  // namespace
 
 std::string readTextFile(const std::filesystem::path& path, const std::string& label) {
-    struct stat info {};
-    const FileDescriptor file = openChecked(path, label, info);
+    FileKind kind;
+    const FileDescriptor file = openChecked(path, label, kind);
 
     std::string content;
-    // st_size is only a hint (pipes and some special files report 0), so read until EOF.
-    content.resize(S_ISREG(info.st_mode) ? static_cast<std::size_t>(info.st_size) + 1 : 65536);
+    // The size is only a hint (pipes and some special files report 0), so read until EOF.
+    content.resize(kind.regular ? static_cast<std::size_t>(kind.size) + 1 : 65536);
     std::size_t used = 0;
     for (;;) {
         if (used == content.size()) {
             content.resize(content.size() * 2);
         }
-        const ssize_t got = ::read(file.get(), content.data() + used, content.size() - used);
+        const long long got = file.read(content.data() + used, content.size() - used);
         if (got < 0) {
-            if (errno == EINTR) {
-                continue;
-            }
             throwCannotRead(label, errno);
         }
         if (got == 0) {
@@ -98,17 +82,14 @@ std::string readTextFile(const std::filesystem::path& path, const std::string& l
 }
 
 FileDigest hashFile(const std::filesystem::path& path, const std::string& label) {
-    struct stat info {};
-    const FileDescriptor file = openChecked(path, label, info);
+    FileKind kind;
+    const FileDescriptor file = openChecked(path, label, kind);
     std::vector<char> buffer(1 << 20);
     Hasher hasher;
     FileDigest digest;
     for (;;) {
-        const ssize_t got = ::read(file.get(), buffer.data(), buffer.size());
+        const long long got = file.read(buffer.data(), buffer.size());
         if (got < 0) {
-            if (errno == EINTR) {
-                continue;
-            }
             throwCannotRead(label, errno);
         }
         if (got == 0) {
@@ -122,10 +103,11 @@ FileDigest hashFile(const std::filesystem::path& path, const std::string& label)
 }
 
 MappedText::MappedText(const std::filesystem::path& path, const std::string& label) {
-    struct stat info {};
-    const FileDescriptor file = openChecked(path, label, info);
-    if (S_ISREG(info.st_mode) && info.st_size > 0) {
-        size_ = static_cast<std::size_t>(info.st_size);
+#if !defined(_WIN32)
+    FileKind kind;
+    const FileDescriptor file = openChecked(path, label, kind);
+    if (kind.regular && kind.size > 0) {
+        size_ = static_cast<std::size_t>(kind.size);
         // MAP_POPULATE maps every page now: one pass instead of a fault per 4 KiB page.
         void* mapping =
             ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE | MAP_POPULATE, file.get(), 0);
@@ -135,13 +117,18 @@ MappedText::MappedText(const std::filesystem::path& path, const std::string& lab
         }
     }
     size_ = 0;
+#endif
+    // Pipes and special files are read into memory, and so is every file on Windows, which has
+    // no mmap (CreateFileMapping would save a copy, in a code path no test here could run).
     fallback_ = readTextFile(path, label);
 }
 
 MappedText::~MappedText() {
+#if !defined(_WIN32)
     if (mapping_ != nullptr) {
         ::munmap(mapping_, size_);
     }
+#endif
 }
 
 std::string_view checkTextEncoding(std::string_view raw, const std::string& label) {

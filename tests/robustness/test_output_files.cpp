@@ -9,7 +9,9 @@
 #include <string>
 #include <vector>
 
+#if !defined(_WIN32)
 #include <sys/resource.h>
+#endif
 
 #include "io/image_files.hpp"
 #include "io/replacing_file.hpp"
@@ -48,6 +50,7 @@ std::string userErrorOf(const auto& action) {
     return {};
 }
 
+#if !defined(_WIN32)
 // Lowers this process's file size limit for one scope; SIGXFSZ is ignored meanwhile, so a write
 // past the limit fails with EFBIG instead of killing the test.
 class FileSizeLimit {
@@ -68,6 +71,7 @@ class FileSizeLimit {
     rlimit saved_{};
     void (*previous_)(int) = nullptr;
 };
+#endif
 
 TEST(OutputFiles, CommitReplacesTheFileWhole) {
     const auto folder = freshFolder("commit");
@@ -99,6 +103,9 @@ TEST(OutputFiles, WithoutCommitNothingChanges) {
 }
 
 TEST(OutputFiles, FailedWritesLeaveNoPartialImage) {
+#if defined(_WIN32)
+    GTEST_SKIP() << "needs a file size limit (setrlimit) to make writes fail";
+#else
     const auto folder = freshFolder("full");
     const std::vector<float> linear(64 * 64 * 4, 0.5f);
     // Noise, so that even the compressed PNG is well over the limit.
@@ -123,6 +130,7 @@ TEST(OutputFiles, FailedWritesLeaveNoPartialImage) {
     EXPECT_EQ(pngError, png.string() + ": write failed: File too large");
     EXPECT_EQ(contentOf(png), before);
     EXPECT_EQ(namesIn(folder), std::vector<std::string>{"image.png"});
+#endif
 }
 
 TEST(OutputFiles, UnwritablePlacesAreOneLineErrors) {

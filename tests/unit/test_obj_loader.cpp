@@ -5,8 +5,7 @@
 #include <set>
 #include <string>
 
-#include <unistd.h>
-
+#include "file_permissions.hpp"
 #include "obj_test_support.hpp"
 #include "scene/obj_loader.hpp"
 
@@ -47,8 +46,8 @@ TEST(ObjLoader, EmptyFile) {
 }
 
 TEST(ObjLoader, UnreadableFile) {
-    if (::geteuid() == 0) {
-        GTEST_SKIP() << "root can read files without read permission";
+    if (!test_support::readPermissionIsEnforced()) {
+        GTEST_SKIP() << "this process can read files without read permission (root, Windows)";
     }
     const auto folder = makeTempFolder("locked");
     const auto path = folder / "model.obj";

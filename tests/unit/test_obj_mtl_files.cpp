@@ -4,8 +4,7 @@
 #include <filesystem>
 #include <string>
 
-#include <unistd.h>
-
+#include "file_permissions.hpp"
 #include "obj_test_support.hpp"
 #include "scene/obj_loader.hpp"
 
@@ -99,8 +98,8 @@ TEST(ObjMtlFiles, DirectoryLibraryIsAWarning) {
 }
 
 TEST(ObjMtlFiles, UnreadableLibraryIsAWarning) {
-    if (::geteuid() == 0) {
-        GTEST_SKIP() << "root can read files without read permission";
+    if (!test_support::readPermissionIsEnforced()) {
+        GTEST_SKIP() << "this process can read files without read permission (root, Windows)";
     }
     const auto folder = makeTempFolder("unreadable");
     writeFile(folder / "locked.mtl", "newmtl red\nKd 1 0 0\n");
