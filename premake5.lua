@@ -120,6 +120,7 @@ workspace "shadelab"
         architecture "x86_64"
         staticruntime "On" -- matches the x64-windows-static libraries
         warnings "Extra"
+        buildoptions { "/utf-8" } -- sources are UTF-8, whatever the system code page
         -- on Debian all of these are on the compiler's default path (never -isystem /usr/include:
         -- it breaks libstdc++'s #include_next)
         externalincludedirs { vulkan_sdk .. "/Include", volk_dir, deps .. "/include" }
