@@ -46,6 +46,14 @@ class Viewer:
             thread.daemon = True
             thread.start()
 
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exception):
+        if self.process.poll() is None:  # a failed test must not leave the viewer running
+            self.process.kill()
+            self.process.wait(timeout=10)
+
     @staticmethod
     def _collect(stream, lines):
         with stream:  # closed once the viewer has exited and the pipe is drained
@@ -110,8 +118,7 @@ class ViewerWindow(common.TempDirTestCase):
         super().tearDown()
 
     def test_panel_screenshots_and_split_view(self):
-        viewer = Viewer(self.display.display, "--size", "400x300", cwd=self.temp)
-        try:
+        with Viewer(self.display.display, "--size", "400x300", cwd=self.temp) as viewer:
             viewer.wait_for_line(r"panel=on split=off")
             window = viewer.window()
             viewer.key(window, "F1")
@@ -128,9 +135,6 @@ class ViewerWindow(common.TempDirTestCase):
             viewer.wait_for_line(r"panel=on")
             viewer.key(window, "Escape")
             code = viewer.finish()
-        finally:
-            if viewer.process.poll() is None:
-                viewer.process.kill()
         self.assertEqual(code, 0, viewer.stderr)
         self.assertEqual([line for line in viewer.stderr if "validation" in line], [])
         self.assertEqual(os.path.dirname(shot), self.temp)  # written into the working directory
@@ -143,8 +147,7 @@ class ViewerWindow(common.TempDirTestCase):
         self.assertEqual(len(shots), 3)
 
     def test_scene_screenshots_leave_out_the_panel(self):
-        viewer = Viewer(self.display.display, "--size", "400x300", cwd=self.temp)
-        try:
+        with Viewer(self.display.display, "--size", "400x300", cwd=self.temp) as viewer:
             viewer.wait_for_line(r"panel=on split=off")
             window = viewer.window()
             viewer.key(window, "space")  # paused: every frame shows the same scene
@@ -162,17 +165,13 @@ class ViewerWindow(common.TempDirTestCase):
             paths = shots()
             viewer.key(window, "Escape")
             code = viewer.finish()
-        finally:
-            if viewer.process.poll() is None:
-                viewer.process.kill()
         self.assertEqual(code, 0, viewer.stderr)
         with_panel, without_panel, window_shot = (common.read_png(path)[2] for path in paths)
         self.assertEqual(with_panel, without_panel, "the panel leaked into a scene screenshot")
         self.assertNotEqual(window_shot, with_panel, "Ctrl+F12 must capture the panel too")
 
     def test_frames_resizes_keys_and_escape(self):
-        viewer = Viewer(self.display.display, "--size", "480x320")
-        try:
+        with Viewer(self.display.display, "--size", "480x320") as viewer:
             viewer.wait_for_line(r"^shadelab: state shading=pbr view=final lights=1 animation=on "
                                  r"markers=on")
             window = viewer.window()
@@ -209,9 +208,6 @@ class ViewerWindow(common.TempDirTestCase):
                                   r"\(paused\) - \d+ fps")
             viewer.key(window, "Escape")
             code = viewer.finish()
-        finally:
-            if viewer.process.poll() is None:
-                viewer.process.kill()
         self.assertEqual(code, 0, viewer.stderr)
         self.assertEqual([line for line in viewer.stderr if "validation" in line], [])
         summary = viewer.wait_for_line(r"frames, \d+ swapchain recreations")
