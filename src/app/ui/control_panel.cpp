@@ -84,8 +84,11 @@ void viewControls(Session& session) {
 }
 
 void lightControls(Session& session) {
+    // Every light of the rig (the number keys reach 9); logarithmic, so that the first few
+    // lights stay easy to pick out of 1024.
     int count = int(session.lights().size());
-    if (ImGui::SliderInt("active lights", &count, 0, 9)) {
+    if (ImGui::SliderInt("active lights", &count, 0, int(session.availableLights()), "%d",
+                         ImGuiSliderFlags_Logarithmic)) {
         session.setActiveLights(std::size_t(count));
     }
     bool animating = session.animating();
