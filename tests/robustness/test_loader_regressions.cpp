@@ -9,6 +9,7 @@
 #include "scene/obj_loader.hpp"
 #include "scene/scene_loader.hpp"
 #include "scene/text_input.hpp"
+#include "user_error.hpp"
 #include "util/errors.hpp"
 
 namespace shadelab {
@@ -16,15 +17,7 @@ namespace {
 
 constexpr std::string_view kTriangle = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
 
-std::string userErrorOf(const auto& load) {
-    try {
-        load();
-    } catch (const UserError& error) {
-        return error.what();
-    }
-    ADD_FAILURE() << "expected a UserError";
-    return {};
-}
+using testing_support::userErrorOf;
 
 std::filesystem::path writeModel(const std::string& name, std::string_view text) {
     const auto folder = std::filesystem::path(::testing::TempDir()) / "shadelab_robustness";

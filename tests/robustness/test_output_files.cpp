@@ -15,6 +15,7 @@
 
 #include "io/image_files.hpp"
 #include "io/replacing_file.hpp"
+#include "user_error.hpp"
 #include "util/errors.hpp"
 
 namespace shadelab {
@@ -40,15 +41,7 @@ std::vector<std::string> namesIn(const std::filesystem::path& folder) {
     return names;
 }
 
-std::string userErrorOf(const auto& action) {
-    try {
-        action();
-    } catch (const UserError& error) {
-        return error.what();
-    }
-    ADD_FAILURE() << "expected a UserError";
-    return {};
-}
+using testing_support::userErrorOf;
 
 #if !defined(_WIN32)
 // Lowers this process's file size limit for one scope; SIGXFSZ is ignored meanwhile, so a write

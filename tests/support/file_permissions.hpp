@@ -4,7 +4,7 @@
 #include <unistd.h>
 #endif
 
-namespace shadelab::test_support {
+namespace shadelab::testing_support {
 
 // Whether taking a file's read permission away makes it unreadable for this process: not for
 // root, and not on Windows, where permissions only set the read-only attribute.
@@ -16,4 +16,4 @@ inline bool readPermissionIsEnforced() {
 #endif
 }
 
-}  // namespace shadelab::test_support
+}  // namespace shadelab::testing_support

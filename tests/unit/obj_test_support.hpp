@@ -3,13 +3,13 @@
 #include <atomic>
 #include <filesystem>
 #include <fstream>
-#include <functional>
 #include <string>
 #include <string_view>
 
 #include <gtest/gtest.h>
 
 #include "scene/scene.hpp"
+#include "user_error.hpp"
 #include "util/errors.hpp"
 
 namespace shadelab::testing_support {
@@ -31,17 +31,6 @@ inline void writeFile(const std::filesystem::path& path, std::string_view conten
     std::ofstream out(path, std::ios::binary);
     out.write(content.data(), static_cast<std::streamsize>(content.size()));
     ASSERT_TRUE(out.good()) << path;
-}
-
-// The message of the UserError `load` throws, or "" (a test failure) if it throws none.
-inline std::string userErrorOf(const std::function<void()>& load) {
-    try {
-        load();
-    } catch (const UserError& error) {
-        return error.what();
-    }
-    ADD_FAILURE() << "expected a UserError";
-    return {};
 }
 
 inline int countWarningsContaining(const Scene& scene, std::string_view needle) {

@@ -46,7 +46,7 @@ TEST(ObjLoader, EmptyFile) {
 }
 
 TEST(ObjLoader, UnreadableFile) {
-    if (!test_support::readPermissionIsEnforced()) {
+    if (!testing_support::readPermissionIsEnforced()) {
         GTEST_SKIP() << "this process can read files without read permission (root, Windows)";
     }
     const auto folder = makeTempFolder("locked");

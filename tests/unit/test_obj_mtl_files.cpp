@@ -98,7 +98,7 @@ TEST(ObjMtlFiles, DirectoryLibraryIsAWarning) {
 }
 
 TEST(ObjMtlFiles, UnreadableLibraryIsAWarning) {
-    if (!test_support::readPermissionIsEnforced()) {
+    if (!testing_support::readPermissionIsEnforced()) {
         GTEST_SKIP() << "this process can read files without read permission (root, Windows)";
     }
     const auto folder = makeTempFolder("unreadable");
