@@ -20,7 +20,7 @@ namespace shadelab {
 namespace {
 
 constexpr char kMagic[8] = {'S', 'H', 'L', 'B', 'M', 'E', 'S', 'H'};
-constexpr std::uint32_t kFormatVersion = 1;
+constexpr std::uint32_t kFormatVersion = 2;  // 2: vertices carry uv, tangent and colour
 
 struct Header {
     char magic[8];
@@ -36,7 +36,7 @@ struct Header {
     std::uint64_t indexHash;
 };
 static_assert(std::is_trivially_copyable_v<Header> && sizeof(Header) == 80);
-static_assert(sizeof(Vertex) == 24, "the cache stores vertices as 6 floats");
+static_assert(sizeof(Vertex) == 64, "the cache stores vertices as 16 floats");
 
 // The metadata section, written and read field by field.
 class Writer {
