@@ -157,6 +157,15 @@ project "generated"
                 .. ' -o "' .. generated .. '/%{file.name}.spv.inc" "%{!file.abspath}"',
         }
         buildoutputs { generated .. "/%{file.name}.spv.inc" }
+    filter "files:**.frag"
+        -- The variant with constant texture-array indices (cmake/Shaders.cmake says why).
+        buildcommands {
+            'glslc --target-env=vulkan1.3 -Werror -O -mfmt=c -DSL_CONSTANT_TEXTURE_INDICES -I "'
+                .. root .. '/shaders"'
+                .. ' -o "' .. generated .. '/%{file.name}.constant-indices.spv.inc" "%{!file.abspath}"',
+        }
+        buildoutputs { generated .. "/%{file.name}.constant-indices.spv.inc" }
+    filter "files:**.vert or **.frag"
         buildinputs(table.join(os.matchfiles(root .. "/shaders/**.glsl"),
                                os.matchfiles(root .. "/shaders/shared/*.h")))
     filter {}

@@ -1,9 +1,8 @@
 #version 460
 // Modified (normalised) Blinn-Phong, spec 2.2, per fragment in world space:
-// L_o = c_emit + c_ambient c_diff
+// L_o = c_emit + c_ambient c_diff o (o: the occlusion map's factor)
 //       + sum over lights (c_diff / pi + (alpha_p + 2) / 8 (n.h)+^alpha_p c_spec) (n.l)+ c_light
 #include "fragment_common.glsl"
-#include "brdf.glsl"
 
 // Light i's contribution to L_o, split into the parts the debug views show.
 struct LightTerms {
@@ -14,7 +13,7 @@ struct LightTerms {
     float hDotV;
 };
 
-LightTerms evaluateLight(Surface s, GpuMaterial m, uint index) {
+LightTerms evaluateLight(Surface s, MaterialInputs m, uint index) {
     vec3 l = lightDirection(s, index);
     vec3 h = halfVector(s, l);
     vec3 cLight = lights[index].color.rgb;
@@ -22,19 +21,20 @@ LightTerms evaluateLight(Surface s, GpuMaterial m, uint index) {
     t.nDotL = max(dot(s.n, l), 0.0);
     t.nDotH = max(dot(s.n, h), 0.0);
     t.hDotV = dot(h, s.v);
-    t.diffuse = m.diffuse.rgb / PI * t.nDotL * cLight;
-    t.specular = blinnPhongSpecularLobe(t.nDotH, m.params.x) * t.nDotL * m.specular.rgb * cLight;
+    t.diffuse = m.baseColor / PI * t.nDotL * cLight;
+    t.specular = blinnPhongSpecularLobe(t.nDotH, m.shininess) * t.nDotL * m.specular * cLight;
     return t;
 }
 
 void main() {
-    Surface s = surfaceAtFragment();
-    if (writeVectorView(s)) {
+    Fragment f = fragmentInputs();
+    if (writeInputView(f)) {
         return;
     }
-    GpuMaterial m = materials[draw.materialIndex];
-    vec3 emissive = m.emissive.rgb;
-    vec3 ambient = frame.ambient.rgb * m.diffuse.rgb;
+    Surface s = f.surface;
+    MaterialInputs m = f.material;
+    vec3 emissive = m.emissive;
+    vec3 ambient = frame.ambient.rgb * m.baseColor * m.occlusion;
     uint lightCount = frame.lightInfo.x;
 
     if (kView == SL_VIEW_FINAL) {
@@ -43,7 +43,7 @@ void main() {
             LightTerms t = evaluateLight(s, m, i);
             radiance += t.diffuse + t.specular;
         }
-        outColor = vec4(radiance, 1.0);
+        outColor = vec4(radiance, outputAlpha(f));
         return;
     }
 

@@ -6,7 +6,6 @@
 // diffuse) and "pbr-custom": the terms are specialization constants, so each pipeline is
 // compiled with only its own terms and no fragment branches on the choice.
 #include "fragment_common.glsl"
-#include "brdf.glsl"
 
 layout(constant_id = SL_SPEC_NDF) const uint kNdf = SL_NDF_BLINN_PHONG;
 layout(constant_id = SL_SPEC_MASKING) const uint kMasking = SL_MASKING_COOK_TORRANCE;
@@ -44,10 +43,10 @@ struct LightTerms {
     float hDotV;
 };
 
-LightTerms evaluateLight(Surface s, GpuMaterial m, uint index) {
-    vec3 cMat = m.diffuse.rgb;
-    float shininess = m.params.x;
-    float metalness = m.params.y;
+LightTerms evaluateLight(Surface s, MaterialInputs m, uint index) {
+    vec3 cMat = m.baseColor;
+    float shininess = m.shininess;
+    float metalness = m.metalness;
     float a = roughnessFromShininess(shininess);
     vec3 l = lightDirection(s, index);
     vec3 h = halfVector(s, l);
@@ -78,13 +77,15 @@ LightTerms evaluateLight(Surface s, GpuMaterial m, uint index) {
 }
 
 void main() {
-    Surface s = surfaceAtFragment();
-    if (writeVectorView(s)) {
+    Fragment f = fragmentInputs();
+    if (writeInputView(f)) {
         return;
     }
-    GpuMaterial m = materials[draw.materialIndex];
-    vec3 emissive = m.emissive.rgb;
-    vec3 ambient = frame.ambient.rgb * m.diffuse.rgb;  // L_ambient = c_ambient c_mat
+    Surface s = f.surface;
+    MaterialInputs m = f.material;
+    vec3 emissive = m.emissive;
+    // L_ambient = c_ambient c_mat, times the occlusion map's factor.
+    vec3 ambient = frame.ambient.rgb * m.baseColor * m.occlusion;
     uint lightCount = frame.lightInfo.x;
 
     if (kView == SL_VIEW_FINAL) {
@@ -93,7 +94,7 @@ void main() {
             LightTerms t = evaluateLight(s, m, i);
             radiance += t.diffuse + t.specular;
         }
-        outColor = vec4(radiance, 1.0);
+        outColor = vec4(radiance, outputAlpha(f));
         return;
     }
 
@@ -115,7 +116,7 @@ void main() {
         case SL_VIEW_D: value = vec3(t.d); break;
         case SL_VIEW_F: value = t.f; break;
         case SL_VIEW_G: value = vec3(t.g); break;
-        case SL_VIEW_F0: value = baseReflectivity(m.diffuse.rgb, m.params.y); break;
+        case SL_VIEW_F0: value = baseReflectivity(m.baseColor, m.metalness); break;
     }
     outColor = vec4(value, 1.0);
 }

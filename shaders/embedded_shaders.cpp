@@ -10,11 +10,17 @@ const std::uint32_t kBlinnPhongVert[] =
 const std::uint32_t kBlinnPhongFrag[] =
 #include "BlinnPhong.frag.spv.inc"
     ;
+const std::uint32_t kBlinnPhongFragConstant[] =
+#include "BlinnPhong.frag.constant-indices.spv.inc"
+    ;
 const std::uint32_t kPbrVert[] =
 #include "PBR.vert.spv.inc"
     ;
 const std::uint32_t kPbrFrag[] =
 #include "PBR.frag.spv.inc"
+    ;
+const std::uint32_t kPbrFragConstant[] =
+#include "PBR.frag.constant-indices.spv.inc"
     ;
 const std::uint32_t kFullscreenVert[] =
 #include "fullscreen.vert.spv.inc"
@@ -33,14 +39,16 @@ const std::uint32_t kLightMarkerFrag[] =
 std::span<const std::uint32_t> blinnPhongVert() {
     return kBlinnPhongVert;
 }
-std::span<const std::uint32_t> blinnPhongFrag() {
-    return kBlinnPhongFrag;
+std::span<const std::uint32_t> blinnPhongFrag(TextureIndexing indexing) {
+    return indexing == TextureIndexing::Dynamic ? std::span<const std::uint32_t>(kBlinnPhongFrag)
+                                                : kBlinnPhongFragConstant;
 }
 std::span<const std::uint32_t> pbrVert() {
     return kPbrVert;
 }
-std::span<const std::uint32_t> pbrFrag() {
-    return kPbrFrag;
+std::span<const std::uint32_t> pbrFrag(TextureIndexing indexing) {
+    return indexing == TextureIndexing::Dynamic ? std::span<const std::uint32_t>(kPbrFrag)
+                                                : kPbrFragConstant;
 }
 std::span<const std::uint32_t> fullscreenVert() {
     return kFullscreenVert;

@@ -16,6 +16,16 @@ layout(set = 0, binding = SL_BINDING_MATERIALS, std430) readonly buffer Material
     GpuMaterial materials[];
 };
 
+// The scene's textures: one array of combined image samplers of a fixed per-device size,
+// indexed through the material (a per-draw, dynamically uniform index). Elements the scene
+// does not use repeat element 0, so every element is valid.
+#ifdef SL_CONSTANT_TEXTURE_INDICES
+layout(set = 0, binding = SL_BINDING_TEXTURES) uniform sampler2D textures[SL_CONSTANT_INDEX_TEXTURES];
+#else
+layout(constant_id = SL_SPEC_TEXTURE_CAPACITY) const uint kTextureCapacity = 1u;
+layout(set = 0, binding = SL_BINDING_TEXTURES) uniform sampler2D textures[kTextureCapacity];
+#endif
+
 layout(push_constant) uniform DrawBlock {
     DrawConstants draw;
 };

@@ -20,6 +20,7 @@ using mat4 = glm::mat4;
 #define SL_BINDING_FRAME 0      // uniform FrameUniforms (per frame in flight)
 #define SL_BINDING_LIGHTS 1     // storage GpuLight[] (per frame in flight)
 #define SL_BINDING_MATERIALS 2  // storage GpuMaterial[] (static)
+#define SL_BINDING_TEXTURES 3   // combined image sampler[texture capacity]: the scene's textures
 
 // ---- Output pass, descriptor set 0 ------------------------------------------------------
 #define SL_BINDING_HDR_IMAGE 0  // combined image sampler: the linear HDR scene image
@@ -27,12 +28,21 @@ using mat4 = glm::mat4;
 // ---- Vertex attributes --------------------------------------------------------------------
 #define SL_ATTRIBUTE_POSITION 0
 #define SL_ATTRIBUTE_NORMAL 1
+#define SL_ATTRIBUTE_UV 2
+#define SL_ATTRIBUTE_TANGENT 3
+#define SL_ATTRIBUTE_COLOR 4
 
 // ---- Specialization constants ------------------------------------------------------------
-#define SL_SPEC_VIEW 0         // scene pass: which quantity the fragment shader outputs
-#define SL_SPEC_NDF 1          // PBR: normal distribution function (SL_NDF_*)
-#define SL_SPEC_MASKING 2      // PBR: masking-shadowing term (SL_MASKING_*)
-#define SL_SPEC_DIFFUSE 3      // PBR: diffuse term (SL_DIFFUSE_*)
+#define SL_SPEC_VIEW 0     // scene pass: which quantity the fragment shader outputs
+#define SL_SPEC_NDF 1      // PBR: normal distribution function (SL_NDF_*)
+#define SL_SPEC_MASKING 2  // PBR: masking-shadowing term (SL_MASKING_*)
+#define SL_SPEC_DIFFUSE 3  // PBR: diffuse term (SL_DIFFUSE_*)
+// Size of the texture array: fixed per device (src/render/gpu_textures.cpp), every element
+// written, so the shaders index it with a dynamically uniform index and need no descriptor
+// indexing. Shaders built with SL_CONSTANT_TEXTURE_INDICES (for devices that cannot index
+// sampler arrays dynamically at all) have SL_CONSTANT_INDEX_TEXTURES elements instead.
+#define SL_SPEC_TEXTURE_CAPACITY 4
+#define SL_CONSTANT_INDEX_TEXTURES 16
 #define SL_SPEC_ENCODE_SRGB 0  // output pass: 1 when the target format is UNORM, not SRGB
 
 #define SL_NDF_BLINN_PHONG 0
@@ -67,9 +77,36 @@ using mat4 = glm::mat4;
 #define SL_VIEW_F 15
 #define SL_VIEW_G 16
 #define SL_VIEW_F0 17
+// Inputs of the textured materials (texture maps already applied):
+#define SL_VIEW_UV 18                // texture coordinate 0 (u, v, 0)
+#define SL_VIEW_BASE_COLOR 19        // c_diff / c_mat after base-colour map and vertex colour
+#define SL_VIEW_METALNESS 20         // M
+#define SL_VIEW_ROUGHNESS 21         // roughness a = sqrt(2 / (alpha_p + 2))
+#define SL_VIEW_SHININESS 22         // alpha_p
+#define SL_VIEW_OCCLUSION 23         // ambient occlusion factor 1 + strength (texel - 1)
+#define SL_VIEW_ALPHA 24             // opacity
+#define SL_VIEW_TANGENT 25           // unit tangent T of the shading frame
+#define SL_VIEW_BITANGENT 26         // unit bitangent B of the shading frame
+#define SL_VIEW_GEOMETRIC_NORMAL 27  // interpolated vertex normal (before normal mapping)
 
 // ---- Limits ------------------------------------------------------------------------------
 #define SL_MAX_LIGHTS 1024
+
+// ---- Material texture slots (GpuMaterial::slots) -----------------------------------------
+#define SL_SLOT_BASE_COLOR 0
+#define SL_SLOT_SPECULAR 1
+#define SL_SLOT_EMISSIVE 2
+#define SL_SLOT_ROUGHNESS 3
+#define SL_SLOT_METALNESS 4
+#define SL_SLOT_NORMAL 5
+#define SL_SLOT_OCCLUSION 6
+#define SL_SLOT_OPACITY 7
+#define SL_SLOT_COUNT 8
+#define SL_NO_TEXTURE 0xffffffffu  // GpuTextureSlot::info.x of an absent map
+
+#define SL_ALPHA_OPAQUE 0
+#define SL_ALPHA_MASK 1
+#define SL_ALPHA_BLEND 2
 
 struct FrameUniforms {
     mat4 viewProjection;  // world -> clip; shading happens in world space
@@ -84,11 +121,22 @@ struct GpuLight {
     vec4 color;     // rgb: c_light
 };
 
+// A material's use of one texture. The coordinate sampled is (dot(u.xy, uv) + u.z,
+// dot(v.xy, uv) + v.z): offset + R(rotation) S(scale) uv, precomputed on the host.
+struct GpuTextureSlot {
+    uvec4 info;  // x: texture array index (SL_NO_TEXTURE: absent), y: channel
+    vec4 u;
+    vec4 v;
+};
+
 struct GpuMaterial {
-    vec4 diffuse;   // rgb: Kd (c_diff for Blinn-Phong, c_mat for PBR)
+    vec4 diffuse;   // rgb: Kd (c_diff for Blinn-Phong, c_mat for PBR), a: opacity
     vec4 specular;  // rgb: Ks (c_spec, Blinn-Phong only)
     vec4 emissive;  // rgb: Ke (c_emit)
-    vec4 params;    // x: shininess alpha_p (MTL Pr), y: metalness M (MTL Pm)
+    vec4 params;    // x: shininess alpha_p (MTL Pr), y: metalness M (MTL Pm),
+                    // z: roughness factor, w: normal scale
+    vec4 alpha;     // x: occlusion strength, y: alpha cutoff, z: SL_ALPHA_*, w: double-sided
+    GpuTextureSlot slots[SL_SLOT_COUNT];
 };
 
 struct DrawConstants {

@@ -1,5 +1,7 @@
 #include "render/gpu_scene.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <limits>
 
@@ -13,31 +15,76 @@ namespace shadelab {
 
 namespace {
 
-gpu::GpuMaterial toGpu(const Material& material) {
-    gpu::GpuMaterial out{};
-    out.diffuse = glm::vec4(material.diffuse, 1.0f);
-    out.specular = glm::vec4(material.specular, 1.0f);
-    out.emissive = glm::vec4(material.emissive, 1.0f);
-    out.params = glm::vec4(material.shininess, material.metalness, 0.0f, 0.0f);
+gpu::GpuTextureSlot toGpu(const TextureSlot& slot, const std::vector<std::uint32_t>& textures) {
+    gpu::GpuTextureSlot out{};
+    out.info = glm::uvec4(SL_NO_TEXTURE, 0, 0, 0);
+    if (slot.present() && std::size_t(slot.texture) < textures.size()) {
+        out.info =
+            glm::uvec4(textures[std::size_t(slot.texture)], std::min(slot.channel, 3u), 0, 0);
+    }
+    // offset + R S uv (README, "Textures"): the rows of the 2x3 affine map.
+    const float c = std::cos(slot.rotation);
+    const float s = std::sin(slot.rotation);
+    out.u = glm::vec4(c * slot.scale.x, s * slot.scale.y, slot.offset.x, 0.0f);
+    out.v = glm::vec4(-s * slot.scale.x, c * slot.scale.y, slot.offset.y, 0.0f);
     return out;
+}
+
+float alphaModeCode(AlphaMode mode) {
+    switch (mode) {
+        case AlphaMode::Opaque:
+            return SL_ALPHA_OPAQUE;
+        case AlphaMode::Mask:
+            return SL_ALPHA_MASK;
+        case AlphaMode::Blend:
+            return SL_ALPHA_BLEND;
+    }
+    return SL_ALPHA_OPAQUE;
 }
 
 }  // namespace
 
-GpuScene uploadScene(const vk::Context& context, const Scene& scene) {
+gpu::GpuMaterial toGpu(const Material& material, const std::vector<std::uint32_t>& textures) {
+    gpu::GpuMaterial out{};
+    out.diffuse = glm::vec4(material.diffuse, material.opacity);
+    out.specular = glm::vec4(material.specular, 1.0f);
+    out.emissive = glm::vec4(material.emissive, 1.0f);
+    out.params = glm::vec4(material.shininess, material.metalness, material.roughnessFactor,
+                           material.normalScale);
+    out.alpha = glm::vec4(material.occlusionStrength, material.alphaCutoff,
+                          alphaModeCode(material.alphaMode), material.doubleSided ? 1.0f : 0.0f);
+    const TextureSlot* slots[SL_SLOT_COUNT] = {};
+    slots[SL_SLOT_BASE_COLOR] = &material.baseColor;
+    slots[SL_SLOT_SPECULAR] = &material.specularMap;
+    slots[SL_SLOT_EMISSIVE] = &material.emissiveMap;
+    slots[SL_SLOT_ROUGHNESS] = &material.roughnessMap;
+    slots[SL_SLOT_METALNESS] = &material.metalnessMap;
+    slots[SL_SLOT_NORMAL] = &material.normalMap;
+    slots[SL_SLOT_OCCLUSION] = &material.occlusionMap;
+    slots[SL_SLOT_OPACITY] = &material.opacityMap;
+    for (int i = 0; i < SL_SLOT_COUNT; ++i) {
+        out.slots[i] = toGpu(*slots[i], textures);
+    }
+    return out;
+}
+
+GpuScene uploadScene(const vk::Context& context, const Scene& scene,
+                     const TextureCapacity& capacity) {
     if (scene.indices.empty() || scene.materials.empty()) {
         throw UserError(scene.name + ": nothing to render");
     }
+    GpuScene gpuScene;
+    gpuScene.textures = uploadTextures(context, scene, capacity);
     std::vector<gpu::GpuMaterial> materials;
     materials.reserve(scene.materials.size());
     for (const auto& material : scene.materials) {
-        materials.push_back(toGpu(material));
+        materials.push_back(toGpu(material, gpuScene.textures.textures));
+        gpuScene.materialStates.push_back({material.alphaMode, material.doubleSided});
     }
     const VkDeviceSize vertexBytes = scene.vertices.size() * sizeof(Vertex);
     const VkDeviceSize indexBytes = scene.indices.size() * sizeof(std::uint32_t);
     const VkDeviceSize materialBytes = materials.size() * sizeof(gpu::GpuMaterial);
 
-    GpuScene gpuScene;
     gpuScene.vertices = vk::createBuffer(
         context, vertexBytes, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
         vk::MemoryUse::DeviceLocal, scene.name + " vertices");

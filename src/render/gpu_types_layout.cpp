@@ -24,7 +24,12 @@ static_assert(offsetof(GpuMaterial, diffuse) == 0);
 static_assert(offsetof(GpuMaterial, specular) == 16);
 static_assert(offsetof(GpuMaterial, emissive) == 32);
 static_assert(offsetof(GpuMaterial, params) == 48);
-static_assert(sizeof(GpuMaterial) == 64);
+static_assert(offsetof(GpuMaterial, alpha) == 64);
+static_assert(offsetof(GpuMaterial, slots) == 80);
+static_assert(sizeof(GpuTextureSlot) == 48);
+static_assert(offsetof(GpuTextureSlot, u) == 16);
+static_assert(offsetof(GpuTextureSlot, v) == 32);
+static_assert(sizeof(GpuMaterial) == 80 + 48 * SL_SLOT_COUNT);
 
 static_assert(sizeof(DrawConstants) == 4);
 static_assert(sizeof(OutputConstants) == 4);

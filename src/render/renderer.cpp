@@ -8,6 +8,7 @@
 #include <string>
 
 #include "embedded_shaders.hpp"
+#include "render/vertex_layout.hpp"
 #include "shared/gpu_types.h"
 #include "vk/barriers.hpp"
 #include "vk/check.hpp"
@@ -30,9 +31,10 @@ bool isSrgb(VkFormat format) {
 }  // namespace
 
 namespace {
-GpuScene timedUpload(const vk::Context& context, const Scene& scene, double& milliseconds) {
+GpuScene timedUpload(const vk::Context& context, const Scene& scene,
+                     const TextureCapacity& capacity, double& milliseconds) {
     const auto start = std::chrono::steady_clock::now();
-    GpuScene gpuScene = uploadScene(context, scene);
+    GpuScene gpuScene = uploadScene(context, scene, capacity);
     milliseconds =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return gpuScene;
@@ -46,7 +48,9 @@ Renderer::Renderer(const vk::Context& context, const Scene& scene, VkFormat outp
       precision_(precision),
       hdrFormat_(precision == HdrPrecision::Float16 ? VK_FORMAT_R16G16B16A16_SFLOAT
                                                     : VK_FORMAT_R32G32B32A32_SFLOAT),
-      scene_(timedUpload(context, scene, uploadMs_)),
+      textureCapacity_(textureCapacity(context)),
+      sceneBindings_(sceneBindings(textureCapacity_)),
+      scene_(timedUpload(context, scene, textureCapacity_, uploadMs_)),
       timer_(context, kFramesInFlight) {
     const VkDevice device = context.device();
     VkPipelineCacheCreateInfo cacheInfo{VK_STRUCTURE_TYPE_PIPELINE_CACHE_CREATE_INFO};
@@ -55,9 +59,14 @@ Renderer::Renderer(const vk::Context& context, const Scene& scene, VkFormat outp
     pipelineCache_ = {device, cache};
 
     blinnPhongVert_ = vk::createShaderModule(context, shaders::blinnPhongVert(), "BlinnPhong.vert");
-    blinnPhongFrag_ = vk::createShaderModule(context, shaders::blinnPhongFrag(), "BlinnPhong.frag");
+    // Devices that cannot index sampler arrays dynamically get the constant-index variant.
+    const shaders::TextureIndexing indexing = textureCapacity_.dynamicIndexing
+                                                  ? shaders::TextureIndexing::Dynamic
+                                                  : shaders::TextureIndexing::Constant;
+    blinnPhongFrag_ =
+        vk::createShaderModule(context, shaders::blinnPhongFrag(indexing), "BlinnPhong.frag");
     pbrVert_ = vk::createShaderModule(context, shaders::pbrVert(), "PBR.vert");
-    pbrFrag_ = vk::createShaderModule(context, shaders::pbrFrag(), "PBR.frag");
+    pbrFrag_ = vk::createShaderModule(context, shaders::pbrFrag(indexing), "PBR.frag");
     fullscreenVert_ = vk::createShaderModule(context, shaders::fullscreenVert(), "fullscreen.vert");
     outputFrag_ = vk::createShaderModule(context, shaders::outputFrag(), "output.frag");
     lightMarkerVert_ =
@@ -105,27 +114,9 @@ Renderer::~Renderer() {
 
 void Renderer::createLayouts() {
     const VkDevice device = context_.device();
-    // Set 0 of the scene pass. The frame uniforms are read by both stages (the vertex stage
-    // needs the view-projection matrix, the fragment stage the camera position); lights (read
-    // by the fragment stage, and by the vertex stage of the light markers) and
-    // materials live in storage buffers, because SL_MAX_LIGHTS lights exceed the 16 KiB
-    // uniform range every device guarantees, and all materials are indexed from one buffer.
-    const VkDescriptorSetLayoutBinding sceneBindings[] = {
-        {SL_BINDING_FRAME, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1,
-         VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
-        {SL_BINDING_LIGHTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1,
-         VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
-        {SL_BINDING_MATERIALS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT,
-         nullptr},
-    };
-    VkDescriptorSetLayoutCreateInfo sceneSetInfo{
-        VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-    sceneSetInfo.bindingCount = 3;
-    sceneSetInfo.pBindings = sceneBindings;
-    VkDescriptorSetLayout sceneSet = VK_NULL_HANDLE;
-    VK_CHECK(vkCreateDescriptorSetLayout(device, &sceneSetInfo, nullptr, &sceneSet));
-    sceneSetLayout_ = {device, sceneSet};
-    context_.setName(sceneSet, "scene set layout");
+    // Set 0 of the scene pass: see sceneBindings() for what each binding holds and why.
+    sceneSetLayout_ = createSceneSetLayout(context_, sceneBindings_);
+    const VkDescriptorSetLayout sceneSet = sceneSetLayout_;
 
     // The material index changes per draw: a push constant, so no descriptor changes.
     const VkPushConstantRange drawConstants{VK_SHADER_STAGE_FRAGMENT_BIT, 0,
@@ -164,15 +155,12 @@ void Renderer::createLayouts() {
     outputPipelineLayout_ = {device, outputLayout};
     context_.setName(outputLayout, "output pipeline layout");
 
-    const VkDescriptorPoolSize sizes[] = {
-        {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kFramesInFlight},
-        {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 2 * kFramesInFlight},
-        {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1},
-    };
+    std::vector<VkDescriptorPoolSize> sizes = {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1}};
+    addPoolSizes(sceneBindings_, kFramesInFlight, sizes);
     VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
     poolInfo.maxSets = kFramesInFlight + 1;
-    poolInfo.poolSizeCount = 3;
-    poolInfo.pPoolSizes = sizes;
+    poolInfo.poolSizeCount = u32(sizes.size());
+    poolInfo.pPoolSizes = sizes.data();
     VkDescriptorPool pool = VK_NULL_HANDLE;
     VK_CHECK(vkCreateDescriptorPool(device, &poolInfo, nullptr, &pool));
     descriptorPool_ = {device, pool};
@@ -198,25 +186,7 @@ void Renderer::createFrameSlots() {
         VK_CHECK(vkAllocateDescriptorSets(device, &allocateInfo, &slot.set));
         context_.setName(slot.set, "scene set" + suffix);
 
-        const VkDescriptorBufferInfo uniformInfo{slot.uniforms.get(), 0, VK_WHOLE_SIZE};
-        const VkDescriptorBufferInfo lightInfo{slot.lights.get(), 0, VK_WHOLE_SIZE};
-        const VkDescriptorBufferInfo materialInfo{scene_.materials.get(), 0, VK_WHOLE_SIZE};
-        VkWriteDescriptorSet writes[3]{};
-        const VkDescriptorBufferInfo* infos[] = {&uniformInfo, &lightInfo, &materialInfo};
-        const VkDescriptorType types[] = {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
-                                          VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-                                          VK_DESCRIPTOR_TYPE_STORAGE_BUFFER};
-        const std::uint32_t bindings[] = {SL_BINDING_FRAME, SL_BINDING_LIGHTS,
-                                          SL_BINDING_MATERIALS};
-        for (int w = 0; w < 3; ++w) {
-            writes[w].sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
-            writes[w].dstSet = slot.set;
-            writes[w].dstBinding = bindings[w];
-            writes[w].descriptorCount = 1;
-            writes[w].descriptorType = types[w];
-            writes[w].pBufferInfo = infos[w];
-        }
-        vkUpdateDescriptorSets(device, 3, writes, 0, nullptr);
+        writeSceneSet(device, slot.set, sceneBindings_, sceneResources(slot), SceneSetWrite::All);
     }
 
     VkDescriptorSetLayout layout = outputSetLayout_;
@@ -230,19 +200,17 @@ void Renderer::createFrameSlots() {
 
 void Renderer::setScene(const Scene& scene) {
     // Upload first: if it fails (out of memory) the current scene stays intact.
-    GpuScene replacement = timedUpload(context_, scene, uploadMs_);
+    GpuScene replacement = timedUpload(context_, scene, textureCapacity_, uploadMs_);
     context_.waitIdle();
     scene_ = std::move(replacement);
     for (FrameSlot& slot : slots_) {
-        const VkDescriptorBufferInfo materialInfo{scene_.materials.get(), 0, VK_WHOLE_SIZE};
-        VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-        write.dstSet = slot.set;
-        write.dstBinding = SL_BINDING_MATERIALS;
-        write.descriptorCount = 1;
-        write.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-        write.pBufferInfo = &materialInfo;
-        vkUpdateDescriptorSets(context_.device(), 1, &write, 0, nullptr);
+        writeSceneSet(context_.device(), slot.set, sceneBindings_, sceneResources(slot),
+                      SceneSetWrite::PerSceneOnly);
     }
+}
+
+SceneSetResources Renderer::sceneResources(const FrameSlot& slot) const {
+    return {slot.uniforms.get(), slot.lights.get(), scene_.materials.get(), &scene_.textures};
 }
 
 void Renderer::ensureTargets(VkExtent2D extent) {
@@ -270,9 +238,10 @@ void Renderer::ensureTargets(VkExtent2D extent) {
     vkUpdateDescriptorSets(context_.device(), 1, &write, 0, nullptr);
 }
 
-VkPipeline Renderer::scenePipeline(const ShadingConfig& config) {
+VkPipeline Renderer::scenePipeline(const ShadingConfig& config, bool blended) {
     const PbrTerms terms = effectiveTerms(config.model, config.terms);
-    const PipelineKey key{config.model, config.view, terms.ndf, terms.masking, terms.diffuse};
+    const PipelineKey key{config.model,  config.view,   terms.ndf,
+                          terms.masking, terms.diffuse, blended};
     if (const auto found = scenePipelines_.find(key); found != scenePipelines_.end()) {
         return found->second;
     }
@@ -283,12 +252,18 @@ VkPipeline Renderer::scenePipeline(const ShadingConfig& config) {
     desc.fragmentShader = blinnPhong ? blinnPhongFrag_ : pbrFrag_;
     // Term choices are specialization constants: the compiler removes the unused
     // variants, so no fragment branches on them.
-    desc.fragmentConstants = {config.view, u32(terms.ndf), u32(terms.masking), u32(terms.diffuse)};
+    desc.fragmentConstants = {config.view, u32(terms.ndf), u32(terms.masking), u32(terms.diffuse),
+                              textureCapacity_.textures};
     desc.vertexInput = vk::VertexInput::Mesh;
+    desc.vertexStride = meshVertexStride();
+    desc.vertexAttributes = meshVertexAttributes();
+    desc.dynamicCullMode = true;
+    desc.alphaBlend = blended;
     desc.colorFormat = hdrFormat_;
     desc.depthFormat = kDepthFormat;
     const std::string name = std::string(nameOf(shadingModelNames(), u32(config.model))) +
-                             " view " + std::to_string(config.view) + " pipeline";
+                             " view " + std::to_string(config.view) + (blended ? " blended" : "") +
+                             " pipeline";
     auto pipeline = vk::createGraphicsPipeline(context_, pipelineCache_, desc, name);
     const VkPipeline handle = pipeline;
     scenePipelines_.emplace(key, std::move(pipeline));
@@ -319,7 +294,7 @@ void Renderer::record(VkCommandBuffer commands, std::uint32_t slotIndex, const F
     FrameSlot& slot = slots_[slotIndex];
     // Safe to overwrite: the caller waited for this slot's fence, so the GPU is done with it.
     writeFrameData(slot, input);
-    sortDrawsFrontToBack(input.cameraPosition);
+    sortDraws(input.cameraPosition);
     timer_.begin(commands, slotIndex);
     recordScenePass(commands, slot, input);
     timer_.mark(commands, slotIndex, GpuTimer::kScenePassEnd);
@@ -327,12 +302,13 @@ void Renderer::record(VkCommandBuffer commands, std::uint32_t slotIndex, const F
     timer_.mark(commands, slotIndex, GpuTimer::kOutputPassEnd);
 }
 
-// Nearer draws first, so that the depth test rejects hidden fragments before they are shaded
-// (the material test's ground would otherwise be shaded under every sphere). The order is
-// by distance to each draw's bounding-box centre (a large ground plane, whose box the camera
-// is nearly inside, still goes after the objects standing on it); it cannot change the
-// image, only the work.
-void Renderer::sortDrawsFrontToBack(const glm::vec3& camera) {
+// Opaque (and alpha-masked) draws first, nearer ones first, so that the depth test rejects
+// hidden fragments before they are shaded (the material test's ground would otherwise be
+// shaded under every sphere); that order cannot change the image, only the work. Blended
+// draws follow, farthest first, since each blends over what is behind it. Both orders are by
+// distance to each draw's bounding-box centre (a large ground plane, whose box the camera is
+// nearly inside, still goes after the objects standing on it).
+void Renderer::sortDraws(const glm::vec3& camera) {
     const std::size_t count = scene_.draws.size();
     drawOrder_.resize(count);  // no allocation after the first frame of a scene
     drawDistance_.resize(count);
@@ -342,9 +318,32 @@ void Renderer::sortDrawsFrontToBack(const glm::vec3& camera) {
         drawDistance_[d] = glm::dot(toCenter, toCenter);
         drawOrder_[d] = d;
     }
+    const auto blended = [&](std::uint32_t d) {
+        return scene_.materialStates[scene_.draws[d].materialIndex].alphaMode == AlphaMode::Blend;
+    };
     std::sort(drawOrder_.begin(), drawOrder_.end(), [&](std::uint32_t a, std::uint32_t b) {
-        return drawDistance_[a] < drawDistance_[b];
+        if (blended(a) != blended(b)) {
+            return !blended(a);
+        }
+        return blended(a) ? drawDistance_[a] > drawDistance_[b]
+                          : drawDistance_[a] < drawDistance_[b];
     });
+    opaqueDrawCount_ = std::size_t(std::find_if(drawOrder_.begin(), drawOrder_.end(), blended) -
+                                   drawOrder_.begin());
+}
+
+void Renderer::recordDraws(VkCommandBuffer commands, std::size_t begin, std::size_t end) const {
+    for (std::size_t i = begin; i < end; ++i) {
+        const DrawRange& draw = scene_.draws[drawOrder_[i]];
+        // Single-sided materials cull their back faces (counter-clockwise is front).
+        vkCmdSetCullMode(commands, scene_.materialStates[draw.materialIndex].doubleSided
+                                       ? VK_CULL_MODE_NONE
+                                       : VK_CULL_MODE_BACK_BIT);
+        const gpu::DrawConstants constants{draw.materialIndex};
+        vkCmdPushConstants(commands, scenePipelineLayout_, VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+                           sizeof(constants), &constants);
+        vkCmdDrawIndexed(commands, draw.indexCount, 1, draw.firstIndex, 0, 0);
+    }
 }
 
 int Renderer::splitColumn(const FrameInput& input) const {
@@ -357,7 +356,7 @@ void Renderer::recordScenePass(VkCommandBuffer commands, const FrameSlot& slot,
     // Each half of a split view draws the scene with its own pipeline inside its own scissor
     // rectangle, so neither half pays for the other's shading.
     struct Part {
-        VkPipeline pipeline;
+        const ShadingConfig* config;
         VkRect2D scissor;
     };
     std::array<Part, 2> parts{};
@@ -367,14 +366,14 @@ void Renderer::recordScenePass(VkCommandBuffer commands, const FrameSlot& slot,
     if (input.splitRight) {
         const auto column = std::uint32_t(splitColumn(input));
         if (column > 0) {
-            parts[partCount++] = {scenePipeline(input.shading), {{0, 0}, {column, height}}};
+            parts[partCount++] = {&input.shading, {{0, 0}, {column, height}}};
         }
         if (column < width) {
-            parts[partCount++] = {scenePipeline(*input.splitRight),
+            parts[partCount++] = {&*input.splitRight,
                                   {{std::int32_t(column), 0}, {width - column, height}}};
         }
     } else {
-        parts[partCount++] = {scenePipeline(input.shading), {{0, 0}, hdr_.extent}};
+        parts[partCount++] = {&input.shading, {{0, 0}, hdr_.extent}};
     }
     vk::barrier(
         commands,
@@ -428,13 +427,13 @@ void Renderer::recordScenePass(VkCommandBuffer commands, const FrameSlot& slot,
     vkCmdBindIndexBuffer(commands, scene_.indices.get(), 0, VK_INDEX_TYPE_UINT32);
     for (std::size_t p = 0; p < partCount; ++p) {
         vkCmdSetScissor(commands, 0, 1, &parts[p].scissor);
-        vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, parts[p].pipeline);
-        for (const std::uint32_t d : drawOrder_) {
-            const DrawRange& draw = scene_.draws[d];
-            const gpu::DrawConstants constants{draw.materialIndex};
-            vkCmdPushConstants(commands, scenePipelineLayout_, VK_SHADER_STAGE_FRAGMENT_BIT, 0,
-                               sizeof(constants), &constants);
-            vkCmdDrawIndexed(commands, draw.indexCount, 1, draw.firstIndex, 0, 0);
+        vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS,
+                          scenePipeline(*parts[p].config, false));
+        recordDraws(commands, 0, opaqueDrawCount_);
+        if (opaqueDrawCount_ < drawOrder_.size()) {
+            vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS,
+                              scenePipeline(*parts[p].config, true));
+            recordDraws(commands, opaqueDrawCount_, drawOrder_.size());
         }
     }
     const VkRect2D fullScissor{{0, 0}, hdr_.extent};

@@ -7,6 +7,7 @@
 #include "render/frame_input.hpp"
 #include "render/gpu_scene.hpp"
 #include "render/gpu_timer.hpp"
+#include "render/scene_descriptors.hpp"
 #include "vk/handles.hpp"
 #include "vk/memory.hpp"
 
@@ -73,13 +74,16 @@ class Renderer {
         vk::Buffer lights;    // GpuLight[SL_MAX_LIGHTS]
         VkDescriptorSet set = VK_NULL_HANDLE;
     };
-    using PipelineKey = std::tuple<ShadingModel, std::uint32_t, Ndf, Masking, DiffuseTerm>;
+    // The last member: blended (alpha BLEND materials) or not.
+    using PipelineKey = std::tuple<ShadingModel, std::uint32_t, Ndf, Masking, DiffuseTerm, bool>;
 
-    void sortDrawsFrontToBack(const glm::vec3& camera);
+    void sortDraws(const glm::vec3& camera);
+    void recordDraws(VkCommandBuffer commands, std::size_t begin, std::size_t end) const;
+    SceneSetResources sceneResources(const FrameSlot& slot) const;
     void createLayouts();
     void createFrameSlots();
     void ensureTargets(VkExtent2D extent);
-    VkPipeline scenePipeline(const ShadingConfig& config);
+    VkPipeline scenePipeline(const ShadingConfig& config, bool blended);
     void writeFrameData(FrameSlot& slot, const FrameInput& input) const;
     void recordScenePass(VkCommandBuffer commands, const FrameSlot& slot, const FrameInput& input);
     void recordOutputPass(VkCommandBuffer commands, const OutputTarget& target, int dividerColumn);
@@ -90,6 +94,8 @@ class Renderer {
     HdrPrecision precision_;
     VkFormat hdrFormat_;
     double uploadMs_ = 0.0;
+    TextureCapacity textureCapacity_;
+    std::vector<SceneBinding> sceneBindings_;
     GpuScene scene_;
     GpuTimer timer_;
     vk::Unique<VkPipelineCache> pipelineCache_;
@@ -112,6 +118,7 @@ class Renderer {
     std::map<PipelineKey, vk::Unique<VkPipeline>> scenePipelines_;
     std::vector<std::uint32_t> drawOrder_;  // this frame's order of scene_.draws
     std::vector<float> drawDistance_;
+    std::size_t opaqueDrawCount_ = 0;  // drawOrder_'s opaque and masked draws come first
     std::array<FrameSlot, kFramesInFlight> slots_;
     VkDescriptorSet outputSet_ = VK_NULL_HANDLE;
     vk::Image hdr_;

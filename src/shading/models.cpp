@@ -40,7 +40,7 @@ LightContribution lightContribution(ShadingModel model, const MaterialParams& ma
 }
 
 glm::dvec3 ambient(const MaterialParams& material, const SceneLighting& lighting) {
-    return lighting.ambient * material.diffuse;
+    return lighting.ambient * material.diffuse * material.occlusion;
 }
 
 glm::dvec3 scalar(double x) {

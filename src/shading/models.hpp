@@ -16,7 +16,7 @@ glm::dvec3 shade(ShadingModel model, const MaterialParams& material, const PbrTe
 
 // Debug-view quantities, for light 0 only. Scalars fill all three channels.
 enum class Term {
-    Ambient,   // c_ambient (x) c_diff
+    Ambient,   // c_ambient (x) c_diff, times the occlusion factor
     Emissive,  // c_emit
     Diffuse,   // diffuse lobe (x) c_light (n.l)+ of light 0
     Specular,  // specular lobe (x) c_light (n.l)+ of light 0

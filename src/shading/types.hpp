@@ -36,6 +36,7 @@ struct MaterialParams {
     glm::dvec3 emissive{0.0};   // c_emit
     double shininess = 32.0;    // alpha_p >= 0
     double metalness = 0.0;     // M in [0, 1], PBR only
+    double occlusion = 1.0;     // ambient occlusion factor: multiplies the ambient term
 };
 
 // A point light without distance falloff: it adds c_light * (n.l)+ * f_r.

@@ -331,6 +331,17 @@ void Context::createDevice() {
     features13.synchronization2 = VK_TRUE;
     VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
     features.pNext = &features13;
+    VkPhysicalDeviceFeatures available{};
+    vkGetPhysicalDeviceFeatures(physicalDevice_, &available);
+    // Where the device can index the texture array with the per-draw (dynamically uniform)
+    // index, it does; else the shaders' constant-index variant is used (lavapipe of Mesa 22).
+    features.features.shaderSampledImageArrayDynamicIndexing =
+        available.shaderSampledImageArrayDynamicIndexing;
+    info_.sampledImageArrayDynamicIndexing =
+        available.shaderSampledImageArrayDynamicIndexing == VK_TRUE;
+    // Anisotropic filtering is optional: textures are sampled without it where it is missing.
+    features.features.samplerAnisotropy = available.samplerAnisotropy;
+    info_.samplerAnisotropy = available.samplerAnisotropy == VK_TRUE;
 
     std::vector<const char*> extensions;
     if (surface_ != VK_NULL_HANDLE) {

@@ -50,7 +50,9 @@ struct DeviceInfo {
     VkPhysicalDeviceType type = VK_PHYSICAL_DEVICE_TYPE_OTHER;
     std::uint32_t apiVersion = 0;
     VkPhysicalDeviceLimits limits{};
-    std::uint32_t timestampValidBits = 0;  // of the queue family we use; 0 = no timestamps
+    std::uint32_t timestampValidBits = 0;           // of the queue family we use; 0 = no timestamps
+    bool samplerAnisotropy = false;                 // enabled on the device when it has it
+    bool sampledImageArrayDynamicIndexing = false;  // likewise
 };
 
 // Instance, validation, the chosen physical device, the logical device and its queue.

@@ -73,15 +73,17 @@ Buffer createBuffer(const Context& context, VkDeviceSize size, VkBufferUsageFlag
 }
 
 Image createImage(const Context& context, VkExtent2D extent, VkFormat format,
-                  VkImageUsageFlags usage, VkImageAspectFlags aspect, const std::string& name) {
+                  VkImageUsageFlags usage, VkImageAspectFlags aspect, const std::string& name,
+                  std::uint32_t mipLevels) {
     Image result;
     result.format = format;
     result.extent = extent;
+    result.mipLevels = mipLevels;
     VkImageCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
     info.imageType = VK_IMAGE_TYPE_2D;
     info.format = format;
     info.extent = {extent.width, extent.height, 1};
-    info.mipLevels = 1;
+    info.mipLevels = mipLevels;
     info.arrayLayers = 1;
     info.samples = VK_SAMPLE_COUNT_1_BIT;
     info.tiling = VK_IMAGE_TILING_OPTIMAL;
@@ -102,7 +104,7 @@ Image createImage(const Context& context, VkExtent2D extent, VkFormat format,
     viewInfo.image = image;
     viewInfo.viewType = VK_IMAGE_VIEW_TYPE_2D;
     viewInfo.format = format;
-    viewInfo.subresourceRange = {aspect, 0, 1, 0, 1};
+    viewInfo.subresourceRange = {aspect, 0, mipLevels, 0, 1};
     VkImageView view = VK_NULL_HANDLE;
     VK_CHECK(vkCreateImageView(context.device(), &viewInfo, nullptr, &view));
     result.view = {context.device(), view};

@@ -3,6 +3,7 @@
 #include <volk.h>
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
 
 #include "vk/handles.hpp"
@@ -28,6 +29,7 @@ struct Image {
     Unique<VkImageView> view;
     VkFormat format = VK_FORMAT_UNDEFINED;
     VkExtent2D extent{};
+    std::uint32_t mipLevels = 1;
 
     VkImage get() const { return image.get(); }
 };
@@ -41,8 +43,10 @@ enum class MemoryUse {
 Buffer createBuffer(const Context& context, VkDeviceSize size, VkBufferUsageFlags usage,
                     MemoryUse use, const std::string& name);
 
+// `mipLevels` levels, all covered by the view.
 Image createImage(const Context& context, VkExtent2D extent, VkFormat format,
-                  VkImageUsageFlags usage, VkImageAspectFlags aspect, const std::string& name);
+                  VkImageUsageFlags usage, VkImageAspectFlags aspect, const std::string& name,
+                  std::uint32_t mipLevels = 1);
 
 // Makes CPU writes to a non-coherent mapped range visible, or GPU writes readable
 // (both are no-ops on coherent memory, which is what HostUpload picks).

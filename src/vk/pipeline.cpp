@@ -2,7 +2,6 @@
 
 #include <cstddef>
 
-#include "scene/scene.hpp"
 #include "shared/gpu_types.h"
 #include "vk/check.hpp"
 #include "vk/context.hpp"
@@ -46,18 +45,16 @@ Unique<VkPipeline> createGraphicsPipeline(const Context& context, VkPipelineCach
     stages[1].pName = "main";
     stages[1].pSpecializationInfo = entries.empty() ? nullptr : &specialization;
 
-    const VkVertexInputBindingDescription binding{0, sizeof(Vertex), VK_VERTEX_INPUT_RATE_VERTEX};
-    const VkVertexInputAttributeDescription attributes[] = {
-        {SL_ATTRIBUTE_POSITION, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, position)},
-        {SL_ATTRIBUTE_NORMAL, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, normal)},
-    };
+    const VkVertexInputBindingDescription binding{0, desc.vertexStride,
+                                                  VK_VERTEX_INPUT_RATE_VERTEX};
     VkPipelineVertexInputStateCreateInfo vertexInput{
         VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
     if (desc.vertexInput == VertexInput::Mesh) {
         vertexInput.vertexBindingDescriptionCount = 1;
         vertexInput.pVertexBindingDescriptions = &binding;
-        vertexInput.vertexAttributeDescriptionCount = 2;
-        vertexInput.pVertexAttributeDescriptions = attributes;
+        vertexInput.vertexAttributeDescriptionCount =
+            static_cast<std::uint32_t>(desc.vertexAttributes.size());
+        vertexInput.pVertexAttributeDescriptions = desc.vertexAttributes.data();
     }
 
     VkPipelineInputAssemblyStateCreateInfo inputAssembly{
@@ -69,7 +66,9 @@ Unique<VkPipeline> createGraphicsPipeline(const Context& context, VkPipelineCach
     viewport.viewportCount = 1;
     viewport.scissorCount = 1;
 
-    // No culling: OBJ files do not agree on winding, and open meshes show both sides.
+    // No culling unless the caller sets it per draw (single-sided materials): OBJ files do
+    // not agree on winding, and open meshes show both sides. Front faces are counter-clockwise
+    // as glTF defines them (the scene pass's flipped viewport keeps OpenGL's convention).
     VkPipelineRasterizationStateCreateInfo raster{
         VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
     raster.polygonMode = VK_POLYGON_MODE_FILL;
@@ -84,20 +83,32 @@ Unique<VkPipeline> createGraphicsPipeline(const Context& context, VkPipelineCach
     VkPipelineDepthStencilStateCreateInfo depth{
         VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
     depth.depthTestEnable = desc.depthFormat != VK_FORMAT_UNDEFINED;
-    depth.depthWriteEnable = desc.depthFormat != VK_FORMAT_UNDEFINED;
+    depth.depthWriteEnable = desc.depthFormat != VK_FORMAT_UNDEFINED && !desc.alphaBlend;
     depth.depthCompareOp = VK_COMPARE_OP_LESS;
 
     VkPipelineColorBlendAttachmentState blendAttachment{};
     blendAttachment.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
                                      VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
+    if (desc.alphaBlend) {
+        blendAttachment.blendEnable = VK_TRUE;
+        blendAttachment.srcColorBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA;
+        blendAttachment.dstColorBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
+        blendAttachment.colorBlendOp = VK_BLEND_OP_ADD;
+        // Coverage: a + (1 - a) a_dst, so pixels behind glass stay covered (alpha 1).
+        blendAttachment.srcAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
+        blendAttachment.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
+        blendAttachment.alphaBlendOp = VK_BLEND_OP_ADD;
+    }
     VkPipelineColorBlendStateCreateInfo blend{
         VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
     blend.attachmentCount = 1;
     blend.pAttachments = &blendAttachment;
 
-    const VkDynamicState dynamicStates[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
+    // Cull mode is core dynamic state in Vulkan 1.3.
+    const VkDynamicState dynamicStates[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR,
+                                            VK_DYNAMIC_STATE_CULL_MODE};
     VkPipelineDynamicStateCreateInfo dynamic{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
-    dynamic.dynamicStateCount = 2;
+    dynamic.dynamicStateCount = desc.dynamicCullMode ? 3 : 2;
     dynamic.pDynamicStates = dynamicStates;
 
     VkPipelineRenderingCreateInfo rendering{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};

@@ -19,7 +19,7 @@ Unique<VkShaderModule> createShaderModule(const Context& context,
 
 enum class VertexInput {
     None,  // fullscreen passes generate their vertices
-    Mesh,  // shadelab::Vertex: position + normal
+    Mesh,  // one interleaved vertex buffer: GraphicsPipelineDesc::vertexStride, vertexAttributes
 };
 
 struct GraphicsPipelineDesc {
@@ -29,6 +29,13 @@ struct GraphicsPipelineDesc {
     // Fragment-stage specialization constants: constant_id i gets value i of this list.
     std::vector<std::uint32_t> fragmentConstants;
     VertexInput vertexInput = VertexInput::None;
+    std::uint32_t vertexStride = 0;
+    std::vector<VkVertexInputAttributeDescription> vertexAttributes;  // all of binding 0
+    // Straight-alpha blending over the colour target (src a, 1 - src a), with depth test but
+    // no depth writes: for transparent surfaces drawn after the opaque ones.
+    bool alphaBlend = false;
+    // The cull mode is set per draw (vkCmdSetCullMode); else nothing is culled.
+    bool dynamicCullMode = false;
     VkFormat colorFormat = VK_FORMAT_UNDEFINED;
     VkFormat depthFormat = VK_FORMAT_UNDEFINED;  // UNDEFINED: no depth attachment
 };

@@ -71,7 +71,9 @@ class CommandLine(common.TempDirTestCase):
     def test_every_view_of_every_model_renders_without_validation_messages(self):
         views = {"blinn-phong": ["final", "normal", "view-dir", "light-dir", "half-dir", "position",
                                  "ambient", "emissive", "diffuse", "specular", "n-dot-l", "n-dot-h",
-                                 "n-dot-v", "h-dot-v"]}
+                                 "n-dot-v", "h-dot-v", "uv", "base-color", "metalness",
+                                 "roughness", "shininess", "occlusion", "alpha", "tangent",
+                                 "bitangent", "geometric-normal"]}
         views["pbr"] = views["blinn-phong"] + ["D", "F", "G", "F0"]
         for shading, names in views.items():
             for view in names:

@@ -49,4 +49,57 @@ Scene makeSphereAndPlane(const SphereAndPlane& shape, const Material& sphereMate
     return scene;
 }
 
+void addQuad(Scene& scene, const Quad& quad) {
+    const auto first = std::uint32_t(scene.vertices.size());
+    const glm::vec2 corners[] = {{quad.min.x, quad.min.y},
+                                 {quad.max.x, quad.min.y},
+                                 {quad.max.x, quad.max.y},
+                                 {quad.min.x, quad.max.y}};
+    for (const glm::vec2& corner : corners) {
+        Vertex v;
+        v.position = {corner.x, corner.y, quad.z};
+        v.normal = {0.0f, 0.0f, 1.0f};
+        const float s = (corner.x - quad.min.x) / (quad.max.x - quad.min.x);
+        const float t = (quad.max.y - corner.y) / (quad.max.y - quad.min.y);
+        v.uv = glm::mix(quad.uvTopLeft, quad.uvBottomRight, glm::vec2(s, t));
+        v.tangent = quad.tangent;
+        v.color = quad.color;
+        scene.vertices.push_back(v);
+    }
+    const auto start = std::uint32_t(scene.indices.size());
+    scene.indices.insert(scene.indices.end(),
+                         {first, first + 1, first + 2, first, first + 2, first + 3});
+    scene.draws.push_back({start, 6, quad.material});
+    computeBounds(scene);
+}
+
+SamplerSettings nearestSampler(TextureWrap wrap) {
+    SamplerSettings sampler;
+    sampler.wrapU = wrap;
+    sampler.wrapV = wrap;
+    sampler.magFilter = TextureFilter::Nearest;
+    sampler.minFilter = TextureFilter::Nearest;
+    sampler.mipFilter = TextureFilter::Nearest;
+    sampler.mipmaps = false;
+    return sampler;
+}
+
+TextureImage makeImage(std::uint32_t width, std::uint32_t height,
+                       const std::vector<glm::u8vec4>& texels, const std::string& source) {
+    TextureImage image;
+    image.source = source;
+    image.width = width;
+    image.height = height;
+    for (const glm::u8vec4& texel : texels) {
+        image.pixels.insert(image.pixels.end(), {texel.r, texel.g, texel.b, texel.a});
+    }
+    return image;
+}
+
+std::int32_t addTexture(Scene& scene, TextureImage image, bool srgb, SamplerSettings sampler) {
+    scene.images.push_back(std::move(image));
+    scene.textures.push_back({std::uint32_t(scene.images.size() - 1), srgb, sampler});
+    return std::int32_t(scene.textures.size() - 1);
+}
+
 }  // namespace shadelab::testing

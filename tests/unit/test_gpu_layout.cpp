@@ -21,7 +21,8 @@ TEST(GpuLayout, FrameUniformsFollowStd140) {
 TEST(GpuLayout, StorageStructsFollowStd430) {
     EXPECT_EQ(sizeof(GpuLight), 32u);
     EXPECT_EQ(offsetof(GpuLight, color), 16u);
-    EXPECT_EQ(sizeof(GpuMaterial), 64u);
+    EXPECT_EQ(sizeof(GpuMaterial), 80u + 48u * SL_SLOT_COUNT);
+    EXPECT_EQ(offsetof(GpuMaterial, slots), 80u);
     EXPECT_EQ(offsetof(GpuMaterial, params), 48u);
 }
 

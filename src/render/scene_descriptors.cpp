@@ -1,0 +1,100 @@
+#include "render/scene_descriptors.hpp"
+
+#include <deque>
+#include <stdexcept>
+
+#include "shared/gpu_types.h"
+#include "vk/check.hpp"
+#include "vk/context.hpp"
+
+namespace shadelab {
+
+std::vector<SceneBinding> sceneBindings(const TextureCapacity& capacity) {
+    constexpr VkShaderStageFlags both = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
+    return {
+        {SL_BINDING_FRAME, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, both, false,
+         "the vertex stage needs the view-projection matrix, the fragment stage the camera"},
+        {SL_BINDING_LIGHTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, both, false,
+         "SL_MAX_LIGHTS lights exceed the 16 KiB uniform range every device guarantees; the "
+         "light markers' vertex stage reads them too"},
+        {SL_BINDING_MATERIALS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT,
+         true, "all materials in one buffer, indexed by the per-draw push constant"},
+        {SL_BINDING_TEXTURES, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, capacity.textures,
+         VK_SHADER_STAGE_FRAGMENT_BIT, true,
+         "every (image, sampler) pair of the scene, indexed through the material"},
+    };
+}
+
+vk::Unique<VkDescriptorSetLayout> createSceneSetLayout(const vk::Context& context,
+                                                       const std::vector<SceneBinding>& bindings) {
+    std::vector<VkDescriptorSetLayoutBinding> layoutBindings;
+    for (const SceneBinding& b : bindings) {
+        layoutBindings.push_back({b.binding, b.type, b.count, b.stages, nullptr});
+    }
+    VkDescriptorSetLayoutCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+    info.bindingCount = std::uint32_t(layoutBindings.size());
+    info.pBindings = layoutBindings.data();
+    VkDescriptorSetLayout layout = VK_NULL_HANDLE;
+    VK_CHECK(vkCreateDescriptorSetLayout(context.device(), &info, nullptr, &layout));
+    context.setName(layout, "scene set layout");
+    return {context.device(), layout};
+}
+
+void addPoolSizes(const std::vector<SceneBinding>& bindings, std::uint32_t setCount,
+                  std::vector<VkDescriptorPoolSize>& sizes) {
+    for (const SceneBinding& b : bindings) {
+        sizes.push_back({b.type, b.count * setCount});
+    }
+}
+
+void writeSceneSet(VkDevice device, VkDescriptorSet set, const std::vector<SceneBinding>& bindings,
+                   const SceneSetResources& resources, SceneSetWrite which) {
+    // Stable storage for the infos the writes point at (a deque never moves its elements).
+    std::deque<VkDescriptorBufferInfo> bufferInfos;
+    std::vector<std::vector<VkDescriptorImageInfo>> imageInfos;
+    imageInfos.reserve(bindings.size());
+    std::vector<VkWriteDescriptorSet> writes;
+    for (const SceneBinding& b : bindings) {
+        if (which == SceneSetWrite::PerSceneOnly && !b.perScene) {
+            continue;
+        }
+        VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+        write.dstSet = set;
+        write.dstBinding = b.binding;
+        write.descriptorCount = b.count;
+        write.descriptorType = b.type;
+        switch (b.binding) {
+            case SL_BINDING_FRAME:
+                write.pBufferInfo = &bufferInfos.emplace_back(
+                    VkDescriptorBufferInfo{resources.frameUniforms, 0, VK_WHOLE_SIZE});
+                break;
+            case SL_BINDING_LIGHTS:
+                write.pBufferInfo = &bufferInfos.emplace_back(
+                    VkDescriptorBufferInfo{resources.lights, 0, VK_WHOLE_SIZE});
+                break;
+            case SL_BINDING_MATERIALS:
+                write.pBufferInfo = &bufferInfos.emplace_back(
+                    VkDescriptorBufferInfo{resources.materials, 0, VK_WHOLE_SIZE});
+                break;
+            case SL_BINDING_TEXTURES: {
+                auto& infos = imageInfos.emplace_back(b.count);
+                const GpuTextures& textures = *resources.textures;
+                for (std::uint32_t i = 0; i < b.count; ++i) {
+                    const GpuTextureRef& element =
+                        textures.elements[i < textures.elements.size() ? i : 0];
+                    infos[i] = {textures.samplers[element.sampler],
+                                textures.images[element.image].view,
+                                VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+                }
+                write.pImageInfo = infos.data();
+                break;
+            }
+            default:
+                throw std::logic_error("scene binding without a write");
+        }
+        writes.push_back(write);
+    }
+    vkUpdateDescriptorSets(device, std::uint32_t(writes.size()), writes.data(), 0, nullptr);
+}
+
+}  // namespace shadelab

@@ -1,0 +1,54 @@
+#pragma once
+
+#include <volk.h>
+
+#include <cstdint>
+#include <vector>
+
+#include "render/gpu_textures.hpp"
+#include "vk/handles.hpp"
+
+namespace shadelab {
+
+namespace vk {
+class Context;
+}
+
+// Descriptor set 0 of the scene pass, declared in one table (sceneBindings): the set layout,
+// the pool sizes and every write of the set come from it, so a binding is added in one place.
+struct SceneBinding {
+    std::uint32_t binding = 0;  // SL_BINDING_*
+    VkDescriptorType type = VK_DESCRIPTOR_TYPE_MAX_ENUM;
+    std::uint32_t count = 1;  // array size
+    VkShaderStageFlags stages = 0;
+    // Per-scene bindings are rewritten when a scene is loaded; the others (per frame slot)
+    // are written once when the set is allocated.
+    bool perScene = false;
+    const char* why = "";
+};
+
+std::vector<SceneBinding> sceneBindings(const TextureCapacity& capacity);
+
+vk::Unique<VkDescriptorSetLayout> createSceneSetLayout(const vk::Context& context,
+                                                       const std::vector<SceneBinding>& bindings);
+
+// Adds what `setCount` sets of this layout need to `sizes`.
+void addPoolSizes(const std::vector<SceneBinding>& bindings, std::uint32_t setCount,
+                  std::vector<VkDescriptorPoolSize>& sizes);
+
+// What the set's descriptors point at.
+struct SceneSetResources {
+    VkBuffer frameUniforms = VK_NULL_HANDLE;  // this frame slot's
+    VkBuffer lights = VK_NULL_HANDLE;         // this frame slot's
+    VkBuffer materials = VK_NULL_HANDLE;      // the scene's
+    const GpuTextures* textures = nullptr;    // the scene's; array elements past its own
+                                              // repeat the first one
+};
+
+enum class SceneSetWrite { All, PerSceneOnly };
+
+// One vkUpdateDescriptorSets call for the bindings `which` selects. Never called per frame.
+void writeSceneSet(VkDevice device, VkDescriptorSet set, const std::vector<SceneBinding>& bindings,
+                   const SceneSetResources& resources, SceneSetWrite which);
+
+}  // namespace shadelab
