@@ -74,4 +74,44 @@ glm::mat4 FlyCamera::projection(float aspect) const {
     return glm::perspective(fovY, aspect, nearPlane, farPlane);
 }
 
+void OrbitControl::reset(FlyCamera& camera, const Bounds& bounds, const glm::vec3& point) {
+    target = point;
+    distance = std::max(glm::length(camera.position - target), 1e-6f);
+    minDistance = std::max(1e-3f * glm::length(bounds.size()), 1e-6f);
+    camera.lookAt(camera.position, target);
+}
+
+void OrbitControl::frameAll(FlyCamera& camera, const Bounds& bounds) {
+    camera.frame(bounds, camera.fovY);
+    reset(camera, bounds, bounds.center());
+}
+
+void OrbitControl::orbit(FlyCamera& camera, const glm::vec2& pixels) const {
+    camera.yaw += pixels.x * kRadiansPerPixel;
+    camera.pitch = std::clamp(camera.pitch - pixels.y * kRadiansPerPixel, -kMaxPitch, kMaxPitch);
+    // Dragging right moves the camera to the left around the target, so the model turns
+    // with the mouse; the camera keeps looking at the target.
+    camera.position = target - camera.forward() * distance;
+}
+
+void OrbitControl::zoom(FlyCamera& camera, float steps) {
+    distance = std::max(distance * std::pow(kZoomPerStep, steps), minDistance);
+    camera.position = target - camera.forward() * distance;
+}
+
+void OrbitControl::pan(FlyCamera& camera, const glm::vec2& pixels, float viewportHeight) {
+    // World units per pixel at the target's depth.
+    const float scale =
+        2.0f * distance * std::tan(0.5f * camera.fovY) / std::max(viewportHeight, 1.0f);
+    const glm::vec3 right = camera.rightVector();
+    const glm::vec3 up = glm::cross(right, camera.forward());
+    const glm::vec3 shift = (-pixels.x * right + pixels.y * up) * scale;
+    target += shift;
+    camera.position += shift;
+}
+
+void OrbitControl::follow(const FlyCamera& camera) {
+    target = camera.position + camera.forward() * distance;
+}
+
 }  // namespace shadelab

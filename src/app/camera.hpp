@@ -47,4 +47,36 @@ class FlyCamera {
     float speed = 3.0f;  // world units per second
 };
 
+// Model-viewer controls on top of the fly camera: left-drag orbits the camera around a
+// target, the wheel zooms towards it, middle-drag (or Shift+left-drag) pans camera and target
+// together. The camera's position and orientation stay the one state the renderer reads; the
+// orbit adds the target, at `distance` straight ahead, so fly motion (WASD, mouse-look) moves
+// the target along (follow()). Zoom and pan scale with the distance, so scenes in metres and
+// in millimetres feel the same.
+class OrbitControl {
+  public:
+    static constexpr float kRadiansPerPixel = 0.005f;
+    static constexpr float kZoomPerStep = 0.85f;  // distance factor per wheel step (in)
+
+    // Targets `point` (at load: the scene's centre, or --camera-target) from where the camera
+    // is, turning it to look there; `bounds` sets how close zooming may get.
+    void reset(FlyCamera& camera, const Bounds& bounds, const glm::vec3& point);
+    // Frames the whole of `bounds` again (key F): the camera as at load, the target its centre.
+    void frameAll(FlyCamera& camera, const Bounds& bounds);
+    // Turns the camera around the target by a mouse motion in pixels (right: to the right,
+    // down: from above); the target stays in the centre of the view.
+    void orbit(FlyCamera& camera, const glm::vec2& pixels) const;
+    // Moves the camera towards the target (steps > 0) or away, by kZoomPerStep per step.
+    void zoom(FlyCamera& camera, float steps);
+    // Moves camera and target so that the point under the cursor follows it, for a view
+    // `viewportHeight` pixels high.
+    void pan(FlyCamera& camera, const glm::vec2& pixels, float viewportHeight);
+    // After fly motion: the target is again `distance` ahead of the camera.
+    void follow(const FlyCamera& camera);
+
+    glm::vec3 target{0.0f};
+    float distance = 5.0f;
+    float minDistance = 1e-4f;  // zoom stops here (a fraction of the scene's size)
+};
+
 }  // namespace shadelab

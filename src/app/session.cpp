@@ -43,6 +43,7 @@ Session::Session(const SceneOptions& options)
         camera_.lookAt(options.cameraPosition.value_or(camera_.position),
                        options.cameraTarget.value_or(scene_.bounds.center()));
     }
+    orbit_.reset(camera_, scene_.bounds, options.cameraTarget.value_or(scene_.bounds.center()));
     updateLights();
 }
 
@@ -75,6 +76,7 @@ void Session::replaceScene(Scene scene) {
     const float fov = camera_.fovY;
     camera_ = FlyCamera();
     camera_.frame(scene_.bounds, fov);
+    orbit_.reset(camera_, scene_.bounds, scene_.bounds.center());
     updateLights();
 }
 

@@ -24,6 +24,8 @@ class Session {
     const Scene& scene() const { return scene_; }
     FlyCamera& camera() { return camera_; }
     const FlyCamera& camera() const { return camera_; }
+    // The viewer's orbit controls around the camera's target (reset with each scene).
+    OrbitControl& orbit() { return orbit_; }
     ShadingConfig& shading() { return shading_; }
     const ShadingConfig& shading() const { return shading_; }
     // The right half of the A/B split view, if on; shading() is then the left half.
@@ -67,6 +69,7 @@ class Session {
 
     Scene scene_;
     FlyCamera camera_;
+    OrbitControl orbit_;
     ShadingConfig shading_;
     std::optional<ShadingConfig> splitRight_;
     float splitPosition_;

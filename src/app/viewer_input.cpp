@@ -35,15 +35,35 @@ bool ViewerInput::nearDivider(double x) const {
     return std::abs(x - column) <= 6.0;
 }
 
-void ViewerInput::onMouseButton(int button, int action) {
-    if (button == GLFW_MOUSE_BUTTON_LEFT) {
-        if (action == GLFW_PRESS && !uiMouse_() && haveCursor_ && nearDivider(cursor_.x)) {
-            draggingDivider_ = true;
-        } else if (action == GLFW_RELEASE) {
+void ViewerInput::onMouseButton(int button, int action, int mods) {
+    if (action == GLFW_RELEASE) {
+        if (button == GLFW_MOUSE_BUTTON_LEFT) {
             draggingDivider_ = false;
+            orbiting_ = false;
+        }
+        if (button == panButton_) {
+            panButton_ = -1;
+        }
+        return;
+    }
+    if (action != GLFW_PRESS || uiMouse_()) {
+        return;
+    }
+    if (button == GLFW_MOUSE_BUTTON_LEFT) {
+        // A press on the split-view divider drags it; anywhere else the left button orbits
+        // (with Shift: pans).
+        if (haveCursor_ && nearDivider(cursor_.x)) {
+            draggingDivider_ = true;
+        } else if (mods & GLFW_MOD_SHIFT) {
+            panButton_ = button;
+        } else {
+            orbiting_ = true;
         }
     }
-    if (button == GLFW_MOUSE_BUTTON_RIGHT && action == GLFW_PRESS && !uiMouse_()) {
+    if (button == GLFW_MOUSE_BUTTON_MIDDLE) {
+        panButton_ = button;
+    }
+    if (button == GLFW_MOUSE_BUTTON_RIGHT) {
         mouseLook_ = !mouseLook_;
         haveCursor_ = false;
         window_.setCursorCaptured(mouseLook_);
@@ -52,15 +72,26 @@ void ViewerInput::onMouseButton(int button, int action) {
 
 void ViewerInput::onCursor(double x, double y) {
     const glm::dvec2 position(x, y);
+    const glm::vec2 delta = haveCursor_ ? glm::vec2(position - cursor_) : glm::vec2(0.0f);
     if (mouseLook_ && haveCursor_) {
-        lookDelta_ += glm::vec2(position - cursor_);
+        lookDelta_ += delta;
     }
     if (draggingDivider_) {
         const double width = double(std::max(window_.framebufferSize().width, 1u));
         session_.setSplitPosition(float(x / width));
+    } else if (!mouseLook_ && orbiting_) {
+        session_.orbit().orbit(session_.camera(), delta);
+    } else if (!mouseLook_ && panButton_ >= 0) {
+        session_.orbit().pan(session_.camera(), delta, float(window_.framebufferSize().height));
     }
     cursor_ = position;
     haveCursor_ = true;
+}
+
+void ViewerInput::onScroll(double steps) {
+    if (!uiMouse_()) {
+        session_.orbit().zoom(session_.camera(), float(steps));
+    }
 }
 
 void ViewerInput::toggleSplit() {
@@ -82,8 +113,11 @@ void ViewerInput::toggleSplit() {
 Window::Callbacks ViewerInput::callbacks(std::function<void()> onResize) {
     Window::Callbacks callbacks;
     callbacks.key = [this](int key, int action, int mods) { onKey(key, action, mods); };
-    callbacks.mouseButton = [this](int button, int action, int) { onMouseButton(button, action); };
+    callbacks.mouseButton = [this](int button, int action, int mods) {
+        onMouseButton(button, action, mods);
+    };
     callbacks.cursor = [this](double x, double y) { onCursor(x, y); };
+    callbacks.scroll = [this](double, double dy) { onScroll(dy); };
     callbacks.drop = [this](const std::vector<std::string>& paths) {
         if (!paths.empty()) {
             drop_ = paths.front();  // loaded by the viewer loop, outside the callback
@@ -111,6 +145,10 @@ void ViewerInput::update(float seconds) {
     controls.look = lookDelta_;
     lookDelta_ = glm::vec2(0.0f);
     session_.camera().update(controls, seconds);
+    if (controls.forward != 0.0f || controls.right != 0.0f || controls.up != 0.0f ||
+        controls.look != glm::vec2(0.0f)) {
+        session_.orbit().follow(session_.camera());  // the target moves with the fly camera
+    }
     session_.advance(seconds);
 }
 
@@ -146,6 +184,9 @@ void ViewerInput::onKey(int key, int action, int mods) {
     switch (key) {
         case GLFW_KEY_ESCAPE:
             window_.requestClose();
+            break;
+        case GLFW_KEY_F:
+            session_.orbit().frameAll(session_.camera(), session_.scene().bounds);
             break;
         case GLFW_KEY_M:
             cycleModel(step);

@@ -41,8 +41,9 @@ class ViewerInput {
 
   private:
     void onKey(int key, int action, int mods);
-    void onMouseButton(int button, int action);
+    void onMouseButton(int button, int action, int mods);
     void onCursor(double x, double y);
+    void onScroll(double steps);
     void cycleModel(int step);
     void cycleView(int step);
     void toggleSplit();
@@ -58,6 +59,8 @@ class ViewerInput {
     std::function<bool()> uiMouse_ = [] { return false; };
     bool mouseLook_ = false;
     bool draggingDivider_ = false;
+    bool orbiting_ = false;  // left-drag
+    int panButton_ = -1;     // the button of a pan drag (middle, or Shift+left); -1: none
     bool haveCursor_ = false;
     glm::dvec2 cursor_{0.0};
     glm::vec2 lookDelta_{0.0f};

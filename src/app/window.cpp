@@ -56,6 +56,11 @@ Window::Window(int width, int height, const std::string& title) {
             callback(x, y);
         }
     });
+    glfwSetScrollCallback(window_, [](GLFWwindow* w, double dx, double dy) {
+        if (auto& callback = from(w).callbacks_.scroll) {
+            callback(dx, dy);
+        }
+    });
     glfwSetFramebufferSizeCallback(window_, [](GLFWwindow* w, int fbWidth, int fbHeight) {
         if (auto& callback = from(w).callbacks_.framebufferResized) {
             callback(fbWidth, fbHeight);

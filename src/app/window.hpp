@@ -17,6 +17,7 @@ class Window {
         std::function<void(int key, int action, int mods)> key;
         std::function<void(int button, int action, int mods)> mouseButton;
         std::function<void(double x, double y)> cursor;
+        std::function<void(double dx, double dy)> scroll;  // wheel steps
         std::function<void(int width, int height)> framebufferResized;
         std::function<void(const std::vector<std::string>& paths)> drop;
     };
