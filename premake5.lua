@@ -99,19 +99,13 @@ workspace "shadelab"
     objdir "build/premake/obj/%{cfg.buildcfg}/%{prj.name}"
     startproject "shadelab"
 
-    -- As shadelab_core's public settings in src/CMakeLists.txt and volk's in Dependencies.cmake.
-    defines { "GLM_FORCE_DEPTH_ZERO_TO_ONE", "GLM_FORCE_RADIANS", "GLFW_INCLUDE_NONE", "VK_NO_PROTOTYPES" }
     includedirs { "src", "shaders" }
 
     filter "configurations:Debug"
         symbols "On"
-        defines { "SHADELAB_DEFAULT_VALIDATION=1" } -- as CMake's debug preset
     filter "configurations:Release"
         optimize "Speed"
-        defines { "NDEBUG" }
-
-    -- The ImGui Vulkan backend loads its functions through volk (Dependencies.cmake).
-    defines { "IMGUI_IMPL_VULKAN_NO_PROTOTYPES" }
+        defines { "NDEBUG" } -- as CMake's Release flags, for every file
     filter "system:not windows"
         -- Debian's libstb-dev and libimgui-dev (pkg-config stb, imgui)
         externalincludedirs { "/usr/include/stb", "/usr/include/imgui", "/usr/include/imgui/backends" }
@@ -127,9 +121,25 @@ workspace "shadelab"
         libdirs { deps .. "/lib", deps .. "/lib/manual-link" } -- vcpkg keeps gtest_main in manual-link
     filter {}
 
+-- The definitions of CMake's shadelab_core (src/CMakeLists.txt) and of the libraries it links
+-- publicly (volk, imgui_backends in Dependencies.cmake): CMake hands them to every target that
+-- links shadelab_core; premake has no such usage requirements, so each of those projects calls
+-- this. volk, the ImGui backends and the embedded shaders get only their own, as in CMake.
+local function shadelab_core_defines()
+    defines { "GLM_FORCE_DEPTH_ZERO_TO_ONE", "GLM_FORCE_RADIANS", "GLFW_INCLUDE_NONE",
+              "VK_NO_PROTOTYPES", "IMGUI_IMPL_VULKAN_NO_PROTOTYPES" }
+    filter "configurations:Debug"
+        defines { "SHADELAB_DEFAULT_VALIDATION=1" } -- as CMake's debug preset
+    -- What Debian's meshoptimizer CMake package adds to every target that links it.
+    filter "system:not windows"
+        defines { 'MESHOPTIMIZER_API=__attribute__((visibility("default")))' }
+    filter {}
+end
+
 -- Programs link shadelab_core and volk, then the system libraries (in this order, for GNU ld).
 local function link_shadelab_core()
-    links { "shadelab_core", "imgui_backends", "volk" }
+    shadelab_core_defines()
+    links { "shadelab_core", "shadelab_shaders", "imgui_backends", "volk" }
     filter "system:not windows"
         links { "imgui", "glfw", "tinyobjloader", "meshoptimizer", "stb", "dl", "pthread" }
     filter "system:windows"
@@ -167,6 +177,7 @@ project "volk"
     language "C"
     location "build/premake"
     files { volk_dir .. "/volk.c" }
+    defines { "VK_NO_PROTOTYPES" }
     warnings "Off"
 
 -- Dear ImGui's GLFW and Vulkan backends: Debian ships them only as sources in libimgui-dev,
@@ -178,16 +189,25 @@ project "imgui_backends"
     kind "StaticLib"
     location "build/premake"
     files { imgui_backends_dir .. "/imgui_impl_glfw.cpp", imgui_backends_dir .. "/imgui_impl_vulkan.cpp" }
+    defines { "IMGUI_IMPL_VULKAN_NO_PROTOTYPES", "VK_NO_PROTOTYPES" }
     warnings "Off"
+
+-- The compiled shaders, embedded (shaders/CMakeLists.txt's shadelab_shaders).
+project "shadelab_shaders"
+    kind "StaticLib"
+    location "build/premake"
+    dependson { "generated" }
+    files { "shaders/embedded_shaders.cpp" }
+    includedirs { generated }
 
 -- Everything but main(), so the tests link exactly the code that ships (as in CMake).
 project "shadelab_core"
     kind "StaticLib"
     location "build/premake"
     dependson { "generated" }
-    files { "src/**.cpp", "shaders/embedded_shaders.cpp", git_commit_source }
+    files { "src/**.cpp", git_commit_source }
     removefiles { "src/main.cpp" }
-    includedirs { generated }
+    shadelab_core_defines()
     filter "system:windows"
         files { stb_implementation }
     filter {}
@@ -198,14 +218,40 @@ project "shadelab"
     files { "src/main.cpp" }
     link_shadelab_core()
 
--- The unit and GPU test programs of tests/CMakeLists.txt; the end-to-end and window tests run
--- under CTest only.
-for _, suite in ipairs({ "unit", "gpu" }) do
-    project("shadelab_" .. suite .. "_tests")
+-- The unit, GPU and robustness test programs of tests/CMakeLists.txt and
+-- tests/robustness/CMakeLists.txt, with their definitions: where the sources are (tests read the
+-- README and the fuzz corpus from there) and the program they belong to. The end-to-end and
+-- window tests run under CTest only. tests/e2e/test_build_files.py checks that these and the
+-- other projects compile what CMake compiles, with the same definitions.
+local program = root .. "/build/premake/bin/%{cfg.buildcfg}/shadelab" .. (windows and ".exe" or "")
+local function test_support_defines()
+    includedirs { "tests/support" }
+    defines { 'SHADELAB_SOURCE_DIR="' .. root .. '"', 'SHADELAB_BINARY="' .. program .. '"' }
+    -- What Debian's GTest CMake package (GTest::gtest) adds to every target that links it.
+    filter "system:not windows"
+        defines { "GTEST_HAS_PTHREAD=1" }
+    filter {}
+end
+
+project "shadelab_test_support"
+    kind "StaticLib"
+    location "build/premake"
+    files { "tests/support/*.cpp" }
+    test_support_defines()
+    shadelab_core_defines()
+
+local function test_program(name, sources)
+    project(name)
         kind "ConsoleApp"
         location "build/premake"
-        files { "tests/" .. suite .. "/*.cpp", "tests/support/*.cpp" }
-        includedirs { "tests/support" }
-        links { "gtest_main", "gtest" }
+        files(sources)
+        test_support_defines()
+        links { "shadelab_test_support", "gtest_main", "gtest" }
         link_shadelab_core()
 end
+test_program("shadelab_unit_tests", { "tests/unit/*.cpp" })
+test_program("shadelab_gpu_tests", { "tests/gpu/*.cpp" })
+test_program("shadelab_robustness_tests", { "tests/robustness/*.cpp", "tests/fuzz/obj_fuzz_case.cpp",
+                                            "tests/fuzz/mesh_cache_fuzz_case.cpp" })
+    includedirs { "tests/fuzz" }
+    defines { 'SHADELAB_FUZZ_CORPUS_DIR="' .. root .. '/tests/fuzz/corpus"' }

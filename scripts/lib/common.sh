@@ -55,3 +55,57 @@ shadelab_build() {
     # grep swallowed ninja's exit status: check the build really finished
     cmake --build --preset "$preset" >/dev/null
 }
+
+# shadelab_find_premake5: prints the premake5 to use, or nothing (status 1) where there is none:
+# $SHADELAB_PREMAKE5 if set; else the Linux build beside the repository in ../shared/tools
+# (where CI keeps it); else premake5 on PATH.
+shadelab_find_premake5() {
+    local candidate
+    for candidate in "${SHADELAB_PREMAKE5:-}" "$SHADELAB_ROOT/../shared/tools/premake5/premake5" \
+                     "$(command -v premake5 || true)"; do
+        if [[ -n "$candidate" && -x "$candidate" && -f "$candidate" ]]; then
+            printf '%s\n' "$(cd "$(dirname "$candidate")" && pwd)/$(basename "$candidate")"
+            return 0
+        fi
+    done
+    return 1
+}
+
+# The premake stage of scripts/test: the packaged archive (scripts/package, as a user gets it)
+# unpacked into build/premake-archive, built there with premake5 gmake2 and make, and the unit
+# tests built that way run. The folder is fixed, so ccache (used where installed) finds the
+# previous run's objects and a repeated stage takes seconds instead of minutes.
+shadelab_premake_stage() {
+    local premake5
+    if ! premake5="$(shadelab_find_premake5)"; then
+        echo "shadelab: premake stage skipped: no premake5 (set SHADELAB_PREMAKE5, put premake5" \
+             "on PATH, or keep shared/tools/premake5 beside the repository)" >&2
+        return 0
+    fi
+    echo "shadelab: premake stage: $premake5 gmake2 in the packaged archive" >&2
+    local work="$SHADELAB_ROOT/build/premake-archive"
+    rm -rf "$work"
+    mkdir -p "$work"
+    local package=("$SHADELAB_ROOT/scripts/package" --output-dir "$work")
+    if [[ -n "$(git -C "$SHADELAB_ROOT" status --porcelain --untracked-files=no)" ]]; then
+        package+=(--allow-dirty)
+    fi
+    local archive
+    archive="$("${package[@]}" | tail -n 1)"
+    tar -xzf "$archive" -C "$work"
+    local compilers=()
+    if command -v ccache >/dev/null; then
+        compilers=(CC="ccache gcc" CXX="ccache g++")
+        export CCACHE_BASEDIR="$work"
+    fi
+    (
+        cd "$work/shadelab"
+        "$premake5" gmake2 >/dev/null
+        make config=release -j"$(nproc)" "${compilers[@]}" shadelab shadelab_unit_tests \
+            >"$work/make.log" 2>&1 || { tail -n 40 "$work/make.log" >&2; exit 1; }
+        # The program built this way must render (the built-in scene, headless).
+        build/premake/bin/Release/shadelab render --size 64x48 -o "$work/materialtest.png" \
+            >/dev/null
+        build/premake/bin/Release/shadelab_unit_tests --gtest_brief=1
+    )
+}
