@@ -28,13 +28,35 @@
 
 namespace shadelab {
 
-// What fstat says about an open file.
+// What fstat says an open file is.
+enum class FileType { regular, directory, fifo, socket, characterDevice, blockDevice, other };
+
 struct FileKind {
-    bool directory = false;
-    bool device = false;   // character or block device: never ends, or waits for a person
-    bool regular = false;  // a plain file (not a pipe): its size is known
-    std::uint64_t size = 0;
+    FileType type = FileType::other;
+    std::uint64_t size = 0;  // regular files only: pipes and devices have no size
+    bool regular() const { return type == FileType::regular; }
 };
+
+// "a named pipe (FIFO)", "a directory", ...: what an error message calls each type.
+inline const char* describeFileType(FileType type) {
+    switch (type) {
+        case FileType::regular:
+            return "a regular file";
+        case FileType::directory:
+            return "a directory";
+        case FileType::fifo:
+            return "a named pipe (FIFO)";
+        case FileType::socket:
+            return "a socket";
+        case FileType::characterDevice:
+            return "a character device";
+        case FileType::blockDevice:
+            return "a block device";
+        case FileType::other:
+            break;
+    }
+    return "not a regular file";
+}
 
 // Owns one file descriptor; closes it on every way out.
 class FileDescriptor {
@@ -57,12 +79,26 @@ class FileDescriptor {
     int get() const { return fd_; }
     bool valid() const { return fd_ >= 0; }
 
-    // Opens an existing file for reading; invalid with errno set on failure.
+    // Opens an existing file for reading without waiting; invalid with errno set on failure.
+    // O_NONBLOCK makes open() return at once for a named pipe without a writer (a plain open
+    // waits for one forever) and for devices that wait for a carrier; O_NOCTTY keeps a terminal
+    // from becoming the controlling one. Reads stay non-blocking until makeReadsBlocking().
+    // Windows has neither flag, nor FIFOs in the file system.
     static FileDescriptor openForReading(const std::filesystem::path& path) {
 #if defined(_WIN32)
         return FileDescriptor(::_wopen(path.c_str(), _O_RDONLY | _O_BINARY));
 #else
-        return FileDescriptor(::open(path.c_str(), O_RDONLY | O_CLOEXEC));
+        return FileDescriptor(::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_NOCTTY | O_CLOEXEC));
+#endif
+    }
+
+    // Clears O_NONBLOCK (see openForReading); false with errno set on failure.
+    bool makeReadsBlocking() const {
+#if defined(_WIN32)
+        return true;
+#else
+        const int flags = ::fcntl(fd_, F_GETFL);
+        return flags >= 0 && ::fcntl(fd_, F_SETFL, flags & ~O_NONBLOCK) == 0;
 #endif
     }
 
@@ -84,20 +120,33 @@ class FileDescriptor {
         if (::_fstat64(fd_, &info) != 0) {
             return false;
         }
-        const auto type = info.st_mode & _S_IFMT;
-        out.directory = type == _S_IFDIR;
-        out.device = type == _S_IFCHR;
-        out.regular = type == _S_IFREG;
+        out.type = fileTypeOf(info.st_mode);
 #else
         struct stat info {};
         if (::fstat(fd_, &info) != 0) {
             return false;
         }
-        out.directory = S_ISDIR(info.st_mode);
-        out.device = S_ISCHR(info.st_mode) || S_ISBLK(info.st_mode);
-        out.regular = S_ISREG(info.st_mode);
+        out.type = fileTypeOf(info.st_mode);
 #endif
-        out.size = out.regular ? static_cast<std::uint64_t>(info.st_size) : 0;
+        out.size = out.regular() ? static_cast<std::uint64_t>(info.st_size) : 0;
+        return true;
+    }
+
+    // The type of whatever `path` names (following links), for files open() refuses, such as
+    // sockets (ENXIO); false with errno set if there is nothing there.
+    static bool typeAt(const std::filesystem::path& path, FileType& out) {
+#if defined(_WIN32)
+        struct _stat64 info {};
+        if (::_wstat64(path.c_str(), &info) != 0) {
+            return false;
+        }
+#else
+        struct stat info {};
+        if (::stat(path.c_str(), &info) != 0) {
+            return false;
+        }
+#endif
+        out = fileTypeOf(info.st_mode);
         return true;
     }
 
@@ -147,6 +196,37 @@ class FileDescriptor {
     }
 
   private:
+    static FileType fileTypeOf(unsigned mode) {
+#if defined(_WIN32)
+        switch (mode & _S_IFMT) {
+            case _S_IFREG:
+                return FileType::regular;
+            case _S_IFDIR:
+                return FileType::directory;
+            case _S_IFCHR:
+                return FileType::characterDevice;
+            case _S_IFIFO:
+                return FileType::fifo;
+            default:
+                return FileType::other;
+        }
+#else
+        if (S_ISREG(mode))
+            return FileType::regular;
+        if (S_ISDIR(mode))
+            return FileType::directory;
+        if (S_ISFIFO(mode))
+            return FileType::fifo;
+        if (S_ISSOCK(mode))
+            return FileType::socket;
+        if (S_ISCHR(mode))
+            return FileType::characterDevice;
+        if (S_ISBLK(mode))
+            return FileType::blockDevice;
+        return FileType::other;
+#endif
+    }
+
     int fd_ = -1;
 };
 

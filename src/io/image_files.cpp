@@ -4,11 +4,11 @@
 #include <cerrno>
 #include <cstdint>
 #include <cstring>
-#include <fstream>
 #include <sstream>
 
 #include <stb_image_write.h>
 
+#include "io/input_file.hpp"
 #include "io/replacing_file.hpp"
 #include "util/errors.hpp"
 
@@ -66,10 +66,9 @@ void writePfm(const std::filesystem::path& path, std::uint32_t width, std::uint3
 }
 
 PfmImage readPfm(const std::filesystem::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
-        throw UserError(label(path) + ": cannot be read: " + std::strerror(errno));
-    }
+    // Read whole through openInputFile, so a pipe or device named as an image is refused at
+    // once instead of blocking or never ending.
+    std::istringstream in(readInputFile(path, label(path)), std::ios::binary);
     std::string magic;
     long long width = 0;
     long long height = 0;

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "io/file_descriptor.hpp"
+#include "io/input_file.hpp"
 #include "scene/text_input.hpp"
 #include "util/errors.hpp"
 #include "util/hash.hpp"
@@ -182,11 +183,24 @@ bool materialFilesUnchanged(const Scene& scene) {
     return true;
 }
 
+// Reads exactly `size` bytes; false at a short read or an error.
+bool readExact(const FileDescriptor& in, void* data, std::uint64_t size) {
+    auto* bytes = static_cast<char*>(data);
+    while (size > 0) {
+        const long long got = in.read(bytes, static_cast<std::size_t>(size));
+        if (got <= 0) {
+            return false;
+        }
+        bytes += got;
+        size -= static_cast<std::uint64_t>(got);
+    }
+    return true;
+}
+
 template <typename T>
-bool readArray(std::ifstream& in, std::vector<T>& out, std::uint64_t count) {
+bool readArray(const FileDescriptor& in, std::vector<T>& out, std::uint64_t count) {
     out.resize(count);
-    in.read(reinterpret_cast<char*>(out.data()), std::streamsize(count * sizeof(T)));
-    return bool(in);
+    return readExact(in, out.data(), count * sizeof(T));
 }
 
 }  // namespace
@@ -247,16 +261,26 @@ std::filesystem::path MeshCache::entryPath(const std::filesystem::path& objPath,
 std::optional<Scene> MeshCache::load(const std::filesystem::path& objPath, std::uint64_t objHash,
                                      std::uint64_t objSize, std::string& problem) const {
     const std::filesystem::path path = entryPath(objPath, objHash);
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
+    std::error_code missing;
+    if (!std::filesystem::exists(path, missing)) {
         return std::nullopt;  // no entry yet: not a problem
     }
+    // The cache folder is the user's too: whatever sits there (a pipe, a folder) is refused
+    // without waiting, as any input is.
+    InputFile entry;
+    try {
+        entry = openInputFile(path, "mesh cache " + path.string());
+    } catch (const UserError& error) {
+        problem = std::string(error.what()) + "; rebuilding it";
+        return std::nullopt;
+    }
+    const FileDescriptor& in = entry.descriptor;
     const auto fail = [&](const char* why) {
         problem = "mesh cache " + path.string() + " is " + why + "; rebuilding it";
         return std::nullopt;
     };
     Header header{};
-    if (!in.read(reinterpret_cast<char*>(&header), sizeof(header))) {
+    if (!readExact(in, &header, sizeof(header))) {
         return fail("truncated");
     }
     if (std::memcmp(header.magic, kMagic, sizeof(kMagic)) != 0) {
@@ -269,10 +293,8 @@ std::optional<Scene> MeshCache::load(const std::filesystem::path& objPath, std::
         return fail("stale (built from a different OBJ)");
     }
     // Sizes come from the file: refuse counts the file cannot hold before allocating.
-    std::error_code error;
-    const std::uint64_t fileSize = std::filesystem::file_size(path, error);
-    if (error || header.metadataBytes > fileSize ||
-        header.vertexCount > fileSize / sizeof(Vertex) ||
+    const std::uint64_t fileSize = entry.size;
+    if (header.metadataBytes > fileSize || header.vertexCount > fileSize / sizeof(Vertex) ||
         header.indexCount > fileSize / sizeof(std::uint32_t) ||
         sizeof(Header) + header.metadataBytes + header.vertexCount * sizeof(Vertex) +
                 header.indexCount * sizeof(std::uint32_t) !=
@@ -281,7 +303,7 @@ std::optional<Scene> MeshCache::load(const std::filesystem::path& objPath, std::
     }
     std::vector<char> metadata(header.metadataBytes);
     Scene scene;
-    if (!in.read(metadata.data(), std::streamsize(metadata.size())) ||
+    if (!readExact(in, metadata.data(), metadata.size()) ||
         !readArray(in, scene.vertices, header.vertexCount) ||
         !readArray(in, scene.indices, header.indexCount)) {
         return fail("truncated");

@@ -65,14 +65,7 @@ Scene loadScene(const std::string& path, const SceneLoadOptions& options) {
         return scene;
     }
 
-    // A pipe can be read only once, and has no content to key a cache entry by: parse it.
-    std::error_code statusError;
-    if (!std::filesystem::is_regular_file(path, statusError)) {
-        Scene scene = loadObjFileText(path, readTextFile(path, path));
-        checkCoordinateRange(scene, path);
-        optimizeTimed(scene, start);
-        return scene;
-    }
+    // hashFile refuses anything but a regular file (openInputFile), before reading a byte.
     // The cache check streams the file through a small buffer; only a cache miss maps it
     // whole for parsing. Peak memory on a hit stays close to the scene itself.
     const FileDigest digest = hashFile(path, path);

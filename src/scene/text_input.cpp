@@ -5,7 +5,7 @@
 #include <system_error>
 #include <vector>
 
-#include "io/file_descriptor.hpp"
+#include "io/input_file.hpp"
 #include "util/errors.hpp"
 #include "util/hash.hpp"
 
@@ -14,81 +14,18 @@
 #endif
 
 namespace shadelab {
-namespace {
-
-[[noreturn]] void throwCannotRead(const std::string& label, int error) {
-    if (error == ENOENT) {
-        throw UserError(label + ": no such file");
-    }
-    if (error == EISDIR) {
-        throw UserError(label + ": is a directory");
-    }
-    throw UserError(label + ": cannot be read: " + errnoMessage(error));
-}
-
-// Opens `path` for reading and checks what it is. Throws UserError for anything but a readable
-// file or pipe.
-FileDescriptor openChecked(const std::filesystem::path& path, const std::string& label,
-                           FileKind& kind) {
-    FileDescriptor file = FileDescriptor::openForReading(path);
-    if (!file.valid()) {
-        const int error = errno;
-        // Windows refuses to open a folder at all (EACCES); say what it is instead.
-        std::error_code ignored;
-        if (std::filesystem::is_directory(path, ignored)) {
-            throw UserError(label + ": is a directory");
-        }
-        throwCannotRead(label, error);
-    }
-    if (!file.kind(kind)) {
-        throwCannotRead(label, errno);
-    }
-    if (kind.directory) {
-        throw UserError(label + ": is a directory");
-    }
-    // A device never ends (/dev/zero, /dev/urandom) or waits for a person (a terminal): reading
-    // it would exhaust memory or hang. Pipes stay readable, they end when their writer does.
-    if (kind.device) {
-        throw UserError(label + ": is a device, not a file");
-    }
-    return file;
-}
-
-}  // namespace
 
 std::string readTextFile(const std::filesystem::path& path, const std::string& label) {
-    FileKind kind;
-    const FileDescriptor file = openChecked(path, label, kind);
-
-    std::string content;
-    // The size is only a hint (pipes and some special files report 0), so read until EOF.
-    content.resize(kind.regular ? static_cast<std::size_t>(kind.size) + 1 : 65536);
-    std::size_t used = 0;
-    for (;;) {
-        if (used == content.size()) {
-            content.resize(content.size() * 2);
-        }
-        const long long got = file.read(content.data() + used, content.size() - used);
-        if (got < 0) {
-            throwCannotRead(label, errno);
-        }
-        if (got == 0) {
-            break;
-        }
-        used += static_cast<std::size_t>(got);
-    }
-    content.resize(used);
-    return content;
+    return readInputFile(path, label);
 }
 
 FileDigest hashFile(const std::filesystem::path& path, const std::string& label) {
-    FileKind kind;
-    const FileDescriptor file = openChecked(path, label, kind);
+    const InputFile file = openInputFile(path, label);
     std::vector<char> buffer(1 << 20);
     Hasher hasher;
     FileDigest digest;
     for (;;) {
-        const long long got = file.read(buffer.data(), buffer.size());
+        const long long got = file.descriptor.read(buffer.data(), buffer.size());
         if (got < 0) {
             throwCannotRead(label, errno);
         }
@@ -104,13 +41,12 @@ FileDigest hashFile(const std::filesystem::path& path, const std::string& label)
 
 MappedText::MappedText(const std::filesystem::path& path, const std::string& label) {
 #if !defined(_WIN32)
-    FileKind kind;
-    const FileDescriptor file = openChecked(path, label, kind);
-    if (kind.regular && kind.size > 0) {
-        size_ = static_cast<std::size_t>(kind.size);
+    const InputFile file = openInputFile(path, label);
+    if (file.size > 0) {
+        size_ = static_cast<std::size_t>(file.size);
         // MAP_POPULATE maps every page now: one pass instead of a fault per 4 KiB page.
         void* mapping =
-            ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE | MAP_POPULATE, file.get(), 0);
+            ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE | MAP_POPULATE, file.descriptor.get(), 0);
         if (mapping != MAP_FAILED) {
             mapping_ = mapping;
             return;
@@ -118,8 +54,8 @@ MappedText::MappedText(const std::filesystem::path& path, const std::string& lab
     }
     size_ = 0;
 #endif
-    // Pipes and special files are read into memory, and so is every file on Windows, which has
-    // no mmap (CreateFileMapping would save a copy, in a code path no test here could run).
+    // Empty files are read (mmap refuses a length of 0), and so is every file on Windows, which
+    // has no mmap (CreateFileMapping would save a copy, in a code path no test here could run).
     fallback_ = readTextFile(path, label);
 }
 

@@ -7,9 +7,10 @@
 
 namespace shadelab {
 
-// Reads a whole file (or pipe). Throws UserError "<label>: no such file", "<label>: is a
-// directory", "<label>: is a device, not a file" or "<label>: cannot be read: <reason>". An empty
-// file is returned as an empty string; what that means is up to the caller.
+// Reads a whole regular file. Throws UserError "<label>: no such file", "<label>: is a
+// directory", "<label>: is a named pipe (FIFO), not a regular file" (or a socket, a character or
+// block device) or "<label>: cannot be read: <reason>", before reading anything (openInputFile).
+// An empty file is returned as an empty string; what that means is up to the caller.
 std::string readTextFile(const std::filesystem::path& path, const std::string& label);
 
 struct FileDigest {
@@ -21,8 +22,8 @@ struct FileDigest {
 // Same errors as readTextFile.
 FileDigest hashFile(const std::filesystem::path& path, const std::string& label);
 
-// A file's contents without copying them: memory-mapped when it is a non-empty regular file,
-// read into memory otherwise (pipes, special files). Same errors as readTextFile. Large models
+// A file's contents without copying them: memory-mapped when it is not empty, read into memory
+// otherwise (and on Windows). Same errors as readTextFile. Large models
 // load faster this way: no buffer to zero and no copy out of the page cache.
 class MappedText {
   public:

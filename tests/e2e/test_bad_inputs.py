@@ -11,7 +11,10 @@ import os
 import resource
 import shutil
 import signal
+import socket
 import subprocess
+import tempfile
+import time
 import unittest
 
 import common
@@ -168,12 +171,66 @@ class Paths(BadInputCase):
 
     def test_devices_are_not_read(self):
         # /dev/zero never ends: reading it would exhaust memory.
-        self.assert_fails(self.render(scene="/dev/zero"), 1, "/dev/zero: is a device")
+        self.assert_fails(self.render(scene="/dev/zero"), 1, "/dev/zero: is a character device")
         folder = self.path("dev")
         os.mkdir(folder)
         os.symlink("/dev/zero", os.path.join(folder, "m.mtl"))
         path = self.write("dev/model.obj", obj_with_material())
-        self.assert_works(self.render(scene=path), "is a device", "unknown material 'red'")
+        self.assert_works(self.render(scene=path), "is a character device", "unknown material 'red'")
+
+    def special_files(self, folder):
+        """A named pipe, a folder, /dev/zero and a listening UNIX socket, each under the name
+        the caller gives; the socket is closed at the end of the test."""
+        def fifo(path):
+            os.mkfifo(path)
+
+        def directory(path):
+            os.mkdir(path)
+
+        def device(path):
+            os.symlink("/dev/zero", path)
+
+        def unix_socket(path):
+            server = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
+            self.addCleanup(server.close)
+            server.bind(path)
+            server.listen(1)
+
+        # A socket's path must fit in 108 bytes: a short folder of its own.
+        short = tempfile.mkdtemp(prefix="sl-", dir="/tmp")
+        self.addCleanup(shutil.rmtree, short, True)
+        return short, (("FIFO", fifo, "is a named pipe (FIFO), not a regular file"),
+                       ("directory", directory, "is a directory"),
+                       ("/dev/zero", device, "is a character device, not a regular file"),
+                       ("socket", unix_socket, "is a socket, not a regular file"))
+
+    def test_special_files_as_the_model_are_refused_at_once(self):
+        # A named pipe without a writer once blocked open() forever; every non-file is refused
+        # before a byte is read. The timeout turns a regression into a failure, not a hang.
+        short, kinds = self.special_files(self.temp)
+        for name, make, says in kinds:
+            with self.subTest(kind=name):
+                path = os.path.join(short, name.strip("/").replace("/", "_") + ".obj")
+                make(path)
+                started = time.monotonic()
+                result = self.render(scene=path, timeout=10)
+                self.assertLess(time.monotonic() - started, 5, "not refused at once")
+                self.assert_fails(result, 1, f"{path}: {says}")
+
+    def test_special_files_as_the_material_library_fall_back_at_once(self):
+        short, kinds = self.special_files(self.temp)
+        for index, (name, make, says) in enumerate(kinds):
+            with self.subTest(kind=name):
+                folder = os.path.join(short, str(index))
+                os.mkdir(folder)
+                make(os.path.join(folder, "m.mtl"))
+                path = os.path.join(folder, "model.obj")
+                with open(path, "w") as f:
+                    f.write(obj_with_material())
+                started = time.monotonic()
+                result = self.render(scene=path, timeout=10)
+                self.assertLess(time.monotonic() - started, 5, "not refused at once")
+                self.assert_works(result, f"m.mtl: {says}", "unknown material 'red'")
 
     def test_utf8_and_space_names_work(self):
         mtl = "newmtl red\nKd 1 0 0\n"

@@ -32,9 +32,11 @@ function(shadelab_add_fuzzer name)
         PARENT_SCOPE)
 endfunction()
 
-# src/scene (the OBJ/MTL loader, the mesh cache) and the utilities it uses, nothing of Vulkan.
+# src/scene (the OBJ/MTL loader, the mesh cache) and the utilities it uses (the input-file
+# opener among them), nothing of Vulkan.
 file(GLOB scene_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/scene/*.cpp)
-set(scene_support ${PROJECT_SOURCE_DIR}/src/util/format.cpp ${PROJECT_SOURCE_DIR}/src/util/hash.cpp)
+set(scene_support ${PROJECT_SOURCE_DIR}/src/util/format.cpp ${PROJECT_SOURCE_DIR}/src/util/hash.cpp
+    ${PROJECT_SOURCE_DIR}/src/io/input_file.cpp)
 function(shadelab_scene_fuzzer_settings target)
     target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/src)
     target_compile_definitions(${target} PRIVATE GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS)

@@ -70,8 +70,9 @@ TEST(LoaderRegressions, NumbersTinyobjloaderWouldReadAsNanOrInf) {
 // instead of exhausting memory.
 TEST(LoaderRegressions, DevicesAreRefused) {
     EXPECT_EQ(userErrorOf([] { readTextFile("/dev/zero", "/dev/zero"); }),
-              "/dev/zero: is a device, not a file");
-    EXPECT_EQ(userErrorOf([] { loadObjFile("/dev/null"); }), "/dev/null: is a device, not a file");
+              "/dev/zero: is a character device, not a regular file");
+    EXPECT_EQ(userErrorOf([] { loadObjFile("/dev/null"); }),
+              "/dev/null: is a character device, not a regular file");
 }
 
 // The loader takes any float, but single-precision framing and shading overflow long before
