@@ -8,6 +8,7 @@
 
 #include "app/commands.hpp"
 #include "app/context_options.hpp"
+#include "app/frame_clock.hpp"
 #include "app/scene_switch.hpp"
 #include "app/screenshot.hpp"
 #include "app/session.hpp"
@@ -92,11 +93,10 @@ void view(const ViewCommand& command, const std::shared_ptr<vk::ValidationLog>& 
         Window::pollEvents();
         const auto now = Clock::now();
         const double frameMs = std::chrono::duration<double, std::milli>(now - last).count();
-        // Clamp long stalls (window drag, breakpoint) so the camera does not jump.
-        const float seconds = std::min(float(frameMs / 1000.0), 0.25f);
         last = now;
         stats.addFrame(frameMs);
-        input.update(seconds);
+        // The camera's step is capped after a stall, the animation's is not (frame_clock.hpp).
+        input.update(frameStep(frameMs / 1000.0));
 
         const VkExtent2D size = window.framebufferSize();
         if (size.width == 0 || size.height == 0) {

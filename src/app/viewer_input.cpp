@@ -93,13 +93,13 @@ Window::Callbacks ViewerInput::callbacks(std::function<void()> onResize) {
     return callbacks;
 }
 
-void ViewerInput::update(float seconds) {
+void ViewerInput::update(const FrameStep& step) {
     CameraControls controls;
     if (uiKeyboard_()) {
         // Typing into a text field must not fly the camera.
         controls.look = std::exchange(lookDelta_, glm::vec2(0.0f));
-        session_.camera().update(controls, seconds);
-        session_.advance(seconds);
+        session_.camera().update(controls, step.cameraSeconds);
+        session_.advance(step.animationSeconds);
         return;
     }
     controls.forward = float(window_.keyDown(GLFW_KEY_W)) - float(window_.keyDown(GLFW_KEY_S));
@@ -110,8 +110,8 @@ void ViewerInput::update(float seconds) {
         window_.keyDown(GLFW_KEY_LEFT_CONTROL) || window_.keyDown(GLFW_KEY_RIGHT_CONTROL);
     controls.look = lookDelta_;
     lookDelta_ = glm::vec2(0.0f);
-    session_.camera().update(controls, seconds);
-    session_.advance(seconds);
+    session_.camera().update(controls, step.cameraSeconds);
+    session_.advance(step.animationSeconds);
 }
 
 bool ViewerInput::consumeStateChanged() {

@@ -4,6 +4,7 @@
 #include <optional>
 #include <string>
 
+#include "app/frame_clock.hpp"
 #include "app/session.hpp"
 #include "app/ui/control_panel.hpp"
 #include "app/window.hpp"
@@ -28,8 +29,9 @@ class ViewerInput {
     Window::Callbacks callbacks(std::function<void()> onResize);
     // Predicates that tell whether the UI currently owns the keyboard / the mouse.
     void setUiCapture(std::function<bool()> keyboard, std::function<bool()> mouse);
-    // Applies held keys and mouse motion for a frame lasting `seconds`.
-    void update(float seconds);
+    // Applies held keys and mouse motion to the camera, and advances the animation, for one
+    // frame's step.
+    void update(const FrameStep& step);
     // True once after any change the window title shows.
     bool consumeStateChanged();
     std::optional<ScreenshotRequest> consumeScreenshot();

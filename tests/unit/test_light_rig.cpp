@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "app/frame_clock.hpp"
 #include "app/light_rig.hpp"
 #include "app/session.hpp"
 #include "scene/materialtest.hpp"
@@ -125,8 +126,10 @@ TEST(SessionAnimation, PositionsDependOnTotalTimeNotOnTheSteps) {
     for (int i = 0; i < 250; ++i) {
         manySteps.advance(0.01);
     }
-    for (const double step : {0.7, 0.05, 1.0, 0.25, 0.5}) {
-        unevenSteps.advance(step);
+    // The viewer's own steps (frameStep), a 1 s frame among them: the camera's step is capped
+    // there, the animation's must not be.
+    for (const double step : {0.05, 1.0, 0.25, 0.7, 0.5}) {
+        unevenSteps.advance(frameStep(step).animationSeconds);
     }
     for (std::size_t i = 0; i < 9; ++i) {
         for (int c = 0; c < 3; ++c) {
@@ -136,6 +139,28 @@ TEST(SessionAnimation, PositionsDependOnTotalTimeNotOnTheSteps) {
         }
     }
     EXPECT_NE(oneStep.lights()[0].position, Session(options).lights()[0].position);  // it moved
+}
+
+// At 1 frame per second the lights still move in real time; only the camera's step is capped.
+TEST(SessionAnimation, SlowFramesKeepRealTimeOnlyTheCameraIsCapped) {
+    SceneOptions options;
+    options.lightCount = 3;
+    Session realTime(options);
+    Session oneFramePerSecond(options);
+    realTime.advance(6.0);
+    for (int frame = 0; frame < 6; ++frame) {
+        oneFramePerSecond.advance(frameStep(1.0).animationSeconds);
+    }
+    EXPECT_DOUBLE_EQ(oneFramePerSecond.time(), 6.0);
+    for (std::size_t i = 0; i < 3; ++i) {
+        for (int c = 0; c < 3; ++c) {
+            EXPECT_NEAR(oneFramePerSecond.lights()[i].position[c], realTime.lights()[i].position[c],
+                        1e-5f);
+        }
+    }
+    EXPECT_FLOAT_EQ(frameStep(1.0).cameraSeconds, kMaxCameraStepSeconds);
+    EXPECT_FLOAT_EQ(frameStep(0.01).cameraSeconds, 0.01f);
+    EXPECT_DOUBLE_EQ(frameStep(-1.0).animationSeconds, 0.0);  // a clock that went back
 }
 
 TEST(SessionAnimation, AStoppedAnimationHoldsTheLights) {
