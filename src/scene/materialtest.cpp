@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "scene/obj_writer.hpp"
+#include "scene/obj/obj_writer.hpp"
 #include "util/format.hpp"
 
 namespace shadelab {

@@ -8,7 +8,7 @@
 #include "scene/materialtest.hpp"
 #include "scene/mesh_cache.hpp"
 #include "scene/mesh_optimize.hpp"
-#include "scene/obj_loader.hpp"
+#include "scene/obj/obj_loader.hpp"
 #include "scene/text_input.hpp"
 #include "util/errors.hpp"
 #include "util/hash.hpp"

@@ -33,7 +33,7 @@ function(shadelab_add_fuzzer name)
 endfunction()
 
 # src/scene (the OBJ/MTL loader, the mesh cache) and the utilities it uses, nothing of Vulkan.
-file(GLOB scene_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/scene/*.cpp)
+file(GLOB_RECURSE scene_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/scene/*.cpp)
 set(scene_support ${PROJECT_SOURCE_DIR}/src/util/format.cpp ${PROJECT_SOURCE_DIR}/src/util/hash.cpp)
 function(shadelab_scene_fuzzer_settings target)
     target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/src)

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <string>
 
-#include "scene/obj_loader.hpp"
+#include "scene/obj/obj_loader.hpp"
 #include "util/errors.hpp"
 
 namespace shadelab::fuzz {

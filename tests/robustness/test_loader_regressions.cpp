@@ -6,7 +6,7 @@
 #include <string>
 #include <string_view>
 
-#include "scene/obj_loader.hpp"
+#include "scene/obj/obj_loader.hpp"
 #include "scene/scene_loader.hpp"
 #include "scene/text_input.hpp"
 #include "user_error.hpp"

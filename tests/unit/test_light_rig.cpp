@@ -6,7 +6,7 @@
 #include "app/light_rig.hpp"
 #include "app/session.hpp"
 #include "scene/materialtest.hpp"
-#include "scene/obj_loader.hpp"
+#include "scene/obj/obj_loader.hpp"
 
 namespace shadelab {
 namespace {

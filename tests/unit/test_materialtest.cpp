@@ -3,7 +3,7 @@
 #include <set>
 
 #include "scene/materialtest.hpp"
-#include "scene/obj_loader.hpp"
+#include "scene/obj/obj_loader.hpp"
 
 namespace shadelab {
 namespace {

@@ -7,7 +7,7 @@
 
 #include "file_permissions.hpp"
 #include "obj_test_support.hpp"
-#include "scene/obj_loader.hpp"
+#include "scene/obj/obj_loader.hpp"
 
 namespace shadelab {
 namespace {

@@ -4,7 +4,7 @@
 #include <string>
 
 #include "obj_test_support.hpp"
-#include "scene/obj_loader.hpp"
+#include "scene/obj/obj_loader.hpp"
 
 namespace shadelab {
 namespace {

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "obj_test_support.hpp"
-#include "scene/obj_loader.hpp"
+#include "scene/obj/obj_loader.hpp"
 #include "scene/vertex_normals.hpp"
 
 namespace shadelab {

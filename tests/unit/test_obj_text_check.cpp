@@ -6,8 +6,8 @@
 #include <string>
 
 #include "obj_test_support.hpp"
-#include "scene/obj_loader.hpp"
-#include "scene/obj_text_check.hpp"
+#include "scene/obj/obj_loader.hpp"
+#include "scene/obj/obj_text_check.hpp"
 
 namespace shadelab {
 namespace {

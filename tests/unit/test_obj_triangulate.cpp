@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "obj_test_support.hpp"
-#include "scene/obj_loader.hpp"
-#include "scene/triangulate.hpp"
+#include "scene/obj/obj_loader.hpp"
+#include "scene/obj/triangulate.hpp"
 
 namespace shadelab {
 namespace {

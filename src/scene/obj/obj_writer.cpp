@@ -1,4 +1,4 @@
-#include "scene/obj_writer.hpp"
+#include "scene/obj/obj_writer.hpp"
 
 #include "util/format.hpp"
 

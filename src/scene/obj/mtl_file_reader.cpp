@@ -1,4 +1,4 @@
-#include "scene/mtl_file_reader.hpp"
+#include "scene/obj/mtl_file_reader.hpp"
 
 #include "util/hash.hpp"
 

@@ -5,7 +5,7 @@
 
 #include <tiny_obj_loader.h>
 
-#include "scene/mtl_text_check.hpp"
+#include "scene/obj/mtl_text_check.hpp"
 #include "scene/scene.hpp"
 
 namespace shadelab {

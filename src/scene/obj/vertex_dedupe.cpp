@@ -1,4 +1,4 @@
-#include "scene/vertex_dedupe.hpp"
+#include "scene/obj/vertex_dedupe.hpp"
 
 #include <stdexcept>
 

@@ -1,13 +1,13 @@
-#include "scene/material_library.hpp"
+#include "scene/obj/material_library.hpp"
 
 #include <map>
 #include <stdexcept>
 
 #include <tiny_obj_loader.h>
 
-#include "scene/material_conversion.hpp"
-#include "scene/memory_stream.hpp"
-#include "scene/mtl_text_check.hpp"
+#include "scene/obj/material_conversion.hpp"
+#include "scene/obj/memory_stream.hpp"
+#include "scene/obj/mtl_text_check.hpp"
 
 namespace shadelab {
 

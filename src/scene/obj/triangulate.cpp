@@ -1,4 +1,4 @@
-#include "scene/triangulate.hpp"
+#include "scene/obj/triangulate.hpp"
 
 #include <algorithm>
 #include <cfloat>

@@ -1,4 +1,4 @@
-#include "scene/obj_loader.hpp"
+#include "scene/obj/obj_loader.hpp"
 
 #include <chrono>
 #include <exception>
@@ -7,13 +7,13 @@
 
 #include <tiny_obj_loader.h>
 
-#include "scene/material_library.hpp"
-#include "scene/memory_stream.hpp"
-#include "scene/mesh_builder.hpp"
-#include "scene/mtl_file_reader.hpp"
-#include "scene/obj_text_check.hpp"
+#include "scene/obj/material_library.hpp"
+#include "scene/obj/memory_stream.hpp"
+#include "scene/obj/mesh_builder.hpp"
+#include "scene/obj/mtl_file_reader.hpp"
+#include "scene/obj/obj_text_check.hpp"
+#include "scene/obj/triangulate.hpp"
 #include "scene/text_input.hpp"
-#include "scene/triangulate.hpp"
 
 namespace shadelab {
 namespace {

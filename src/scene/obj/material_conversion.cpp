@@ -1,4 +1,4 @@
-#include "scene/material_conversion.hpp"
+#include "scene/obj/material_conversion.hpp"
 
 #include <algorithm>
 

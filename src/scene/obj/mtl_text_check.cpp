@@ -1,12 +1,12 @@
-#include "scene/mtl_text_check.hpp"
+#include "scene/obj/mtl_text_check.hpp"
 
 #include <algorithm>
 #include <array>
 
-#include "scene/line_checker.hpp"
+#include "scene/obj/line_checker.hpp"
+#include "scene/obj/text_lines.hpp"
+#include "scene/obj/text_numbers.hpp"
 #include "scene/text_input.hpp"
-#include "scene/text_lines.hpp"
-#include "scene/text_numbers.hpp"
 #include "util/errors.hpp"
 
 namespace shadelab {

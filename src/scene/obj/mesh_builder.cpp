@@ -1,10 +1,10 @@
-#include "scene/mesh_builder.hpp"
+#include "scene/obj/mesh_builder.hpp"
 
 #include <algorithm>
 #include <limits>
 #include <stdexcept>
 
-#include "scene/vertex_dedupe.hpp"
+#include "scene/obj/vertex_dedupe.hpp"
 #include "util/errors.hpp"
 
 namespace shadelab {

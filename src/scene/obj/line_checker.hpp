@@ -4,7 +4,7 @@
 #include <string>
 #include <string_view>
 
-#include "scene/text_lines.hpp"
+#include "scene/obj/text_lines.hpp"
 #include "util/errors.hpp"
 
 namespace shadelab {

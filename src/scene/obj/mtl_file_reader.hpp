@@ -9,8 +9,8 @@
 
 #include <tiny_obj_loader.h>
 
-#include "scene/material_library.hpp"
-#include "scene/obj_text_check.hpp"
+#include "scene/obj/material_library.hpp"
+#include "scene/obj/obj_text_check.hpp"
 #include "scene/scene.hpp"
 
 namespace shadelab {

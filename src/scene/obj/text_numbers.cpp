@@ -1,4 +1,4 @@
-#include "scene/text_numbers.hpp"
+#include "scene/obj/text_numbers.hpp"
 
 #include <algorithm>
 #include <cfloat>

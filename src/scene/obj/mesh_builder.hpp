@@ -8,8 +8,8 @@
 
 #include <glm/glm.hpp>
 
+#include "scene/obj/triangulate.hpp"
 #include "scene/scene.hpp"
-#include "scene/triangulate.hpp"
 #include "scene/vertex_normals.hpp"
 
 namespace shadelab {
