@@ -34,7 +34,7 @@ endfunction()
 
 # src/scene (the OBJ/MTL loader, the mesh cache) and the utilities it uses (the input-file
 # opener among them), nothing of Vulkan.
-file(GLOB scene_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/scene/*.cpp)
+file(GLOB_RECURSE scene_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/scene/*.cpp)
 set(scene_support ${PROJECT_SOURCE_DIR}/src/util/format.cpp ${PROJECT_SOURCE_DIR}/src/util/hash.cpp
     ${PROJECT_SOURCE_DIR}/src/io/input_file.cpp)
 function(shadelab_scene_fuzzer_settings target)
