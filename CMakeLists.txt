@@ -17,6 +17,7 @@ add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wno-missing-field-initial
 
 add_subdirectory(shaders)
 add_subdirectory(src)
+add_subdirectory(tools)
 
 if(SHADELAB_BUILD_TESTS)
     enable_testing()

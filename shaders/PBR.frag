@@ -6,31 +6,7 @@
 // diffuse) and "pbr-custom": the terms are specialization constants, so each pipeline is
 // compiled with only its own terms and no fragment branches on the choice.
 #include "fragment_common.glsl"
-#include "brdf.glsl"
-
-layout(constant_id = SL_SPEC_NDF) const uint kNdf = SL_NDF_BLINN_PHONG;
-layout(constant_id = SL_SPEC_MASKING) const uint kMasking = SL_MASKING_COOK_TORRANCE;
-layout(constant_id = SL_SPEC_DIFFUSE) const uint kDiffuse = SL_DIFFUSE_LAMBERT;
-
-float ndf(float nDotH, float shininess, float a) {
-    if (kNdf == SL_NDF_GGX) {
-        return ndfGgx(nDotH, a);
-    }
-    if (kNdf == SL_NDF_BECKMANN) {
-        return ndfBeckmann(nDotH, a);
-    }
-    return ndfBlinnPhong(nDotH, shininess);
-}
-
-float masking(float nDotH, float nDotV, float nDotL, float vDotH, float a) {
-    if (kMasking == SL_MASKING_SMITH_GGX) {
-        return maskingSmithGgx(nDotV, nDotL, a);
-    }
-    if (kMasking == SL_MASKING_SCHLICK_GGX) {
-        return maskingSchlickGgx(nDotV, nDotL, a);
-    }
-    return maskingCookTorrance(nDotH, nDotV, nDotL, vDotH);
-}
+#include "generated/pbr_terms.glsl"
 
 // Light i's contribution to L_o, and the terms the debug views show.
 struct LightTerms {
@@ -60,12 +36,10 @@ LightTerms evaluateLight(Surface s, GpuMaterial m, uint index) {
     t.nDotL = max(nDotL, 0.0);
     t.nDotH = max(nDotH, 0.0);
     t.hDotV = dot(h, s.v);
-    t.d = ndf(nDotH, shininess, a);
+    t.d = selectedNdf(nDotH, shininess, a);
     t.f = fresnelSchlick(baseReflectivity(cMat, metalness), t.hDotV);
-    t.g = masking(nDotH, nDotV, nDotL, t.hDotV, a);
-    vec3 diffuseBrdf = kDiffuse == SL_DIFFUSE_BURLEY
-                           ? diffuseBurley(cMat, nDotL, nDotV, dot(l, h), a, metalness)
-                           : diffuseLambert(cMat, t.f, metalness);
+    t.g = selectedMasking(nDotH, nDotV, nDotL, t.hDotV, a);
+    vec3 diffuseBrdf = selectedDiffuse(cMat, t.f, nDotL, nDotV, dot(l, h), a, metalness);
     t.diffuse = diffuseBrdf * cLight * t.nDotL;
     // The specular term D F G / (4 (n.v)+ (n.l)+) is multiplied by (n.l)+, which cancels:
     // what remains, D F G / (4 (n.v)+), needs no epsilon. Where (n.l)+ or (n.v)+ is 0 the

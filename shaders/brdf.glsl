@@ -70,6 +70,22 @@ float ndfGgx(float nDotH, float a) {
     return a2 / (PI * t * t);
 }
 
+// Berry / Burley's GTR with gamma = 1 (Burley 2012, appendix B):
+// D = (a^2 - 1) / (pi ln(a^2) (1 + (a^2 - 1)(n.h)^2)), for n.h > 0. With x = a^2 - 1,
+// x / ln(1 + x) tends to 1 as a -> 1 (alpha_p -> 0), where float's log(a^2) has only an
+// absolute accuracy: below |x| = 0.1 its Taylor series (to x^5, error < 2e-8) replaces it.
+float ndfGtr1(float nDotH, float a) {
+    if (nDotH <= 0.0) {
+        return 0.0;
+    }
+    float x = a * a - 1.0;
+    float ratio = abs(x) < 0.1
+                      ? 1.0 + x * (1.0 / 2.0 + x * (-1.0 / 12.0 + x * (1.0 / 24.0 +
+                                   x * (-19.0 / 720.0 + x * (3.0 / 160.0)))))
+                      : x / log(a * a);
+    return ratio / (PI * (1.0 + x * nDotH * nDotH));
+}
+
 // Cook-Torrance masking: G = min(1, min(2 (n.h)+ (n.v)+ / (v.h), 2 (n.h)+ (n.l)+ / (v.h))).
 // For a true half vector v.h > 0; it is <= 0 only for the fallback h = n when l = -v, where
 // G is taken as 0. The ratio is compared as a product, so a tiny v.h cannot overflow.

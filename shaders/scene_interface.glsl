@@ -2,6 +2,7 @@
 #ifndef SCENE_INTERFACE_GLSL
 #define SCENE_INTERFACE_GLSL
 
+#include "generated/shading_vocabulary.glsl"
 #include "shared/gpu_types.h"
 
 layout(set = 0, binding = SL_BINDING_FRAME, std140) uniform FrameBlock {

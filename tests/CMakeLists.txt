@@ -25,6 +25,11 @@ gtest_discover_tests(shadelab_gpu_tests PROPERTIES LABELS gpu TIMEOUT 300 DISCOV
 
 # End-to-end tests of the command line and the window (Xvfb + xdotool), in Python.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
+
+# The include layers of src/ (README, "Architecture"): no include runs upward, no cycle.
+add_test(NAME layers.includes
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check_layers.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(layers.includes PROPERTIES LABELS unit)
 file(GLOB e2e_scripts CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/e2e/test_*.py
      ${CMAKE_CURRENT_SOURCE_DIR}/window/test_*.py)
 foreach(script IN LISTS e2e_scripts)

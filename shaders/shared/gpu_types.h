@@ -35,38 +35,8 @@ using mat4 = glm::mat4;
 #define SL_SPEC_DIFFUSE 3      // PBR: diffuse term (SL_DIFFUSE_*)
 #define SL_SPEC_ENCODE_SRGB 0  // output pass: 1 when the target format is UNORM, not SRGB
 
-#define SL_NDF_BLINN_PHONG 0
-#define SL_NDF_BECKMANN 1
-#define SL_NDF_GGX 2
-#define SL_MASKING_COOK_TORRANCE 0
-#define SL_MASKING_SMITH_GGX 1
-#define SL_MASKING_SCHLICK_GGX 2
-#define SL_DIFFUSE_LAMBERT 0
-#define SL_DIFFUSE_BURLEY 1
-
-// ---- Views: what the scene pass writes (SL_SPEC_VIEW) -------------------------------------
-// Vector views write raw world-space components (red = x); term views write the term's
-// value for light 0. The host's view table (src/render/views.cpp) names each one.
-#define SL_VIEW_FINAL 0
-#define SL_VIEW_NORMAL 1
-#define SL_VIEW_VIEW_DIR 2
-#define SL_VIEW_LIGHT_DIR 3
-#define SL_VIEW_POSITION 4
-#define SL_VIEW_HALF_DIR 5
-// Terms of light 0's contribution (and the per-scene ambient / emission):
-#define SL_VIEW_AMBIENT 6
-#define SL_VIEW_EMISSIVE 7
-#define SL_VIEW_DIFFUSE 8
-#define SL_VIEW_SPECULAR 9
-#define SL_VIEW_N_DOT_L 10
-#define SL_VIEW_N_DOT_H 11
-#define SL_VIEW_N_DOT_V 12
-#define SL_VIEW_H_DOT_V 13
-// Microfacet terms (PBR models only):
-#define SL_VIEW_D 14
-#define SL_VIEW_F 15
-#define SL_VIEW_G 16
-#define SL_VIEW_F0 17
+// Their values (SL_VIEW_*, SL_NDF_*, SL_MASKING_*, SL_DIFFUSE_*) are generated from the
+// shading registry (src/shading/registry.cpp) into shaders/generated/shading_vocabulary.glsl.
 
 // ---- Limits ------------------------------------------------------------------------------
 #define SL_MAX_LIGHTS 1024

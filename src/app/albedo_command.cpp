@@ -9,11 +9,10 @@
 namespace shadelab {
 
 int runAlbedo(const AlbedoCommand& command) {
-    const reference::ShadingModel model = reference::toReference(command.model);
-    const reference::PbrTerms terms = reference::toReference(command.model, command.terms);
+    // The reference reads the model's terms from its own statement of the model.
     const reference::MaterialParams material = reference::toReference(command.material);
-    const std::vector<reference::AlbedoSample> table =
-        reference::albedoTable(model, material, terms, command.nDotV, command.shininess);
+    const std::vector<reference::AlbedoSample> table = reference::albedoTable(
+        command.model, material, command.terms, command.nDotV, command.shininess);
 
     if (command.csv) {
         std::printf(

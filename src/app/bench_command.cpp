@@ -11,7 +11,7 @@
 #include "app/session.hpp"
 #include "io/replacing_file.hpp"
 #include "render/headless.hpp"
-#include "render/views.hpp"
+#include "shading/registry.hpp"
 #include "util/build_info.hpp"
 #include "util/errors.hpp"
 #include "util/statistics.hpp"
@@ -74,7 +74,7 @@ void writeJson(ReplacingFile& file, const BenchCommand& command, const vk::Conte
         << ", \"height\": " << command.size.height << "},\n";
     out << "  \"shading\": "
         << jsonString(describeModel(session.shading().model, session.shading().terms))
-        << ",\n  \"view\": " << jsonString(std::string(viewInfo(session.shading().view).name))
+        << ",\n  \"view\": " << jsonString(std::string(rowOf(session.shading().view).name))
         << ",\n  \"lights\": " << session.lights().size() << ",\n";
     out << "  \"scene\": {\"name\": " << jsonString(scene.name)
         << ", \"vertices\": " << scene.vertices.size()
@@ -165,7 +165,7 @@ void bench(const BenchCommand& command, const std::shared_ptr<vk::ValidationLog>
     std::printf("shadelab bench: %s, %ux%u, %s, view %s, %zu light%s, %d frames (+%d warm-up)\n",
                 scene.name.c_str(), extent.width, extent.height,
                 describeModel(session.shading().model, session.shading().terms).c_str(),
-                std::string(viewInfo(session.shading().view).name).c_str(), session.lights().size(),
+                std::string(rowOf(session.shading().view).name).c_str(), session.lights().size(),
                 session.lights().size() == 1 ? "" : "s", command.frames, command.warmup);
     std::printf("device: %s (%s), commit %s\n", context.info().name.c_str(),
                 context.info().driver.c_str(), gitCommit());

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -7,12 +8,18 @@
 
 #include <glm/glm.hpp>
 
-#include "cli/value_parsers.hpp"
 #include "render/frame_input.hpp"
-#include "render/shading_config.hpp"
 #include "scene/scene.hpp"
+#include "shading/registry.hpp"
 
 namespace shadelab {
+
+// An image or window size in pixels.
+struct ImageSize {
+    std::uint32_t width = 0;
+    std::uint32_t height = 0;
+};
+inline constexpr std::uint32_t kMaxImageDimension = 16384;
 
 // Options shared by every command that opens a Vulkan device.
 struct DeviceOptions {
@@ -27,7 +34,7 @@ struct SceneOptions {
     std::optional<glm::vec3> cameraPosition;
     std::optional<glm::vec3> cameraTarget;
     float fovDegrees = 50.0f;
-    ShadingConfig shading{ShadingModel::Pbr, 0, {}};
+    ShadingConfig shading{ShadingModel::Pbr, View::Final, {}};
     std::optional<ShadingConfig> splitRight;  // --split A,B: B; `shading` is then A
     float splitPosition = 0.5f;
     glm::vec3 ambient{0.02f};               // c_ambient

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 
-#include "render/views.hpp"
 #include "scene/scene_loader.hpp"
+#include "shading/registry.hpp"
 #include "util/printable.hpp"
 #include "vk/context.hpp"
 
@@ -121,11 +121,11 @@ void Session::printSummary(std::FILE* out) const {
                  camera_.forward().y, camera_.forward().z, glm::degrees(camera_.fovY));
     const PbrTerms terms = effectiveTerms(shading_.model, shading_.terms);
     std::fprintf(out, "shading: %s (ndf %s, masking %s, diffuse %s), view %s\n",
-                 std::string(nameOf(shadingModelNames(), std::uint32_t(shading_.model))).c_str(),
-                 std::string(nameOf(ndfNames(), std::uint32_t(terms.ndf))).c_str(),
-                 std::string(nameOf(maskingNames(), std::uint32_t(terms.masking))).c_str(),
-                 std::string(nameOf(diffuseNames(), std::uint32_t(terms.diffuse))).c_str(),
-                 std::string(viewInfo(shading_.view).name).c_str());
+                 std::string(rowOf(shading_.model).name).c_str(),
+                 std::string(rowOf(terms.ndf).name).c_str(),
+                 std::string(rowOf(terms.masking).name).c_str(),
+                 std::string(rowOf(terms.diffuse).name).c_str(),
+                 std::string(rowOf(shading_.view).name).c_str());
     std::fprintf(out, "ambient: %.3f,%.3f,%.3f\n", ambient_.r, ambient_.g, ambient_.b);
     printLights(out);
 }

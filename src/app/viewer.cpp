@@ -18,7 +18,7 @@
 #include "render/frame_loop.hpp"
 #include "render/renderer.hpp"
 #include "render/swapchain.hpp"
-#include "render/views.hpp"
+#include "shading/registry.hpp"
 #include "vk/context.hpp"
 
 namespace shadelab {
@@ -34,7 +34,7 @@ std::string titleFor(const Session& session, double fps) {
     char buffer[384];
     std::snprintf(buffer, sizeof(buffer), "shadelab - %s - %s - view %s - %zu light%s%s - %.0f fps",
                   session.scene().name.c_str(), model.c_str(),
-                  std::string(viewInfo(session.shading().view).name).c_str(), lights,
+                  std::string(rowOf(session.shading().view).name).c_str(), lights,
                   lights == 1 ? "" : "s", session.animating() ? "" : " (paused)", fps);
     return buffer;
 }

@@ -7,7 +7,7 @@
 #include <cstdio>
 #include <utility>
 
-#include "render/views.hpp"
+#include "shading/registry.hpp"
 
 namespace shadelab {
 
@@ -69,9 +69,8 @@ void ViewerInput::toggleSplit() {
     } else {
         // The right half starts as the next model, so the split shows a difference at once.
         ShadingConfig right = session_.shading();
-        const int count = int(shadingModelNames().size());
-        right.model = ShadingModel((int(right.model) + 1) % count);
-        if (!viewAvailable(right.view, right.model)) {
+        right.model = cycled(models(), right.model, 1);
+        if (!viewOffered(right.view, right.model)) {
             session_.shading().view = right.view = viewsFor(right.model).front();
         }
         session_.splitRight() = right;
@@ -132,7 +131,7 @@ void ViewerInput::printState() const {
         "shadelab: state shading=%s view=%s lights=%zu animation=%s markers=%s "
         "panel=%s split=%s\n",
         describeModel(shading.model, shading.terms).c_str(),
-        std::string(viewInfo(shading.view).name).c_str(), session_.lights().size(),
+        std::string(rowOf(shading.view).name).c_str(), session_.lights().size(),
         session_.animating() ? "on" : "off", session_.lightMarkers() ? "on" : "off",
         panel_.visible ? "on" : "off", split.c_str());
     std::fflush(stdout);
@@ -154,13 +153,13 @@ void ViewerInput::onKey(int key, int action, int mods) {
             cycleView(step);
             break;
         case GLFW_KEY_N:
-            cycleTerm(session_.shading().terms.ndf, ndfNames().size(), step);
+            cycleTerm(session_.shading().terms.ndf, ndfs(), step);
             break;
         case GLFW_KEY_G:
-            cycleTerm(session_.shading().terms.masking, maskingNames().size(), step);
+            cycleTerm(session_.shading().terms.masking, maskings(), step);
             break;
         case GLFW_KEY_B:
-            cycleTerm(session_.shading().terms.diffuse, diffuseNames().size(), step);
+            cycleTerm(session_.shading().terms.diffuse, diffuses(), step);
             break;
         case GLFW_KEY_SPACE:
             session_.setAnimating(!session_.animating());
@@ -214,13 +213,10 @@ void ViewerInput::onKey(int key, int action, int mods) {
 }
 
 void ViewerInput::cycleModel(int step) {
-    const auto& models = shadingModelNames();
     ShadingConfig& shading = session_.shading();
-    const int count = int(models.size());
-    const int current = int(shading.model);
-    shading.model = ShadingModel((current + step + count) % count);
-    if (!viewAvailable(shading.view, shading.model) ||
-        (session_.splitRight() && !viewAvailable(shading.view, session_.splitRight()->model))) {
+    shading.model = cycled(models(), shading.model, step);
+    if (!viewOffered(shading.view, shading.model) ||
+        (session_.splitRight() && !viewOffered(shading.view, session_.splitRight()->model))) {
         shading.view = viewsFor(shading.model).front();  // "final"
     }
     if (session_.splitRight()) {
@@ -229,25 +225,24 @@ void ViewerInput::cycleModel(int step) {
     changed();
 }
 
-template <typename Term>
-void ViewerInput::cycleTerm(Term& term, std::size_t count, int step) {
+template <typename Term, typename Row>
+void ViewerInput::cycleTerm(Term& term, std::span<const Row> rows, int step) {
     ShadingConfig& shading = session_.shading();
-    if (shading.model != ShadingModel::PbrCustom) {
+    if (!takesChosenTerms(shading.model)) {
         // Terms are pbr-custom's: switch to it first, keeping the current choice.
         shading.model = ShadingModel::PbrCustom;
     } else {
-        const int n = int(count);
-        term = Term((int(term) + step + n) % n);
+        term = cycled(rows, term, step);
     }
     changed();
 }
 
 void ViewerInput::cycleView(int step) {
     ShadingConfig& shading = session_.shading();
-    std::vector<std::uint32_t> views = viewsFor(shading.model);
+    std::vector<View> views = viewsFor(shading.model);
     if (session_.splitRight()) {  // only views both halves have
         const ShadingModel right = session_.splitRight()->model;
-        std::erase_if(views, [&](std::uint32_t id) { return !viewAvailable(id, right); });
+        std::erase_if(views, [&](View id) { return !viewOffered(id, right); });
     }
     const auto found = std::find(views.begin(), views.end(), shading.view);
     const int count = int(views.size());

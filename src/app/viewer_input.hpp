@@ -2,6 +2,7 @@
 
 #include <functional>
 #include <optional>
+#include <span>
 #include <string>
 
 #include "app/session.hpp"
@@ -47,8 +48,8 @@ class ViewerInput {
     void cycleView(int step);
     void toggleSplit();
     // N, G and B cycle pbr-custom's NDF, masking and diffuse term.
-    template <typename Term>
-    void cycleTerm(Term& term, std::size_t count, int step);
+    template <typename Term, typename Row>
+    void cycleTerm(Term& term, std::span<const Row> rows, int step);
     bool nearDivider(double x) const;
 
     Window& window_;

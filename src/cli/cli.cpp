@@ -8,7 +8,7 @@
 
 #include "app/commands.hpp"
 #include "cli/value_parsers.hpp"
-#include "render/views.hpp"
+#include "shading/registry.hpp"
 #include "util/errors.hpp"
 
 namespace shadelab {
@@ -60,10 +60,30 @@ struct SceneTexts {
 
 std::string viewHelp() {
     std::string help = "what to show: ";
-    for (const auto& view : allViews()) {
-        help += std::string(view.name) + (view.blinnPhong ? "" : " (PBR only)") + ", ";
+    for (const ViewRow& view : views()) {
+        help += std::string(view.name) +
+                (view.scope == ViewScope::MicrofacetModels ? " (PBR only)" : "") + ", ";
     }
     help.resize(help.size() - 2);
+    return help;
+}
+
+// The choices, and for each masking term derived for one NDF, the NDFs it does not match.
+std::string maskingHelp() {
+    std::string help = "pbr-custom's masking term: " + joinNames(maskingChoices()) + " (default " +
+                       std::string(rowOf(PbrTerms{}.masking).name) + ")";
+    for (const MaskingRow& masking : maskings()) {
+        std::string foreign;
+        for (const NdfRow& ndf : ndfs()) {
+            if (!maskingMatches(masking.id, ndf.id)) {
+                foreign += (foreign.empty() ? "" : ", ") + std::string(ndf.name);
+            }
+        }
+        if (!foreign.empty()) {
+            help += "; " + std::string(masking.name) +
+                    " is not the matching masking function for " + foreign;
+        }
+    }
     return help;
 }
 
@@ -80,15 +100,13 @@ void addDeviceOptions(CLI::App* command, DeviceTexts& texts) {
 }
 
 void addTermOptions(CLI::App* command, TermTexts& texts) {
-    command->add_option(
-        "--ndf", texts.ndf,
-        "pbr-custom's normal distribution: " + joinNames(ndfNames()) + " (default ggx)");
-    command->add_option(
-        "--masking", texts.masking,
-        "pbr-custom's masking term: " + joinNames(maskingNames()) + " (default cook-torrance)");
-    command->add_option(
-        "--diffuse", texts.diffuse,
-        "pbr-custom's diffuse term: " + joinNames(diffuseNames()) + " (default lambert)");
+    command->add_option("--ndf", texts.ndf,
+                        "pbr-custom's normal distribution: " + joinNames(ndfChoices()) +
+                            " (default " + std::string(rowOf(PbrTerms{}.ndf).name) + ")");
+    command->add_option("--masking", texts.masking, maskingHelp());
+    command->add_option("--diffuse", texts.diffuse,
+                        "pbr-custom's diffuse term: " + joinNames(diffuseChoices()) + " (default " +
+                            std::string(rowOf(PbrTerms{}.diffuse).name) + ")");
 }
 
 std::uint32_t parseName(const char* option, const std::string& text,
@@ -104,25 +122,25 @@ std::uint32_t parseName(const char* option, const std::string& text,
 PbrTerms toTerms(const TermTexts& texts, ShadingModel model) {
     PbrTerms terms;
     const bool chosen = !texts.ndf.empty() || !texts.masking.empty() || !texts.diffuse.empty();
-    if (chosen && model != ShadingModel::PbrCustom) {
+    if (chosen && !takesChosenTerms(model)) {
         throw UsageError(
             "--ndf, --masking and --diffuse choose pbr-custom's terms; add "
             "--shading pbr-custom");
     }
     if (!texts.ndf.empty()) {
-        terms.ndf = Ndf(parseName("--ndf", texts.ndf, ndfNames()));
+        terms.ndf = Ndf(parseName("--ndf", texts.ndf, ndfChoices()));
     }
     if (!texts.masking.empty()) {
-        terms.masking = Masking(parseName("--masking", texts.masking, maskingNames()));
+        terms.masking = Masking(parseName("--masking", texts.masking, maskingChoices()));
     }
     if (!texts.diffuse.empty()) {
-        terms.diffuse = DiffuseTerm(parseName("--diffuse", texts.diffuse, diffuseNames()));
+        terms.diffuse = DiffuseTerm(parseName("--diffuse", texts.diffuse, diffuseChoices()));
     }
     return terms;
 }
 
 ShadingModel toModel(const std::string& text) {
-    return ShadingModel(parseName("--shading", text, shadingModelNames()));
+    return ShadingModel(parseName("--shading", text, modelChoices()));
 }
 
 void addSceneOptions(CLI::App* command, SceneTexts& texts) {
@@ -133,8 +151,7 @@ void addSceneOptions(CLI::App* command, SceneTexts& texts) {
     command->add_option("--camera-target", texts.cameraTarget,
                         "point the camera looks at X,Y,Z (default: the scene's centre)");
     command->add_option("--fov", texts.fov, "vertical field of view in degrees");
-    command->add_option("--shading", texts.shading,
-                        "shading model: " + joinNames(shadingModelNames()));
+    command->add_option("--shading", texts.shading, "shading model: " + joinNames(modelChoices()));
     command->add_option("--view", texts.view, viewHelp());
     command->add_option("--ambient", texts.ambient, "scene ambient light c_ambient R,G,B");
     command->add_option("--light", texts.lights,
@@ -165,8 +182,7 @@ void addSceneOptions(CLI::App* command, SceneTexts& texts) {
 }
 
 // "MODEL[:NDF[:MASKING[:DIFFUSE]]]" of --split.
-ShadingConfig parseSplitPart(const std::string& whole, const std::string& part,
-                             std::uint32_t view) {
+ShadingConfig parseSplitPart(const std::string& whole, const std::string& part, View view) {
     std::vector<std::string> fields;
     std::size_t start = 0;
     while (true) {
@@ -187,7 +203,7 @@ ShadingConfig parseSplitPart(const std::string& whole, const std::string& part,
     terms.masking = fields.size() > 2 ? fields[2] : "";
     terms.diffuse = fields.size() > 3 ? fields[3] : "";
     config.terms = toTerms(terms, config.model);
-    if (!viewAvailable(view, config.model)) {
+    if (!viewOffered(view, config.model)) {
         throw UsageError("--split " + whole + ": the view needs a PBR model on both sides");
     }
     config.view = view;
@@ -218,19 +234,12 @@ SceneOptions toSceneOptions(const SceneTexts& texts, bool markersByDefault) {
     options.fovDegrees = float(parseNumber("--fov", texts.fov, 1.0, 170.0));
     options.shading.model = toModel(texts.shading);
     options.shading.terms = toTerms(texts.terms, options.shading.model);
-    const ViewInfo* view = findView(texts.view);
-    if (view == nullptr) {
-        std::string names;
-        for (const auto& candidate : allViews()) {
-            names += (names.empty() ? "" : ", ") + std::string(candidate.name);
-        }
-        throw UsageError("--view " + texts.view + ": expected one of " + names);
-    }
-    if (!viewAvailable(view->id, options.shading.model)) {
+    const View view = View(parseName("--view", texts.view, viewChoices()));
+    if (!viewOffered(view, options.shading.model)) {
         throw UsageError("--view " + texts.view +
                          " needs a PBR model (--shading pbr or pbr-custom)");
     }
-    options.shading.view = view->id;
+    options.shading.view = view;
     options.ambient = parseColor("--ambient", texts.ambient);
     for (const auto& light : texts.lights) {
         options.lights.push_back(parseLight("--light", light));
@@ -355,8 +364,7 @@ int runCli(int argc, char** argv) {
     CLI::App* albedo = app.add_subcommand(
         "albedo", "tabulate a model's directional albedo (reflected fraction of incident light)");
     albedo->option_defaults()->always_capture_default();
-    albedo->add_option("--shading", albedoShading,
-                       "shading model: " + joinNames(shadingModelNames()));
+    albedo->add_option("--shading", albedoShading, "shading model: " + joinNames(modelChoices()));
     addTermOptions(albedo, albedoTerms);
     albedo->add_option("--color", albedoColor, "c_diff / c_mat R,G,B");
     albedo->add_option("--specular", albedoSpecular, "Blinn-Phong c_spec R,G,B");

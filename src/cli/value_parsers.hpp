@@ -6,7 +6,7 @@
 
 #include <glm/glm.hpp>
 
-#include "render/frame_input.hpp"
+#include "app/commands.hpp"
 
 namespace shadelab {
 
@@ -19,11 +19,6 @@ glm::vec3 parseVec3(std::string_view option, std::string_view text);
 // "R,G,B": three finite numbers, none negative (light and reflectance cannot be).
 glm::vec3 parseColor(std::string_view option, std::string_view text);
 
-struct ImageSize {
-    std::uint32_t width = 0;
-    std::uint32_t height = 0;
-};
-inline constexpr std::uint32_t kMaxImageDimension = 16384;
 // "WIDTHxHEIGHT", each 1..kMaxImageDimension.
 ImageSize parseSize(std::string_view option, std::string_view text);
 

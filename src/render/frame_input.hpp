@@ -5,7 +5,7 @@
 
 #include <glm/glm.hpp>
 
-#include "render/shading_config.hpp"
+#include "shading/registry.hpp"
 
 namespace shadelab {
 

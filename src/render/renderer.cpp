@@ -4,10 +4,13 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <cstddef>
 #include <cstring>
+#include <stdexcept>
 #include <string>
 
 #include "embedded_shaders.hpp"
+#include "scene/scene.hpp"
 #include "shared/gpu_types.h"
 #include "vk/barriers.hpp"
 #include "vk/check.hpp"
@@ -276,19 +279,34 @@ VkPipeline Renderer::scenePipeline(const ShadingConfig& config) {
     if (const auto found = scenePipelines_.find(key); found != scenePipelines_.end()) {
         return found->second;
     }
-    const bool blinnPhong = config.model == ShadingModel::BlinnPhong;
+    const ModelRow& model = rowOf(config.model);
     vk::GraphicsPipelineDesc desc;
     desc.layout = scenePipelineLayout_;
-    desc.vertexShader = blinnPhong ? blinnPhongVert_ : pbrVert_;
-    desc.fragmentShader = blinnPhong ? blinnPhongFrag_ : pbrFrag_;
-    // Term choices are specialization constants: the compiler removes the unused
-    // variants, so no fragment branches on them.
-    desc.fragmentConstants = {config.view, u32(terms.ndf), u32(terms.masking), u32(terms.diffuse)};
-    desc.vertexInput = vk::VertexInput::Mesh;
+    // The model's row names its shaders.
+    if (model.shader == "BlinnPhong") {
+        desc.vertexShader = blinnPhongVert_;
+        desc.fragmentShader = blinnPhongFrag_;
+    } else if (model.shader == "PBR") {
+        desc.vertexShader = pbrVert_;
+        desc.fragmentShader = pbrFrag_;
+    } else {
+        throw std::logic_error("no shader module for " + std::string(model.shader));
+    }
+    // Term choices are specialization constants (SL_SPEC_VIEW, SL_SPEC_NDF, SL_SPEC_MASKING,
+    // SL_SPEC_DIFFUSE) whose values are the registry's enumerators (shading_vocabulary.glsl is
+    // generated from them): the compiler removes the unused variants, so no fragment branches
+    // on them.
+    desc.fragmentConstants = {u32(config.view), u32(terms.ndf), u32(terms.masking),
+                              u32(terms.diffuse)};
+    desc.vertexBindings = {{0, sizeof(Vertex), VK_VERTEX_INPUT_RATE_VERTEX}};
+    desc.vertexAttributes = {
+        {SL_ATTRIBUTE_POSITION, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, position)},
+        {SL_ATTRIBUTE_NORMAL, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, normal)},
+    };
     desc.colorFormat = hdrFormat_;
     desc.depthFormat = kDepthFormat;
-    const std::string name = std::string(nameOf(shadingModelNames(), u32(config.model))) +
-                             " view " + std::to_string(config.view) + " pipeline";
+    const std::string name = describeModel(config.model, terms) + " view " +
+                             std::string(rowOf(config.view).name) + " pipeline";
     auto pipeline = vk::createGraphicsPipeline(context_, pipelineCache_, desc, name);
     const VkPipeline handle = pipeline;
     scenePipelines_.emplace(key, std::move(pipeline));

@@ -73,7 +73,7 @@ class Renderer {
         vk::Buffer lights;    // GpuLight[SL_MAX_LIGHTS]
         VkDescriptorSet set = VK_NULL_HANDLE;
     };
-    using PipelineKey = std::tuple<ShadingModel, std::uint32_t, Ndf, Masking, DiffuseTerm>;
+    using PipelineKey = std::tuple<ShadingModel, View, Ndf, Masking, DiffuseTerm>;
 
     void sortDrawsFrontToBack(const glm::vec3& camera);
     void createLayouts();

@@ -32,7 +32,8 @@ const glm::dvec3 kNormal{0.0, 0.0, 1.0};
 // kink enters or leaves a ring (reaches phi_h = 0, phi_h = pi or the visibility edge).
 
 bool hasKinks(ShadingModel model, const PbrTerms& terms) {
-    return model == ShadingModel::Pbr && terms.masking == Masking::CookTorrance;
+    return model != ShadingModel::BlinnPhong &&
+           termsOfModel(model, terms).masking == Masking::CookTorrance;
 }
 
 // v.h at each kink of Cook-Torrance's G on the ring n.h = cosTheta; NaN where there is none.

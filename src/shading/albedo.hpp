@@ -5,6 +5,7 @@
 
 #include <glm/glm.hpp>
 
+#include "shading/registry.hpp"
 #include "shading/types.hpp"
 
 // Directional albedo rho(v) = integral over the hemisphere of f_r(v, l) (n.l) dw_l, per

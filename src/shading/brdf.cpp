@@ -20,25 +20,13 @@ glm::dvec3 blinnPhongSpecularBrdf(const MaterialParams& material, const glm::dve
     return (alpha + 2.0) / 8.0 * std::pow(positivePart(nDotH), alpha) * material.specular;
 }
 
-glm::dvec3 blinnPhongBrdf(const MaterialParams& material, const glm::dvec3& n, const glm::dvec3& v,
-                          const glm::dvec3& l) {
-    return blinnPhongDiffuseBrdf(material) + blinnPhongSpecularBrdf(material, n, v, l);
-}
-
 glm::dvec3 pbrDiffuseBrdf(const MaterialParams& material, const PbrTerms& terms,
                           const glm::dvec3& n, const glm::dvec3& v, const glm::dvec3& l) {
     const Dots dots = dotProducts(n, v, l);
-    switch (terms.diffuse) {
-        case Diffuse::Lambert: {
-            const glm::dvec3 f0 = baseReflectivity(material.diffuse, material.metalness);
-            return diffuseLambert(material.diffuse, fresnelSchlick(f0, dots.hDotV),
-                                  material.metalness);
-        }
-        case Diffuse::Burley:
-            return diffuseBurley(material.diffuse, dots.nDotL, dots.nDotV, dots.lDotH,
-                                 roughnessFromShininess(material.shininess), material.metalness);
-    }
-    throw std::invalid_argument("unknown Diffuse");
+    const glm::dvec3 f0 = baseReflectivity(material.diffuse, material.metalness);
+    const TermInputs term{dots, material.shininess, roughnessFromShininess(material.shininess)};
+    return rowOf(terms.diffuse)
+        .reference({term, material.diffuse, fresnelSchlick(f0, dots.hDotV), material.metalness});
 }
 
 glm::dvec3 pbrSpecularBrdf(const MaterialParams& material, const PbrTerms& terms,
@@ -57,31 +45,31 @@ glm::dvec3 pbrSpecularBrdf(const MaterialParams& material, const PbrTerms& terms
     return d * g / denominator * f;
 }
 
-glm::dvec3 pbrBrdf(const MaterialParams& material, const PbrTerms& terms, const glm::dvec3& n,
-                   const glm::dvec3& v, const glm::dvec3& l) {
-    return pbrDiffuseBrdf(material, terms, n, v, l) + pbrSpecularBrdf(material, terms, n, v, l);
+PbrTerms termsOfModel(ShadingModel model, const PbrTerms& chosen) {
+    switch (model) {
+        case ShadingModel::BlinnPhong:
+        case ShadingModel::Pbr:
+            return {Ndf::BlinnPhong, Masking::CookTorrance, DiffuseTerm::Lambert};
+        case ShadingModel::PbrCustom:
+            return chosen;
+    }
+    throw std::invalid_argument("unknown ShadingModel");
 }
 
 glm::dvec3 diffuseBrdf(ShadingModel model, const MaterialParams& material, const PbrTerms& terms,
                        const glm::dvec3& n, const glm::dvec3& v, const glm::dvec3& l) {
-    switch (model) {
-        case ShadingModel::BlinnPhong:
-            return blinnPhongDiffuseBrdf(material);
-        case ShadingModel::Pbr:
-            return pbrDiffuseBrdf(material, terms, n, v, l);
+    if (model == ShadingModel::BlinnPhong) {
+        return blinnPhongDiffuseBrdf(material);
     }
-    throw std::invalid_argument("unknown ShadingModel");
+    return pbrDiffuseBrdf(material, termsOfModel(model, terms), n, v, l);
 }
 
 glm::dvec3 specularBrdf(ShadingModel model, const MaterialParams& material, const PbrTerms& terms,
                         const glm::dvec3& n, const glm::dvec3& v, const glm::dvec3& l) {
-    switch (model) {
-        case ShadingModel::BlinnPhong:
-            return blinnPhongSpecularBrdf(material, n, v, l);
-        case ShadingModel::Pbr:
-            return pbrSpecularBrdf(material, terms, n, v, l);
+    if (model == ShadingModel::BlinnPhong) {
+        return blinnPhongSpecularBrdf(material, n, v, l);
     }
-    throw std::invalid_argument("unknown ShadingModel");
+    return pbrSpecularBrdf(material, termsOfModel(model, terms), n, v, l);
 }
 
 glm::dvec3 brdf(ShadingModel model, const MaterialParams& material, const PbrTerms& terms,

@@ -2,6 +2,7 @@
 
 #include <glm/glm.hpp>
 
+#include "shading/registry.hpp"
 #include "shading/types.hpp"
 
 // The BRDFs f_r(v, l) of the shading models, split into the diffuse and specular lobes that
@@ -17,8 +18,6 @@ glm::dvec3 blinnPhongDiffuseBrdf(const MaterialParams& material);
 // writes it (its factor carries no 1 / pi).
 glm::dvec3 blinnPhongSpecularBrdf(const MaterialParams& material, const glm::dvec3& n,
                                   const glm::dvec3& v, const glm::dvec3& l);
-glm::dvec3 blinnPhongBrdf(const MaterialParams& material, const glm::dvec3& n, const glm::dvec3& v,
-                          const glm::dvec3& l);
 
 // ---- PBR: f_r = L_diffuse + D F G / (4 (n.v)+ (n.l)+) ----
 
@@ -28,10 +27,17 @@ glm::dvec3 pbrDiffuseBrdf(const MaterialParams& material, const PbrTerms& terms,
 // D F G / (4 (n.v)+ (n.l)+), defined as 0 where (n.v)+ or (n.l)+ is 0 (0 / 0 there).
 glm::dvec3 pbrSpecularBrdf(const MaterialParams& material, const PbrTerms& terms,
                            const glm::dvec3& n, const glm::dvec3& v, const glm::dvec3& l);
-glm::dvec3 pbrBrdf(const MaterialParams& material, const PbrTerms& terms, const glm::dvec3& n,
-                   const glm::dvec3& v, const glm::dvec3& l);
 
-// ---- Either model; BlinnPhong ignores `terms`. ----
+// ---- The models, as the README's equations state them ----
+
+// The terms each model evaluates, stated here from the README and not taken from the
+// renderer's registry rows, so that the GPU tests check the renderer's choice of terms instead
+// of sharing it: "pbr" is the Blinn-Phong NDF, Cook-Torrance masking and Lambert
+// (1 - F)(1 - M) diffuse (Fresnel is always Schlick's on h.v); "pbr-custom" evaluates
+// `chosen`; "blinn-phong" has no microfacet terms (the result is then unused).
+PbrTerms termsOfModel(ShadingModel model, const PbrTerms& chosen);
+
+// Any model; `terms` is read only by pbr-custom.
 
 glm::dvec3 diffuseBrdf(ShadingModel model, const MaterialParams& material, const PbrTerms& terms,
                        const glm::dvec3& n, const glm::dvec3& v, const glm::dvec3& l);

@@ -106,11 +106,11 @@ glm::dvec3 term(ShadingModel model, Term which, const MaterialParams& material,
         case Term::HDotV:
             return scalar(dots.hDotV);
         case Term::D:
-            return scalar(ndf(terms.ndf, dots.nDotH, material.shininess));
+            return scalar(ndf(termsOfModel(model, terms).ndf, dots.nDotH, material.shininess));
         case Term::F:
             return fresnelSchlick(f0, dots.hDotV);
         case Term::G:
-            return scalar(masking(terms.masking, dots, material.shininess));
+            return scalar(masking(termsOfModel(model, terms).masking, dots, material.shininess));
         default:
             break;
     }

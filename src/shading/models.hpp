@@ -2,6 +2,7 @@
 
 #include <glm/glm.hpp>
 
+#include "shading/registry.hpp"
 #include "shading/types.hpp"
 
 // The full shading models: outgoing radiance L_o at a surface point, and the debug-view
@@ -24,10 +25,10 @@ enum class Term {
     NDotH,     // (n.h)+
     NDotV,     // (n.v)+
     HDotV,     // h.v, unclamped
-    D,         // selected NDF (Pbr only)
-    F,         // Schlick Fresnel, rgb (Pbr only)
-    G,         // selected masking-shadowing (Pbr only)
-    F0,        // base reflectivity, rgb (Pbr only)
+    D,         // selected NDF (PBR models only)
+    F,         // Schlick Fresnel, rgb (PBR models only)
+    G,         // selected masking-shadowing (PBR models only)
+    F0,        // base reflectivity, rgb (PBR models only)
 };
 
 // For one light, shade() == Emissive + Ambient + Diffuse + Specular, summed in that order,

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <stdexcept>
 
 namespace shadelab::reference {
 namespace {
@@ -66,16 +65,18 @@ double ndfGgx(double nDotH, double roughness) {
     return a2 / (kPi * t * t);
 }
 
-double ndf(Ndf which, double nDotH, double shininess) {
-    switch (which) {
-        case Ndf::BlinnPhong:
-            return ndfBlinnPhong(nDotH, shininess);
-        case Ndf::Beckmann:
-            return ndfBeckmann(nDotH, roughnessFromShininess(shininess));
-        case Ndf::Ggx:
-            return ndfGgx(nDotH, roughnessFromShininess(shininess));
+double ndfGtr1(double nDotH, double roughness) {
+    if (!(nDotH > 0.0)) {
+        return 0.0;
     }
-    throw std::invalid_argument("unknown Ndf");
+    const double x = roughness * roughness - 1.0;
+    // (a^2 - 1) / ln(a^2) = x / log1p(x) keeps its precision as a -> 1, where it tends to 1.
+    const double ratio = x == 0.0 ? 1.0 : x / std::log1p(x);
+    return ratio / (kPi * (1.0 + x * nDotH * nDotH));
+}
+
+double ndf(Ndf which, double nDotH, double shininess) {
+    return rowOf(which).reference({{.nDotH = nDotH}, shininess, roughnessFromShininess(shininess)});
 }
 
 double maskingCookTorrance(double nDotH, double nDotV, double nDotL, double vDotH) {
@@ -118,15 +119,7 @@ double maskingSchlickGgx(double nDotV, double nDotL, double roughness) {
 }
 
 double masking(Masking which, const Dots& dots, double shininess) {
-    switch (which) {
-        case Masking::CookTorrance:
-            return maskingCookTorrance(dots.nDotH, dots.nDotV, dots.nDotL, dots.hDotV);
-        case Masking::SmithGgx:
-            return maskingSmithGgx(dots.nDotV, dots.nDotL, roughnessFromShininess(shininess));
-        case Masking::SchlickGgx:
-            return maskingSchlickGgx(dots.nDotV, dots.nDotL, roughnessFromShininess(shininess));
-    }
-    throw std::invalid_argument("unknown Masking");
+    return rowOf(which).reference({dots, shininess, roughnessFromShininess(shininess)});
 }
 
 glm::dvec3 baseReflectivity(const glm::dvec3& cMat, double metalness) {

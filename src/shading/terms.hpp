@@ -3,7 +3,7 @@
 #include <glm/glm.hpp>
 
 #include "shading/geometry.hpp"
-#include "shading/types.hpp"
+#include "shading/registry.hpp"
 
 // The individual terms of the PBR model, each a function of scalar dot products. Dot
 // products are passed raw; each term applies the clamping its equation states.
@@ -22,7 +22,12 @@ double ndfBlinnPhong(double nDotH, double shininess);
 double ndfBeckmann(double nDotH, double roughness);
 // a^2 / (pi ((n.h)^2 (a^2 - 1) + 1)^2) for n.h > 0, else 0 (Walter 2007, GGX).
 double ndfGgx(double nDotH, double roughness);
-// The selected NDF; Beckmann and GGX use a = roughnessFromShininess(shininess).
+// Berry's distribution, Burley's GTR with gamma = 1 ("Physically-Based Shading at Disney",
+// SIGGRAPH 2012 course, appendix B):
+// (a^2 - 1) / (pi ln(a^2) (1 + (a^2 - 1)(n.h)^2)) for n.h > 0, else 0; at a = 1 its limit 1 / pi.
+double ndfGtr1(double nDotH, double roughness);
+// The selected NDF, through its registry row; Beckmann, GGX and GTR1 use
+// a = roughnessFromShininess(shininess).
 double ndf(Ndf which, double nDotH, double shininess);
 
 // ---- Masking-shadowing G(v, l); each lies in [0, 1]. ----
@@ -37,7 +42,8 @@ double maskingSmithGgx(double nDotV, double nDotL, double roughness);
 // Unreal Engine 4", SIGGRAPH 2013 course);
 // G1(w) = 0 for n.w <= 0.
 double maskingSchlickGgx(double nDotV, double nDotL, double roughness);
-// The selected G; SmithGgx and SchlickGgx use a = roughnessFromShininess(shininess).
+// The selected G, through its registry row; SmithGgx and SchlickGgx use
+// a = roughnessFromShininess(shininess).
 double masking(Masking which, const Dots& dots, double shininess);
 
 // ---- Fresnel ----

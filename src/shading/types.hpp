@@ -8,27 +8,6 @@
 // space; the GPU shaders are compared against this reference pixel by pixel.
 namespace shadelab::reference {
 
-enum class ShadingModel { BlinnPhong, Pbr };  // Pbr + PbrTerms covers "pbr" and "pbr-custom"
-
-// Normal distribution function of the PBR microfacet specular lobe.
-enum class Ndf { BlinnPhong, Beckmann, Ggx };
-// Masking-shadowing term G of the PBR microfacet specular lobe.
-enum class Masking { CookTorrance, SmithGgx, SchlickGgx };
-// Diffuse lobe of the PBR model.
-enum class Diffuse { Lambert, Burley };
-
-// One choice of each PBR term. The defaults are the spec's "pbr" model.
-struct PbrTerms {
-    Ndf ndf = Ndf::BlinnPhong;
-    Masking masking = Masking::CookTorrance;
-    Diffuse diffuse = Diffuse::Lambert;
-};
-
-// The terms "pbr-custom" starts with before the user selects others.
-constexpr PbrTerms customPbrDefaults() {
-    return {Ndf::Ggx, Masking::CookTorrance, Diffuse::Lambert};
-}
-
 // Material as the shading models read it (MTL Kd, Ks, Ke, Pr, Pm; see shadelab::Material).
 struct MaterialParams {
     glm::dvec3 diffuse{0.8};    // c_diff (Blinn-Phong) / c_mat (PBR)

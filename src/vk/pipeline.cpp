@@ -2,8 +2,6 @@
 
 #include <cstddef>
 
-#include "scene/scene.hpp"
-#include "shared/gpu_types.h"
 #include "vk/check.hpp"
 #include "vk/context.hpp"
 
@@ -46,19 +44,12 @@ Unique<VkPipeline> createGraphicsPipeline(const Context& context, VkPipelineCach
     stages[1].pName = "main";
     stages[1].pSpecializationInfo = entries.empty() ? nullptr : &specialization;
 
-    const VkVertexInputBindingDescription binding{0, sizeof(Vertex), VK_VERTEX_INPUT_RATE_VERTEX};
-    const VkVertexInputAttributeDescription attributes[] = {
-        {SL_ATTRIBUTE_POSITION, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, position)},
-        {SL_ATTRIBUTE_NORMAL, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, normal)},
-    };
     VkPipelineVertexInputStateCreateInfo vertexInput{
         VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
-    if (desc.vertexInput == VertexInput::Mesh) {
-        vertexInput.vertexBindingDescriptionCount = 1;
-        vertexInput.pVertexBindingDescriptions = &binding;
-        vertexInput.vertexAttributeDescriptionCount = 2;
-        vertexInput.pVertexAttributeDescriptions = attributes;
-    }
+    vertexInput.vertexBindingDescriptionCount = std::uint32_t(desc.vertexBindings.size());
+    vertexInput.pVertexBindingDescriptions = desc.vertexBindings.data();
+    vertexInput.vertexAttributeDescriptionCount = std::uint32_t(desc.vertexAttributes.size());
+    vertexInput.pVertexAttributeDescriptions = desc.vertexAttributes.data();
 
     VkPipelineInputAssemblyStateCreateInfo inputAssembly{
         VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};

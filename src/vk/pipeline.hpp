@@ -17,18 +17,16 @@ Unique<VkShaderModule> createShaderModule(const Context& context,
                                           std::span<const std::uint32_t> spirv,
                                           const std::string& name);
 
-enum class VertexInput {
-    None,  // fullscreen passes generate their vertices
-    Mesh,  // shadelab::Vertex: position + normal
-};
-
 struct GraphicsPipelineDesc {
     VkPipelineLayout layout = VK_NULL_HANDLE;
     VkShaderModule vertexShader = VK_NULL_HANDLE;
     VkShaderModule fragmentShader = VK_NULL_HANDLE;
     // Fragment-stage specialization constants: constant_id i gets value i of this list.
     std::vector<std::uint32_t> fragmentConstants;
-    VertexInput vertexInput = VertexInput::None;
+    // The vertex layout, as the caller's vertex type defines it; empty for passes that
+    // generate their vertices (fullscreen triangles).
+    std::vector<VkVertexInputBindingDescription> vertexBindings;
+    std::vector<VkVertexInputAttributeDescription> vertexAttributes;
     VkFormat colorFormat = VK_FORMAT_UNDEFINED;
     VkFormat depthFormat = VK_FORMAT_UNDEFINED;  // UNDEFINED: no depth attachment
 };

@@ -32,7 +32,7 @@ class DebugViews : public GpuTest {
         GpuTest::TearDown();
     }
 
-    FrameImages renderView(std::uint32_t view) {
+    FrameImages renderView(View view) {
         return renderer_->render(
             makeInput(camera_, kAspect, lights_, {ShadingModel::BlinnPhong, view, {}}));
     }
@@ -79,7 +79,7 @@ class DebugViews : public GpuTest {
 };
 
 TEST_F(DebugViews, PositionsLieOnTheSurfacesAndReprojectOntoTheirPixels) {
-    const FrameImages positions = renderView(SL_VIEW_POSITION);
+    const FrameImages positions = renderView(View::Position);
     const glm::mat4 viewProjection = camera_.projection(kAspect) * camera_.view();
     int sphere = 0;
     int plane = 0;
@@ -109,8 +109,8 @@ TEST_F(DebugViews, PositionsLieOnTheSurfacesAndReprojectOntoTheirPixels) {
 }
 
 TEST_F(DebugViews, NormalsMatchTheAnalyticNormals) {
-    const FrameImages positions = renderView(SL_VIEW_POSITION);
-    const FrameImages normals = renderView(SL_VIEW_NORMAL);
+    const FrameImages positions = renderView(View::Position);
+    const FrameImages normals = renderView(View::Normal);
     const float worst = worstVectorError(positions, normals, [&](const glm::vec3& p) {
         return classify(p) == Surface::Sphere ? glm::normalize(p - shape_.center)
                                               : glm::vec3(0.0f, 1.0f, 0.0f);
@@ -122,8 +122,8 @@ TEST_F(DebugViews, NormalsMatchTheAnalyticNormals) {
 }
 
 TEST_F(DebugViews, ViewDirectionPointsFromThePositionToTheCamera) {
-    const FrameImages positions = renderView(SL_VIEW_POSITION);
-    const FrameImages views = renderView(SL_VIEW_VIEW_DIR);
+    const FrameImages positions = renderView(View::Position);
+    const FrameImages views = renderView(View::ViewDir);
     const float worst = worstVectorError(
         positions, views, [&](const glm::vec3& p) { return glm::normalize(camera_.position - p); });
     EXPECT_LT(worst, 1e-5f);  // the same float arithmetic as the shader, up to rounding
@@ -131,8 +131,8 @@ TEST_F(DebugViews, ViewDirectionPointsFromThePositionToTheCamera) {
 
 TEST_F(DebugViews, LightDirectionPointsFromThePositionToLightZero) {
     lights_.push_back({{-4.0f, 1.0f, 0.0f}, {1.0f, 0.0f, 0.0f}});  // must not matter
-    const FrameImages positions = renderView(SL_VIEW_POSITION);
-    const FrameImages directions = renderView(SL_VIEW_LIGHT_DIR);
+    const FrameImages positions = renderView(View::Position);
+    const FrameImages directions = renderView(View::LightDir);
     const float worst = worstVectorError(positions, directions, [&](const glm::vec3& p) {
         return glm::normalize(lights_[0].position - p);
     });
@@ -140,8 +140,8 @@ TEST_F(DebugViews, LightDirectionPointsFromThePositionToLightZero) {
 }
 
 TEST_F(DebugViews, HalfVectorBisectsLightAndViewDirections) {
-    const FrameImages positions = renderView(SL_VIEW_POSITION);
-    const FrameImages halves = renderView(SL_VIEW_HALF_DIR);
+    const FrameImages positions = renderView(View::Position);
+    const FrameImages halves = renderView(View::HalfDir);
     const float worst = worstVectorError(positions, halves, [&](const glm::vec3& p) {
         return glm::normalize(glm::normalize(lights_[0].position - p) +
                               glm::normalize(camera_.position - p));
@@ -153,7 +153,7 @@ TEST_F(DebugViews, HalfVectorBisectsLightAndViewDirections) {
 // the linear image clamped to [0, 1].
 TEST_F(DebugViews, DisplayImageIsTheSrgbEncodingOfTheClampedLinearImage) {
     // The normal view has negative and positive components, so clamping is exercised.
-    for (const std::uint32_t view : {std::uint32_t(SL_VIEW_FINAL), std::uint32_t(SL_VIEW_NORMAL)}) {
+    for (const View view : {View::Final, View::Normal}) {
         const FrameImages images = renderView(view);
         int worst = 0;
         for (std::size_t i = 0; i < std::size_t(kWidth) * kHeight; ++i) {
@@ -166,7 +166,7 @@ TEST_F(DebugViews, DisplayImageIsTheSrgbEncodingOfTheClampedLinearImage) {
                 worst = std::max(worst, std::abs(int(images.display[i * 4 + c]) - expected));
             }
         }
-        EXPECT_LE(worst, 1) << "view " << view;  // 1/255: the encoder's rounding
+        EXPECT_LE(worst, 1) << "view " << rowOf(view).name;  // 1/255: the encoder's rounding
     }
 }
 

@@ -45,7 +45,7 @@ TEST_P(LightLinearity, ImageIsTheSumOfSingleLightImages) {
     const glm::vec3 ambient(0.05f, 0.06f, 0.07f);
     auto render = [&](const std::vector<PointLight>& lights) {
         return renderer.render(makeInput(camera, float(kWidth) / kHeight, lights,
-                                         {c.model, SL_VIEW_FINAL, {}}, ambient));
+                                         {c.model, View::Final, {}}, ambient));
     };
 
     const FrameImages combined = render(all);

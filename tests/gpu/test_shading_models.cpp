@@ -78,8 +78,9 @@ class ShadingModels : public GpuTest, public ::testing::WithParamInterface<Model
         renderer_ =
             std::make_unique<HeadlessRenderer>(context(), scene_, VkExtent2D{kWidth, kHeight});
         lights_ = testLights(GetParam().lights, GetParam().backlit);
-        input_ = makeInput(camera_, float(kWidth) / kHeight, lights_,
-                           {GetParam().model, 0, GetParam().terms}, {0.05f, 0.06f, 0.07f});
+        input_ =
+            makeInput(camera_, float(kWidth) / kHeight, lights_,
+                      {GetParam().model, View::Final, GetParam().terms}, {0.05f, 0.06f, 0.07f});
     }
     void TearDown() override {
         renderer_.reset();
@@ -97,13 +98,13 @@ class ShadingModels : public GpuTest, public ::testing::WithParamInterface<Model
 TEST_P(ShadingModels, FinalRadianceMatchesTheReference) {
     const ModelCase& c = GetParam();
     const reference::MaterialParams material = reference::toReference(material_);
-    const reference::PbrTerms terms = reference::toReference(c.model, c.terms);
+    // The reference reads what each model means from its own statement (brdf.hpp).
+    const PbrTerms terms = c.terms;
     const reference::SceneLighting lighting = referenceLighting(input_);
     const Comparison result = compareWithReference(
-        *renderer_, input_, SL_VIEW_FINAL,
+        *renderer_, input_, View::Final,
         [&](const reference::ShadingPoint& point) {
-            return reference::shade(reference::toReference(c.model), material, terms, point,
-                                    lighting);
+            return reference::shade(c.model, material, terms, point, lighting);
         },
         kTolerance);
     RecordProperty("worst_relative_error", std::to_string(result.worstRelative));
@@ -206,6 +207,28 @@ const ModelCase kModelCases[] = {
      3,
      false,
      {Ndf::Beckmann, Masking::SmithGgx, DiffuseTerm::Burley}},
+    // GTR1 (Berry): a broad lobe at low shininess, its series branch (a^2 - 1 near 0) at 0.1.
+    {"custom_gtr1_shininess32",
+     ShadingModel::PbrCustom,
+     32,
+     0,
+     1,
+     false,
+     {Ndf::Gtr1, Masking::CookTorrance, DiffuseTerm::Lambert}},
+    {"custom_gtr1_metal_shininess1000_backlit",
+     ShadingModel::PbrCustom,
+     1000,
+     1,
+     1,
+     true,
+     {Ndf::Gtr1, Masking::CookTorrance, DiffuseTerm::Lambert}},
+    {"custom_gtr1_shininess0_1_3lights",
+     ShadingModel::PbrCustom,
+     0.1f,
+     0.5f,
+     3,
+     false,
+     {Ndf::Gtr1, Masking::CookTorrance, DiffuseTerm::Burley}},
 };
 INSTANTIATE_TEST_SUITE_P(Cases, ShadingModels, ::testing::ValuesIn(kModelCases),
                          [](const auto& testInfo) { return std::string(testInfo.param.name); });
@@ -215,7 +238,7 @@ INSTANTIATE_TEST_SUITE_P(Cases, ShadingModels, ::testing::ValuesIn(kModelCases),
 struct TermCase {
     const char* name;
     ShadingModel model;
-    std::uint32_t view;
+    View view;
     reference::Term term;
     float shininess;
     float metalness;
@@ -238,15 +261,15 @@ TEST_P(ComponentViews, TermMatchesTheReference) {
     const FlyCamera camera = makeCamera({0.3f, 2.4f, 4.6f}, {0.0f, 0.8f, 0.0f});
     const std::vector<PointLight> lights = testLights(2, c.backlit);  // light 1 must not matter
     const FrameInput input = makeInput(camera, float(kWidth) / kHeight, lights,
-                                       {c.model, 0, c.terms}, {0.05f, 0.06f, 0.07f});
+                                       {c.model, View::Final, c.terms}, {0.05f, 0.06f, 0.07f});
     const reference::MaterialParams params = reference::toReference(material);
-    const reference::PbrTerms terms = reference::toReference(c.model, c.terms);
+    // The reference reads what each model means from its own statement (brdf.hpp).
+    const PbrTerms terms = c.terms;
     const reference::SceneLighting lighting = referenceLighting(input);
     const Comparison result = compareWithReference(
         renderer, input, c.view,
         [&](const reference::ShadingPoint& point) {
-            return reference::term(reference::toReference(c.model), c.term, params, terms, point,
-                                   lighting);
+            return reference::term(c.model, c.term, params, terms, point, lighting);
         },
         kTolerance);
     std::printf("%s: %s\n", c.name, describe(result).c_str());
@@ -256,46 +279,45 @@ TEST_P(ComponentViews, TermMatchesTheReference) {
 
 using reference::Term;
 const TermCase kTermCases[] = {
-    {"bp_ambient", ShadingModel::BlinnPhong, SL_VIEW_AMBIENT, Term::Ambient, 32, 0},
-    {"bp_emissive", ShadingModel::BlinnPhong, SL_VIEW_EMISSIVE, Term::Emissive, 32, 0},
-    {"bp_diffuse", ShadingModel::BlinnPhong, SL_VIEW_DIFFUSE, Term::Diffuse, 32, 0},
-    {"bp_specular", ShadingModel::BlinnPhong, SL_VIEW_SPECULAR, Term::Specular, 32, 0},
-    {"bp_specular_shininess1000", ShadingModel::BlinnPhong, SL_VIEW_SPECULAR, Term::Specular, 1000,
+    {"bp_ambient", ShadingModel::BlinnPhong, View::Ambient, Term::Ambient, 32, 0},
+    {"bp_emissive", ShadingModel::BlinnPhong, View::Emissive, Term::Emissive, 32, 0},
+    {"bp_diffuse", ShadingModel::BlinnPhong, View::Diffuse, Term::Diffuse, 32, 0},
+    {"bp_specular", ShadingModel::BlinnPhong, View::Specular, Term::Specular, 32, 0},
+    {"bp_specular_shininess1000", ShadingModel::BlinnPhong, View::Specular, Term::Specular, 1000,
      0},
-    {"bp_n_dot_l", ShadingModel::BlinnPhong, SL_VIEW_N_DOT_L, Term::NDotL, 32, 0},
-    {"bp_n_dot_h", ShadingModel::BlinnPhong, SL_VIEW_N_DOT_H, Term::NDotH, 32, 0},
-    {"bp_n_dot_v", ShadingModel::BlinnPhong, SL_VIEW_N_DOT_V, Term::NDotV, 32, 0},
-    {"bp_h_dot_v", ShadingModel::BlinnPhong, SL_VIEW_H_DOT_V, Term::HDotV, 32, 0},
-    {"pbr_D", ShadingModel::Pbr, SL_VIEW_D, Term::D, 32, 0},
-    {"pbr_D_shininess1000", ShadingModel::Pbr, SL_VIEW_D, Term::D, 1000, 0},
-    {"pbr_F_dielectric", ShadingModel::Pbr, SL_VIEW_F, Term::F, 32, 0},
-    {"pbr_F_metal", ShadingModel::Pbr, SL_VIEW_F, Term::F, 32, 1},
-    {"pbr_G", ShadingModel::Pbr, SL_VIEW_G, Term::G, 32, 0},
-    {"pbr_F0_half_metal", ShadingModel::Pbr, SL_VIEW_F0, Term::F0, 32, 0.5f},
-    {"pbr_diffuse", ShadingModel::Pbr, SL_VIEW_DIFFUSE, Term::Diffuse, 32, 0},
-    {"pbr_specular", ShadingModel::Pbr, SL_VIEW_SPECULAR, Term::Specular, 32, 0},
-    {"pbr_specular_metal", ShadingModel::Pbr, SL_VIEW_SPECULAR, Term::Specular, 1000, 1},
-    {"pbr_ambient", ShadingModel::Pbr, SL_VIEW_AMBIENT, Term::Ambient, 32, 0},
-    {"pbr_emissive", ShadingModel::Pbr, SL_VIEW_EMISSIVE, Term::Emissive, 32, 0},
-    {"pbr_n_dot_v", ShadingModel::Pbr, SL_VIEW_N_DOT_V, Term::NDotV, 32, 0},
-    {"pbr_n_dot_l", ShadingModel::Pbr, SL_VIEW_N_DOT_L, Term::NDotL, 32, 0},
-    {"pbr_n_dot_h", ShadingModel::Pbr, SL_VIEW_N_DOT_H, Term::NDotH, 32, 0},
-    {"pbr_h_dot_v", ShadingModel::Pbr, SL_VIEW_H_DOT_V, Term::HDotV, 32, 0},
-    {"pbr_F_dielectric_backlit", ShadingModel::Pbr, SL_VIEW_F, Term::F, 32, 0, true},
-    {"pbr_F_metal_backlit", ShadingModel::Pbr, SL_VIEW_F, Term::F, 32, 1, true},
-    {"pbr_G_backlit", ShadingModel::Pbr, SL_VIEW_G, Term::G, 32, 0, true},
-    {"pbr_D_backlit", ShadingModel::Pbr, SL_VIEW_D, Term::D, 8, 0, true},
-    {"pbr_diffuse_backlit", ShadingModel::Pbr, SL_VIEW_DIFFUSE, Term::Diffuse, 32, 0, true},
-    {"pbr_specular_backlit", ShadingModel::Pbr, SL_VIEW_SPECULAR, Term::Specular, 32, 0, true},
-    {"bp_specular_backlit", ShadingModel::BlinnPhong, SL_VIEW_SPECULAR, Term::Specular, 32, 0,
-     true},
+    {"bp_n_dot_l", ShadingModel::BlinnPhong, View::NDotL, Term::NDotL, 32, 0},
+    {"bp_n_dot_h", ShadingModel::BlinnPhong, View::NDotH, Term::NDotH, 32, 0},
+    {"bp_n_dot_v", ShadingModel::BlinnPhong, View::NDotV, Term::NDotV, 32, 0},
+    {"bp_h_dot_v", ShadingModel::BlinnPhong, View::HDotV, Term::HDotV, 32, 0},
+    {"pbr_D", ShadingModel::Pbr, View::D, Term::D, 32, 0},
+    {"pbr_D_shininess1000", ShadingModel::Pbr, View::D, Term::D, 1000, 0},
+    {"pbr_F_dielectric", ShadingModel::Pbr, View::F, Term::F, 32, 0},
+    {"pbr_F_metal", ShadingModel::Pbr, View::F, Term::F, 32, 1},
+    {"pbr_G", ShadingModel::Pbr, View::G, Term::G, 32, 0},
+    {"pbr_F0_half_metal", ShadingModel::Pbr, View::F0, Term::F0, 32, 0.5f},
+    {"pbr_diffuse", ShadingModel::Pbr, View::Diffuse, Term::Diffuse, 32, 0},
+    {"pbr_specular", ShadingModel::Pbr, View::Specular, Term::Specular, 32, 0},
+    {"pbr_specular_metal", ShadingModel::Pbr, View::Specular, Term::Specular, 1000, 1},
+    {"pbr_ambient", ShadingModel::Pbr, View::Ambient, Term::Ambient, 32, 0},
+    {"pbr_emissive", ShadingModel::Pbr, View::Emissive, Term::Emissive, 32, 0},
+    {"pbr_n_dot_v", ShadingModel::Pbr, View::NDotV, Term::NDotV, 32, 0},
+    {"pbr_n_dot_l", ShadingModel::Pbr, View::NDotL, Term::NDotL, 32, 0},
+    {"pbr_n_dot_h", ShadingModel::Pbr, View::NDotH, Term::NDotH, 32, 0},
+    {"pbr_h_dot_v", ShadingModel::Pbr, View::HDotV, Term::HDotV, 32, 0},
+    {"pbr_F_dielectric_backlit", ShadingModel::Pbr, View::F, Term::F, 32, 0, true},
+    {"pbr_F_metal_backlit", ShadingModel::Pbr, View::F, Term::F, 32, 1, true},
+    {"pbr_G_backlit", ShadingModel::Pbr, View::G, Term::G, 32, 0, true},
+    {"pbr_D_backlit", ShadingModel::Pbr, View::D, Term::D, 8, 0, true},
+    {"pbr_diffuse_backlit", ShadingModel::Pbr, View::Diffuse, Term::Diffuse, 32, 0, true},
+    {"pbr_specular_backlit", ShadingModel::Pbr, View::Specular, Term::Specular, 32, 0, true},
+    {"bp_specular_backlit", ShadingModel::BlinnPhong, View::Specular, Term::Specular, 32, 0, true},
     // pbr-custom's term views show the selected terms.
-    {"custom_D_ggx", ShadingModel::PbrCustom, SL_VIEW_D, Term::D, 32, 0},
-    {"custom_D_ggx_shininess1000", ShadingModel::PbrCustom, SL_VIEW_D, Term::D, 1000, 0},
-    {"custom_D_ggx_backlit", ShadingModel::PbrCustom, SL_VIEW_D, Term::D, 8, 0, true},
+    {"custom_D_ggx", ShadingModel::PbrCustom, View::D, Term::D, 32, 0},
+    {"custom_D_ggx_shininess1000", ShadingModel::PbrCustom, View::D, Term::D, 1000, 0},
+    {"custom_D_ggx_backlit", ShadingModel::PbrCustom, View::D, Term::D, 8, 0, true},
     {"custom_D_beckmann",
      ShadingModel::PbrCustom,
-     SL_VIEW_D,
+     View::D,
      Term::D,
      32,
      0,
@@ -303,7 +325,7 @@ const TermCase kTermCases[] = {
      {Ndf::Beckmann, Masking::CookTorrance, DiffuseTerm::Lambert}},
     {"custom_D_beckmann_backlit",
      ShadingModel::PbrCustom,
-     SL_VIEW_D,
+     View::D,
      Term::D,
      2,
      0,
@@ -311,7 +333,7 @@ const TermCase kTermCases[] = {
      {Ndf::Beckmann, Masking::CookTorrance, DiffuseTerm::Lambert}},
     {"custom_G_smith_ggx",
      ShadingModel::PbrCustom,
-     SL_VIEW_G,
+     View::G,
      Term::G,
      8,
      0,
@@ -319,7 +341,7 @@ const TermCase kTermCases[] = {
      {Ndf::Ggx, Masking::SmithGgx, DiffuseTerm::Lambert}},
     {"custom_G_schlick_ggx",
      ShadingModel::PbrCustom,
-     SL_VIEW_G,
+     View::G,
      Term::G,
      8,
      0,
@@ -327,7 +349,7 @@ const TermCase kTermCases[] = {
      {Ndf::Ggx, Masking::SchlickGgx, DiffuseTerm::Lambert}},
     {"custom_diffuse_burley",
      ShadingModel::PbrCustom,
-     SL_VIEW_DIFFUSE,
+     View::Diffuse,
      Term::Diffuse,
      8,
      0,
@@ -335,12 +357,36 @@ const TermCase kTermCases[] = {
      {Ndf::Ggx, Masking::CookTorrance, DiffuseTerm::Burley}},
     {"custom_specular_all_alternatives",
      ShadingModel::PbrCustom,
-     SL_VIEW_SPECULAR,
+     View::Specular,
      Term::Specular,
      16,
      1,
      true,
      {Ndf::Beckmann, Masking::SchlickGgx, DiffuseTerm::Burley}},
+    {"custom_D_gtr1",
+     ShadingModel::PbrCustom,
+     View::D,
+     Term::D,
+     32,
+     0,
+     false,
+     {Ndf::Gtr1, Masking::CookTorrance, DiffuseTerm::Lambert}},
+    {"custom_D_gtr1_shininess0_1_backlit",
+     ShadingModel::PbrCustom,
+     View::D,
+     Term::D,
+     0.1f,
+     0,
+     true,
+     {Ndf::Gtr1, Masking::CookTorrance, DiffuseTerm::Lambert}},
+    {"custom_D_gtr1_shininess1000",
+     ShadingModel::PbrCustom,
+     View::D,
+     Term::D,
+     1000,
+     0,
+     false,
+     {Ndf::Gtr1, Masking::CookTorrance, DiffuseTerm::Lambert}},
 };
 INSTANTIATE_TEST_SUITE_P(Terms, ComponentViews, ::testing::ValuesIn(kTermCases),
                          [](const auto& testInfo) { return std::string(testInfo.param.name); });

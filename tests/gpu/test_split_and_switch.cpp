@@ -31,9 +31,9 @@ TEST_F(SplitView, EachHalfEqualsTheSameHalfOfAFullRender) {
     HeadlessRenderer renderer(context(), scene, {kWidth, kHeight});
     const FlyCamera camera = makeCamera({0.3f, 2.4f, 4.6f}, {0.0f, 0.8f, 0.0f});
     const std::vector<PointLight> lights = {{{2.5f, 4.0f, 3.5f}, {1.0f, 1.0f, 1.0f}}};
-    const ShadingConfig left{ShadingModel::BlinnPhong, SL_VIEW_FINAL, {}};
+    const ShadingConfig left{ShadingModel::BlinnPhong, View::Final, {}};
     const ShadingConfig right{ShadingModel::PbrCustom,
-                              SL_VIEW_FINAL,
+                              View::Final,
                               {Ndf::Beckmann, Masking::SmithGgx, DiffuseTerm::Burley}};
     FrameInput input = makeInput(camera, float(kWidth) / kHeight, lights, left);
     const FrameImages fullLeft = renderer.render(input);
@@ -129,7 +129,7 @@ TEST_F(HalfPrecisionTarget, MatchesTheFullPrecisionTargetToHalfPrecision) {
     const Scene scene = makeSphereAndPlane({}, material, material);
     const FlyCamera camera = makeCamera({0.3f, 2.4f, 4.6f}, {0.0f, 0.8f, 0.0f});
     const std::vector<PointLight> lights = {{{2.5f, 4.0f, 3.5f}, {3.0f, 3.0f, 3.0f}}};
-    const FrameInput input = makeInput(camera, 1.5f, lights, {ShadingModel::Pbr, SL_VIEW_FINAL, {}},
+    const FrameInput input = makeInput(camera, 1.5f, lights, {ShadingModel::Pbr, View::Final, {}},
                                        {0.05f, 0.05f, 0.05f});
     HeadlessRenderer full(context(), scene, {96, 64}, HdrPrecision::Float32);
     HeadlessRenderer half(context(), scene, {96, 64}, HdrPrecision::Float16);

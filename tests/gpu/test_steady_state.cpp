@@ -159,7 +159,7 @@ TEST_F(SteadyState, FramesAllocateNothingWriteNoDescriptorsCreateNoPipelines) {
     renderer.render(
         [&](int) {
             FrameInput input = session.frameInput(1.5f);
-            input.shading.view = SL_VIEW_NORMAL;
+            input.shading.view = View::Normal;
             return input;
         },
         1);

@@ -9,12 +9,12 @@
 namespace shadelab::testing {
 
 Comparison compareWithReference(
-    HeadlessRenderer& renderer, FrameInput input, std::uint32_t view,
+    HeadlessRenderer& renderer, FrameInput input, View view,
     const std::function<glm::dvec3(const reference::ShadingPoint&)>& expected,
     Tolerance tolerance) {
-    input.shading.view = SL_VIEW_POSITION;
+    input.shading.view = View::Position;
     const FrameImages positions = renderer.render(input);
-    input.shading.view = SL_VIEW_NORMAL;
+    input.shading.view = View::Normal;
     const FrameImages normals = renderer.render(input);
     input.shading.view = view;
     const FrameImages shaded = renderer.render(input);

@@ -29,7 +29,7 @@ struct Tolerance {
 // Renders the position and normal views and `view` with `config`, then evaluates
 // `expected(point)` on exactly the GPU's per-pixel position and normal and compares.
 Comparison compareWithReference(
-    HeadlessRenderer& renderer, FrameInput input, std::uint32_t view,
+    HeadlessRenderer& renderer, FrameInput input, View view,
     const std::function<glm::dvec3(const reference::ShadingPoint&)>& expected, Tolerance tolerance);
 
 std::string describe(const Comparison& comparison);

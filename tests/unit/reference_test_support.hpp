@@ -10,6 +10,7 @@
 
 #include <glm/glm.hpp>
 
+#include "shading/registry.hpp"
 #include "shading/types.hpp"
 
 namespace shadelab::reference::test_support {
@@ -40,13 +41,13 @@ inline glm::dvec3 tiltedNormal() {
     return glm::normalize(glm::dvec3(0.3, 0.8, -0.5));
 }
 
+// Every combination of the registry's terms, so a new term is tested like the others.
 inline std::vector<PbrTerms> allPbrTerms() {
     std::vector<PbrTerms> all;
-    for (Diffuse diffuse : {Diffuse::Lambert, Diffuse::Burley}) {
-        for (Ndf ndf : {Ndf::BlinnPhong, Ndf::Beckmann, Ndf::Ggx}) {
-            for (Masking masking :
-                 {Masking::CookTorrance, Masking::SmithGgx, Masking::SchlickGgx}) {
-                all.push_back({ndf, masking, diffuse});
+    for (const DiffuseRow& diffuse : diffuses()) {
+        for (const NdfRow& ndf : ndfs()) {
+            for (const MaskingRow& masking : maskings()) {
+                all.push_back({ndf.id, masking.id, diffuse.id});
             }
         }
     }
@@ -54,12 +55,8 @@ inline std::vector<PbrTerms> allPbrTerms() {
 }
 
 inline std::string describe(const PbrTerms& terms) {
-    static const std::array<const char*, 3> ndfs{"BlinnPhong", "Beckmann", "Ggx"};
-    static const std::array<const char*, 3> maskings{"CookTorrance", "SmithGgx", "SchlickGgx"};
-    static const std::array<const char*, 2> diffuses{"Lambert", "Burley"};
-    return std::string(ndfs[static_cast<int>(terms.ndf)]) + "/" +
-           maskings[static_cast<int>(terms.masking)] + "/" +
-           diffuses[static_cast<int>(terms.diffuse)];
+    return std::string(rowOf(terms.ndf).name) + "/" + std::string(rowOf(terms.masking).name) + "/" +
+           std::string(rowOf(terms.diffuse).name);
 }
 
 inline bool isFinite(const glm::dvec3& c) {

@@ -1,35 +1,160 @@
+// The shared GPU structs (shaders/shared/gpu_types.h) as the GLSL compiler laid them out in the
+// embedded SPIR-V, against the C++ view of the same structs. src/render/gpu_types_layout.cpp
+// pins the C++ side at compile time; only this test sees what glslc made of the GLSL side.
+
 #include <gtest/gtest.h>
 
 #include <cstddef>
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <span>
+#include <vector>
 
+#include "embedded_shaders.hpp"
 #include "shared/gpu_types.h"
 
 namespace shadelab::gpu {
 namespace {
 
-// The static_asserts in src/render/gpu_types_layout.cpp guard the build; this repeats the
-// std140 offsets as a test so that a change shows up in the test report too.
-TEST(GpuLayout, FrameUniformsFollowStd140) {
-    EXPECT_EQ(offsetof(FrameUniforms, viewProjection), 0u);
-    EXPECT_EQ(offsetof(FrameUniforms, cameraPosition), 64u);
-    EXPECT_EQ(offsetof(FrameUniforms, ambient), 80u);
-    EXPECT_EQ(offsetof(FrameUniforms, lightInfo), 96u);
-    EXPECT_EQ(offsetof(FrameUniforms, viewport), 112u);
-    EXPECT_EQ(sizeof(FrameUniforms), 128u);
+// What the layout test reads of a SPIR-V module: member offsets of struct types, array
+// strides, the variables' bindings and the types they point to.
+class SpirvLayout {
+  public:
+    explicit SpirvLayout(std::span<const std::uint32_t> words) {
+        constexpr std::uint32_t kMagic = 0x07230203;
+        if (words.size() < 5 || words[0] != kMagic) {
+            ADD_FAILURE() << "not a SPIR-V module";
+            return;
+        }
+        for (std::size_t at = 5; at < words.size();) {
+            const std::uint32_t opcode = words[at] & 0xffff;
+            const std::uint32_t count = words[at] >> 16;
+            if (count == 0 || at + count > words.size()) {
+                ADD_FAILURE() << "malformed SPIR-V instruction at word " << at;
+                return;
+            }
+            read(opcode, words.subspan(at + 1, count - 1));
+            at += count;
+        }
+    }
+
+    // The struct a (set, binding) block variable holds as its first member: FrameUniforms in
+    // `uniform FrameBlock { FrameUniforms frame; }`, or the element struct of a runtime array.
+    std::optional<std::uint32_t> blockMemberStruct(std::uint32_t set, std::uint32_t binding,
+                                                   bool runtimeArray) const {
+        for (const auto& [variable, pointee] : variables_) {
+            if (sets_.count(variable) && sets_.at(variable) == set && bindings_.count(variable) &&
+                bindings_.at(variable) == binding) {
+                const auto block = structMembers_.find(pointee);
+                if (block == structMembers_.end() || block->second.empty()) {
+                    return std::nullopt;
+                }
+                std::uint32_t member = block->second.front();
+                if (runtimeArray) {
+                    const auto element = runtimeArrays_.find(member);
+                    if (element == runtimeArrays_.end()) {
+                        return std::nullopt;
+                    }
+                    stride_ = strides_.count(member) ? strides_.at(member) : 0;
+                    member = element->second;
+                }
+                return member;
+            }
+        }
+        return std::nullopt;
+    }
+
+    std::vector<std::uint32_t> offsets(std::uint32_t structType) const {
+        std::vector<std::uint32_t> result;
+        const auto members = offsets_.find(structType);
+        if (members != offsets_.end()) {
+            for (const auto& [index, offset] : members->second) {
+                result.push_back(offset);
+            }
+        }
+        return result;
+    }
+    std::uint32_t lastStride() const { return stride_; }
+
+  private:
+    void read(std::uint32_t opcode, std::span<const std::uint32_t> operands) {
+        constexpr std::uint32_t kOpTypeStruct = 30, kOpTypeRuntimeArray = 29, kOpTypePointer = 32,
+                                kOpVariable = 59, kOpDecorate = 71, kOpMemberDecorate = 72;
+        constexpr std::uint32_t kArrayStride = 6, kBinding = 33, kDescriptorSet = 34, kOffset = 35;
+        switch (opcode) {
+            case kOpTypeStruct:
+                structMembers_[operands[0]] = {operands.begin() + 1, operands.end()};
+                break;
+            case kOpTypeRuntimeArray:
+                runtimeArrays_[operands[0]] = operands[1];
+                break;
+            case kOpTypePointer:
+                pointers_[operands[0]] = operands[2];
+                break;
+            case kOpVariable:
+                if (pointers_.count(operands[0])) {
+                    variables_[operands[1]] = pointers_.at(operands[0]);
+                }
+                break;
+            case kOpDecorate:
+                if (operands[1] == kBinding) {
+                    bindings_[operands[0]] = operands[2];
+                } else if (operands[1] == kDescriptorSet) {
+                    sets_[operands[0]] = operands[2];
+                } else if (operands[1] == kArrayStride) {
+                    strides_[operands[0]] = operands[2];
+                }
+                break;
+            case kOpMemberDecorate:
+                if (operands[2] == kOffset) {
+                    offsets_[operands[0]][operands[1]] = operands[3];
+                }
+                break;
+            default:
+                break;
+        }
+    }
+
+    std::map<std::uint32_t, std::vector<std::uint32_t>> structMembers_;
+    std::map<std::uint32_t, std::uint32_t> runtimeArrays_;
+    std::map<std::uint32_t, std::uint32_t> pointers_;   // pointer type -> pointee
+    std::map<std::uint32_t, std::uint32_t> variables_;  // variable -> pointee type
+    std::map<std::uint32_t, std::uint32_t> bindings_, sets_, strides_;
+    std::map<std::uint32_t, std::map<std::uint32_t, std::uint32_t>> offsets_;
+    mutable std::uint32_t stride_ = 0;
+};
+
+std::vector<std::uint32_t> cppFrameUniforms() {
+    return {offsetof(FrameUniforms, viewProjection), offsetof(FrameUniforms, cameraPosition),
+            offsetof(FrameUniforms, ambient), offsetof(FrameUniforms, lightInfo),
+            offsetof(FrameUniforms, viewport)};
 }
 
-TEST(GpuLayout, StorageStructsFollowStd430) {
-    EXPECT_EQ(sizeof(GpuLight), 32u);
-    EXPECT_EQ(offsetof(GpuLight, color), 16u);
-    EXPECT_EQ(sizeof(GpuMaterial), 64u);
-    EXPECT_EQ(offsetof(GpuMaterial, params), 48u);
+TEST(GpuLayout, GlslFrameUniformsMatchTheCppStruct) {
+    for (const auto& [name, spirv] : {std::pair{"PBR.frag", shaders::pbrFrag()},
+                                      std::pair{"BlinnPhong.frag", shaders::blinnPhongFrag()}}) {
+        const SpirvLayout layout(spirv);
+        const auto frame = layout.blockMemberStruct(0, SL_BINDING_FRAME, false);
+        ASSERT_TRUE(frame) << name << ": no FrameUniforms block at binding " << SL_BINDING_FRAME;
+        EXPECT_EQ(layout.offsets(*frame), cppFrameUniforms()) << name;
+    }
 }
 
-TEST(GpuLayout, MaximumLightsFitTheLightBuffer) {
-    // 1024 lights of 32 bytes exceed the 16 KiB uniform range every device guarantees,
-    // which is why lights live in a storage buffer.
-    EXPECT_GE(SL_MAX_LIGHTS, 1024);
-    EXPECT_GT(SL_MAX_LIGHTS * sizeof(GpuLight), 16384u);
+TEST(GpuLayout, GlslStorageStructsMatchTheCppStructs) {
+    const SpirvLayout layout(shaders::pbrFrag());
+    const auto light = layout.blockMemberStruct(0, SL_BINDING_LIGHTS, true);
+    ASSERT_TRUE(light) << "no GpuLight[] at binding " << SL_BINDING_LIGHTS;
+    EXPECT_EQ(layout.lastStride(), sizeof(GpuLight));
+    EXPECT_EQ(layout.offsets(*light), (std::vector<std::uint32_t>{offsetof(GpuLight, position),
+                                                                  offsetof(GpuLight, color)}));
+    const auto material = layout.blockMemberStruct(0, SL_BINDING_MATERIALS, true);
+    ASSERT_TRUE(material) << "no GpuMaterial[] at binding " << SL_BINDING_MATERIALS;
+    EXPECT_EQ(layout.lastStride(), sizeof(GpuMaterial));
+    EXPECT_EQ(layout.offsets(*material),
+              (std::vector<std::uint32_t>{
+                  offsetof(GpuMaterial, diffuse), offsetof(GpuMaterial, specular),
+                  offsetof(GpuMaterial, emissive), offsetof(GpuMaterial, params)}));
 }
 
 }  // namespace

@@ -122,7 +122,7 @@ double bruteForceSpecularAlbedo(const MaterialParams& m, const PbrTerms& terms, 
 
 TEST(ReferenceAlbedo, HalfVectorIntegralAgreesWithBruteForceOverL) {
     for (const PbrTerms& terms : allPbrTerms()) {
-        if (terms.diffuse != Diffuse::Lambert) {
+        if (terms.diffuse != DiffuseTerm::Lambert) {
             continue;  // the specular lobe does not depend on the diffuse choice
         }
         for (double shininess : {1.0, 8.0}) {
@@ -131,7 +131,7 @@ TEST(ReferenceAlbedo, HalfVectorIntegralAgreesWithBruteForceOverL) {
                 const double expected = bruteForceSpecularAlbedo(m, terms, nDotV);
                 // Cook-Torrance's kinks limit the brute force to about 1e-5.
                 const double tolerance = terms.masking == Masking::CookTorrance ? 5e-5 : 1e-7;
-                EXPECT_NEAR(directionalAlbedo(ShadingModel::Pbr, m, terms, nDotV).specular.x,
+                EXPECT_NEAR(directionalAlbedo(ShadingModel::PbrCustom, m, terms, nDotV).specular.x,
                             expected, tolerance)
                     << describe(terms) << " shininess " << shininess << " n.v " << nDotV;
             }
@@ -145,17 +145,17 @@ TEST(ReferenceAlbedo, DefaultResolutionIsAccurateToOneInAMillion) {
     // worst difference to four times the nodes measured 1.3e-7.
     const AlbedoOptions fine{24, 48, 64};
     const std::array<PbrTerms, 4> cases{{
-        {Ndf::BlinnPhong, Masking::CookTorrance, Diffuse::Lambert},
-        {Ndf::Beckmann, Masking::CookTorrance, Diffuse::Burley},
-        {Ndf::Ggx, Masking::SmithGgx, Diffuse::Burley},
-        {Ndf::Ggx, Masking::SchlickGgx, Diffuse::Lambert},
+        {Ndf::BlinnPhong, Masking::CookTorrance, DiffuseTerm::Lambert},
+        {Ndf::Beckmann, Masking::CookTorrance, DiffuseTerm::Burley},
+        {Ndf::Ggx, Masking::SmithGgx, DiffuseTerm::Burley},
+        {Ndf::Ggx, Masking::SchlickGgx, DiffuseTerm::Lambert},
     }};
     for (const PbrTerms& terms : cases) {
         for (double shininess : {0.0, 1000.0}) {
             const MaterialParams m = whiteMaterial(0.0, shininess);
             for (double nDotV : {0.05, 0.3}) {
-                const Albedo a = directionalAlbedo(ShadingModel::Pbr, m, terms, nDotV);
-                const Albedo b = directionalAlbedo(ShadingModel::Pbr, m, terms, nDotV, fine);
+                const Albedo a = directionalAlbedo(ShadingModel::PbrCustom, m, terms, nDotV);
+                const Albedo b = directionalAlbedo(ShadingModel::PbrCustom, m, terms, nDotV, fine);
                 EXPECT_NEAR(a.total().x, b.total().x, 1e-6)
                     << describe(terms) << " shininess " << shininess << " n.v " << nDotV;
             }
@@ -167,29 +167,49 @@ constexpr std::array kFurnaceViews{0.05, 0.1, 0.3, 0.5, 0.7, 0.9, 1.0};
 constexpr std::array kFurnaceShininess{1.0, 8.0, 32.0, 256.0, 1000.0};
 
 TEST(ReferenceAlbedo, WhiteMetalPassesTheWhiteFurnace) {
-    // A white metal (F = 1) reflects at most what arrives: every NDF x masking pairing,
-    // Schlick-GGX with the non-GGX NDFs included, stays at or below 1 on this grid. The
-    // Blinn-Phong and Beckmann lobes with Cook-Torrance reach 1 to rounding (1 + 3e-15) at
-    // high shininess and steep views, where G = 1 over the whole lobe and the integral is
-    // exactly integral D (v.h) dw_h / (n.v) = 1. The tolerance is the integration accuracy.
+    // A white metal (F = 1) reflects at most what arrives: every pairing of the Blinn-Phong,
+    // Beckmann and GGX NDFs with any masking term, Schlick-GGX with the non-GGX NDFs included,
+    // and GTR1 with Cook-Torrance, stays at or below 1 on this grid. The Blinn-Phong and
+    // Beckmann lobes with Cook-Torrance reach 1 to rounding (1 + 3e-15) at high shininess and
+    // steep views, where G = 1 over the whole lobe and the integral is exactly
+    // integral D (v.h) dw_h / (n.v) = 1. The tolerance is the integration accuracy. GTR1's tail
+    // is too heavy for the GGX-derived masking terms (marked as not matching it): see below.
+    const auto bounded = [](const PbrTerms& terms) {
+        return terms.ndf != Ndf::Gtr1 || terms.masking == Masking::CookTorrance;
+    };
     for (const PbrTerms& terms : allPbrTerms()) {
         for (double shininess : kFurnaceShininess) {
             for (double nDotV : kFurnaceViews) {
-                const Albedo a = directionalAlbedo(ShadingModel::Pbr, whiteMaterial(1.0, shininess),
-                                                   terms, nDotV);
+                const Albedo a = directionalAlbedo(ShadingModel::PbrCustom,
+                                                   whiteMaterial(1.0, shininess), terms, nDotV);
                 const auto where = [&] {
                     return describe(terms) + " shininess " + std::to_string(shininess) + " n.v " +
                            std::to_string(nDotV);
                 };
                 EXPECT_EQ(a.diffuse, glm::dvec3(0.0)) << where();  // (1 - M) = 0
-                EXPECT_LE(a.total().x, 1.0 + 1e-6) << where();
-                EXPECT_GT(a.total().x, 0.4) << where();  // measured minimum 0.434
+                if (bounded(terms)) {
+                    EXPECT_LE(a.total().x, 1.0 + 1e-6) << where();
+                    EXPECT_GT(a.total().x, 0.4) << where();  // measured minimum 0.434
+                }
             }
         }
-        // Sharp lobes at normal incidence lose almost nothing.
+        // Sharp lobes at normal incidence lose almost nothing; GTR1's tail, which reaches
+        // grazing half vectors at any shininess, loses 12 % to 16 % (0.84 measured with
+        // Cook-Torrance).
         const Albedo sharp =
-            directionalAlbedo(ShadingModel::Pbr, whiteMaterial(1.0, 1000.0), terms, 1.0);
-        EXPECT_GT(sharp.total().x, 0.99) << describe(terms);
+            directionalAlbedo(ShadingModel::PbrCustom, whiteMaterial(1.0, 1000.0), terms, 1.0);
+        EXPECT_GT(sharp.total().x, terms.ndf == Ndf::Gtr1 ? 0.83 : 0.99) << describe(terms);
+    }
+}
+
+TEST(ReferenceAlbedo, Gtr1WithGgxMaskingIsNotEnergyConserving) {
+    // Why smith-ggx and schlick-ggx are marked "not the matching masking function" for GTR1:
+    // with them a white metal reflects up to 2.3 times what arrives at grazing views.
+    for (const Masking masking : {Masking::SmithGgx, Masking::SchlickGgx}) {
+        const Albedo a = directionalAlbedo(ShadingModel::PbrCustom, whiteMaterial(1.0, 256.0),
+                                           {Ndf::Gtr1, masking, DiffuseTerm::Lambert}, 0.05);
+        EXPECT_GT(a.total().x, 1.5) << rowOf(masking).name;
+        EXPECT_FALSE(maskingMatches(masking, Ndf::Gtr1));
     }
 }
 
@@ -197,7 +217,7 @@ TEST(ReferenceAlbedo, SpecDielectricGainsEnergyAtGrazingViews) {
     // The spec's "pbr" terms with M = 0, c_mat = 1: Lambert (1 - F) plus a Cook-Torrance
     // lobe whose V-cavity G lets the grazing specular reflect more than the diffuse gives
     // up. Expected about 1.27 (shininess 32) and 1.49 (shininess 1000) at n.v = 0.1.
-    const PbrTerms spec;
+    const PbrTerms spec = termsOfModel(ShadingModel::Pbr, {});
     EXPECT_NEAR(directionalAlbedo(ShadingModel::Pbr, whiteMaterial(0.0, 32.0), spec, 0.1).total().x,
                 1.27, 0.01);
     EXPECT_NEAR(
@@ -267,7 +287,7 @@ TEST(ReferenceAlbedo, TableListsEveryShininessThenEveryView) {
     const std::array shininesses{4.0, 64.0};
     const MaterialParams m = whiteMaterial(0.5, 0.0);
     const std::vector<AlbedoSample> table =
-        albedoTable(ShadingModel::Pbr, m, customPbrDefaults(), nDotVs, shininesses);
+        albedoTable(ShadingModel::PbrCustom, m, PbrTerms{}, nDotVs, shininesses);
     ASSERT_EQ(table.size(), 6u);
     for (std::size_t s = 0; s < shininesses.size(); ++s) {
         for (std::size_t v = 0; v < nDotVs.size(); ++v) {
@@ -277,7 +297,7 @@ TEST(ReferenceAlbedo, TableListsEveryShininessThenEveryView) {
             MaterialParams expected = m;
             expected.shininess = shininesses[s];
             EXPECT_EQ(sample.albedo.total(),
-                      directionalAlbedo(ShadingModel::Pbr, expected, customPbrDefaults(), nDotVs[v])
+                      directionalAlbedo(ShadingModel::PbrCustom, expected, PbrTerms{}, nDotVs[v])
                           .total());
         }
     }

@@ -66,25 +66,25 @@ struct Variant {
 std::vector<Variant> allVariants() {
     std::vector<Variant> variants{{ShadingModel::BlinnPhong, {}, "BlinnPhong"}};
     for (const PbrTerms& terms : allPbrTerms()) {
-        variants.push_back({ShadingModel::Pbr, terms, "Pbr " + describe(terms)});
+        variants.push_back({ShadingModel::PbrCustom, terms, "PbrCustom " + describe(terms)});
     }
     return variants;
 }
 
 bool hasTerm(ShadingModel model, Term which) {
-    return model == ShadingModel::Pbr ||
+    return model != ShadingModel::BlinnPhong ||
            !(which == Term::D || which == Term::F || which == Term::G || which == Term::F0);
 }
 
 TEST(ReferenceModels, SpecAndCustomTermDefaults) {
-    const PbrTerms spec;
+    const PbrTerms spec = termsOfModel(ShadingModel::Pbr, PbrTerms{});
     EXPECT_EQ(spec.ndf, Ndf::BlinnPhong);
     EXPECT_EQ(spec.masking, Masking::CookTorrance);
-    EXPECT_EQ(spec.diffuse, Diffuse::Lambert);
-    const PbrTerms custom = customPbrDefaults();
+    EXPECT_EQ(spec.diffuse, DiffuseTerm::Lambert);
+    const PbrTerms custom;
     EXPECT_EQ(custom.ndf, Ndf::Ggx);
     EXPECT_EQ(custom.masking, Masking::CookTorrance);
-    EXPECT_EQ(custom.diffuse, Diffuse::Lambert);
+    EXPECT_EQ(custom.diffuse, DiffuseTerm::Lambert);
 }
 
 TEST(ReferenceModels, NoNanOrInfOnDenseGrid) {
@@ -264,8 +264,8 @@ TEST(ReferenceModels, ShadeSumsLightsAndAddsAmbientAndEmissionOnce) {
     }
 }
 
-// n = v = l: n.h = n.l = n.v = h.v = 1, so F = F0, G = 1 and every NDF is at its peak
-// (alpha_p + 2) / (2 pi).
+// n = v = l: n.h = n.l = n.v = h.v = 1, so F = F0, G = 1 and each NDF is at its peak D(1)
+// ((alpha_p + 2) / (2 pi) for Blinn-Phong, Beckmann and GGX; ReferenceNdf tests the peaks).
 TEST(ReferenceModels, HandComputedAtNormalIncidence) {
     const glm::dvec3 n(0.0, 1.0, 0.0);
     const LitPoint s = litPoint(n, n, n);
@@ -280,17 +280,59 @@ TEST(ReferenceModels, HandComputedAtNormalIncidence) {
 
     // PBR: F0 = 0.75 0.04 + 0.25 c_mat; specular D F0 / 4 = 18 / (8 pi) F0.
     const glm::dvec3 f0 = 0.75 * glm::dvec3(0.04) + 0.25 * m.diffuse;
-    const glm::dvec3 specular = 18.0 / (8.0 * kPi) * f0;
     const glm::dvec3 lambert = m.diffuse / kPi * (1.0 - f0) * 0.75;
     const glm::dvec3 burley = m.diffuse / kPi * 0.75;  // both retro-reflection factors are 1
+    EXPECT_NEAR(ndf(Ndf::Ggx, 1.0, m.shininess), 18.0 / (2.0 * kPi), 1e-13);
     for (const PbrTerms& terms : allPbrTerms()) {
+        const glm::dvec3 specular = ndf(terms.ndf, 1.0, m.shininess) / 4.0 * f0;
         const glm::dvec3 expected =
-            base + specular + (terms.diffuse == Diffuse::Lambert ? lambert : burley);
-        EXPECT_LT(
-            maxAbsDifference(shade(ShadingModel::Pbr, m, terms, s.point, s.lighting), expected),
-            1e-14)
+            base + specular + (terms.diffuse == DiffuseTerm::Lambert ? lambert : burley);
+        EXPECT_LT(maxAbsDifference(shade(ShadingModel::PbrCustom, m, terms, s.point, s.lighting),
+                                   expected),
+                  1e-14)
             << describe(terms);
     }
+}
+
+// "pbr" is the README's model, whatever terms are passed and whatever the renderer's registry
+// says: the Blinn-Phong NDF, Cook-Torrance masking, Schlick's Fresnel on h.v and Lambert
+// (1 - F)(1 - M), each written out here from the README's equations. The configuration has
+// G < 1 (v and l close together at grazing angles) and a broad lobe, so that every term matters.
+TEST(ReferenceModels, PbrIsTheReadmeModelWhateverTermsArePassed) {
+    const glm::dvec3 n(0.0, 1.0, 0.0);
+    const glm::dvec3 v = glm::normalize(glm::dvec3(0.9, 0.25, 0.1));
+    const glm::dvec3 l = glm::normalize(glm::dvec3(0.85, 0.3, -0.15));
+    const glm::dvec3 h = glm::normalize(v + l);
+    const LitPoint s = litPoint(n, v, l);
+    MaterialParams m = sampleMaterial();  // M = 0.25
+    m.shininess = 2.0;
+    const double nDotH = glm::dot(n, h), nDotV = glm::dot(n, v), nDotL = glm::dot(n, l);
+    const double hDotV = glm::dot(h, v);
+
+    const double d = (m.shininess + 2.0) / (2.0 * kPi) * std::pow(nDotH, m.shininess);
+    const double g = std::min({1.0, 2.0 * nDotH * nDotV / hDotV, 2.0 * nDotH * nDotL / hDotV});
+    ASSERT_LT(g, 0.5);
+    const glm::dvec3 f0 = (1.0 - m.metalness) * glm::dvec3(0.04) + m.metalness * m.diffuse;
+    const glm::dvec3 f = f0 + (1.0 - f0) * std::pow(1.0 - hDotV, 5.0);
+    const glm::dvec3 diffuse = m.diffuse / kPi * (1.0 - f) * (1.0 - m.metalness);
+    const glm::dvec3 specular = d * g * f / (4.0 * nDotV * nDotL);
+    const glm::dvec3 expected = m.emissive + s.lighting.ambient * m.diffuse +
+                                (diffuse + specular) * nDotL * s.lighting.lights[0].color;
+    for (const PbrTerms& passed : allPbrTerms()) {
+        EXPECT_LT(
+            maxAbsDifference(shade(ShadingModel::Pbr, m, passed, s.point, s.lighting), expected),
+            1e-14 * test_support::maxComponent(expected))
+            << describe(passed);
+    }
+    // pbr-custom with the same terms is the same model; with GGX it is not.
+    EXPECT_LT(maxAbsDifference(shade(ShadingModel::PbrCustom, m,
+                                     {Ndf::BlinnPhong, Masking::CookTorrance, DiffuseTerm::Lambert},
+                                     s.point, s.lighting),
+                               expected),
+              1e-14 * test_support::maxComponent(expected));
+    EXPECT_GT(maxAbsDifference(shade(ShadingModel::PbrCustom, m, PbrTerms{}, s.point, s.lighting),
+                               expected),
+              1e-3 * test_support::maxComponent(expected));
 }
 
 // v = n and l at 60 degrees from it in the xy-plane: n.l = 1/2, h at 30 degrees, so

@@ -20,8 +20,24 @@ using test_support::Frame;
 using test_support::tiltedNormal;
 
 constexpr double kPi = std::numbers::pi;
-constexpr std::array kNdfs{Ndf::BlinnPhong, Ndf::Beckmann, Ndf::Ggx};
-constexpr std::array kMaskings{Masking::CookTorrance, Masking::SmithGgx, Masking::SchlickGgx};
+// The NDFs that peak at 1 / (pi a^2) under the Walter correspondence (GTR1 does not).
+constexpr std::array kWalterNdfs{Ndf::BlinnPhong, Ndf::Beckmann, Ndf::Ggx};
+
+// Every term of the registry, so that a new one is tested like the others.
+std::vector<Ndf> allNdfs() {
+    std::vector<Ndf> all;
+    for (const NdfRow& row : ndfs()) {
+        all.push_back(row.id);
+    }
+    return all;
+}
+std::vector<Masking> allMaskings() {
+    std::vector<Masking> all;
+    for (const MaskingRow& row : maskings()) {
+        all.push_back(row.id);
+    }
+    return all;
+}
 
 // integral over the hemisphere of D(h) (n.h) dw_h = 2 pi integral_0^(pi/2) D(cos t) cos t sin t dt.
 // Quadrature: composite Gauss-Legendre with 32 nodes per panel on panels [0, w], [w, 2w],
@@ -41,7 +57,7 @@ double projectedNdfArea(Ndf which, double shininess) {
 
 TEST(ReferenceNdf, EachNdfIsProjectedAreaNormalised) {
     // shininess 1 .. 1000 is a = 0.82 .. 0.045; 0 and 1e4 bracket that range.
-    for (Ndf which : kNdfs) {
+    for (Ndf which : allNdfs()) {
         for (double shininess : {0.0, 1.0, 8.0, 32.0, 256.0, 1000.0, 1e4}) {
             const double area = projectedNdfArea(which, shininess);
             EXPECT_NEAR(area, 1.0, 1e-3)
@@ -58,16 +74,30 @@ TEST(ReferenceNdf, PeaksAgreeUnderTheWalterCorrespondence) {
     // With a = sqrt(2 / (alpha_p + 2)) every NDF peaks at 1 / (pi a^2) = (alpha_p + 2) / (2 pi).
     for (double shininess : {0.0, 1.0, 32.0, 1000.0}) {
         const double peak = (shininess + 2.0) / (2.0 * kPi);
-        for (Ndf which : kNdfs) {
+        for (Ndf which : kWalterNdfs) {
             EXPECT_NEAR(ndf(which, 1.0, shininess), peak, 1e-12 * peak);
         }
     }
+}
+
+TEST(ReferenceNdf, Gtr1IsContinuousThroughItsUniformLimit) {
+    // At a = 1 (alpha_p = 0) GTR1 is the uniform 1 / pi; (a^2 - 1) / ln(a^2) must approach
+    // its limit 1 without the 0 / 0 of the literal formula.
+    EXPECT_DOUBLE_EQ(ndfGtr1(0.3, 1.0), 1.0 / kPi);
+    for (double a : {1.0 - 1e-12, 1.0 - 1e-8, 1.0 - 1e-4}) {
+        const double x = a * a - 1.0;
+        const double series = (1.0 + x / 2.0 - x * x / 12.0) / (kPi * (1.0 + x * 0.09));
+        EXPECT_NEAR(ndfGtr1(0.3, a), series, 1e-12) << a;
+    }
+    // Its tail is heavier than GGX's at equal a: the point of the distribution.
+    EXPECT_GT(ndfGtr1(0.2, 0.1), ndfGgx(0.2, 0.1));
 }
 
 TEST(ReferenceNdf, ZeroBelowTheSurfaceExceptTheConstantLobe) {
     for (double nDotH : {0.0, -1e-12, -0.5, -1.0}) {
         EXPECT_EQ(ndfBeckmann(nDotH, 0.3), 0.0);
         EXPECT_EQ(ndfGgx(nDotH, 0.3), 0.0);
+        EXPECT_EQ(ndfGtr1(nDotH, 0.3), 0.0);
         EXPECT_EQ(ndfBlinnPhong(nDotH, 32.0), 0.0);
         // alpha_p = 0 with the spec's 0^0 = 1: the lobe is the constant 1 / pi.
         EXPECT_DOUBLE_EQ(ndfBlinnPhong(nDotH, 0.0), 1.0 / kPi);
@@ -81,6 +111,8 @@ TEST(ReferenceNdf, HandValues) {
     EXPECT_NEAR(ndfBeckmann(0.8, 0.5), std::exp(-2.25) / (kPi * 0.25 * 0.4096), 1e-14);
     // GGX, a = 0.5, n.h = 0.8: 0.25 / (pi (0.64 (-0.75) + 1)^2) = 0.25 / (pi 0.2704).
     EXPECT_NEAR(ndfGgx(0.8, 0.5), 0.25 / (kPi * 0.2704), 1e-14);
+    // GTR1, a = 0.5, n.h = 0.8: (0.25 - 1) / (pi ln(0.25) (1 - 0.75 0.64)) = 0.75 / (pi ln 4 0.52).
+    EXPECT_NEAR(ndfGtr1(0.8, 0.5), 0.75 / (kPi * std::log(4.0) * 0.52), 1e-14);
     EXPECT_DOUBLE_EQ(roughnessFromShininess(0.0), 1.0);
     EXPECT_DOUBLE_EQ(roughnessFromShininess(6.0), 0.5);
 }
@@ -105,7 +137,7 @@ std::vector<Dots> directionGrid() {
 
 TEST(ReferenceMasking, StaysInUnitIntervalOverDirectionGrid) {
     const std::vector<Dots> grid = directionGrid();
-    for (Masking which : kMaskings) {
+    for (Masking which : allMaskings()) {
         for (double shininess : {0.0, 1.0, 32.0, 1000.0, 1e6}) {
             for (const Dots& d : grid) {
                 const double g = masking(which, d, shininess);
@@ -121,7 +153,7 @@ TEST(ReferenceMasking, StaysInUnitIntervalOverDirectionGrid) {
 TEST(ReferenceMasking, IsOneAtNormalIncidence) {
     const glm::dvec3 n = tiltedNormal();
     const Dots d = dotProducts(n, n, n);
-    for (Masking which : kMaskings) {
+    for (Masking which : allMaskings()) {
         for (double shininess : {0.0, 1.0, 32.0, 1000.0, 1e6}) {
             EXPECT_NEAR(masking(which, d, shininess), 1.0, 1e-15);
         }

@@ -7,7 +7,7 @@
 
 #include "app/key_bindings.hpp"
 #include "app/session.hpp"
-#include "render/views.hpp"
+#include "shading/registry.hpp"
 
 namespace shadelab {
 
@@ -24,7 +24,7 @@ bool nameCombo(const char* label, const std::vector<NamedValue>& table, std::uin
                 changed = true;
             }
             if (ImGui::IsItemHovered()) {
-                ImGui::SetTooltip("%s", std::string(entry.description).c_str());
+                ImGui::SetTooltip("%s", entry.help.c_str());
             }
         }
         ImGui::EndCombo();
@@ -35,45 +35,51 @@ bool nameCombo(const char* label, const std::vector<NamedValue>& table, std::uin
 void shadingControls(const char* id, ShadingConfig& config) {
     ImGui::PushID(id);
     std::uint32_t model = std::uint32_t(config.model);
-    if (nameCombo("model", shadingModelNames(), model)) {
+    if (nameCombo("model", modelChoices(), model)) {
         config.model = ShadingModel(model);
-        if (!viewAvailable(config.view, config.model)) {
+        if (!viewOffered(config.view, config.model)) {
             config.view = viewsFor(config.model).front();
         }
     }
-    ImGui::BeginDisabled(config.model != ShadingModel::PbrCustom);
+    ImGui::BeginDisabled(!takesChosenTerms(config.model));
     const PbrTerms terms = effectiveTerms(config.model, config.terms);
     std::uint32_t ndf = std::uint32_t(terms.ndf);
     std::uint32_t masking = std::uint32_t(terms.masking);
     std::uint32_t diffuse = std::uint32_t(terms.diffuse);
-    if (nameCombo("NDF (D)", ndfNames(), ndf)) {
+    if (nameCombo("NDF (D)", ndfChoices(), ndf)) {
         config.terms.ndf = Ndf(ndf);
     }
-    if (nameCombo("masking (G)", maskingNames(), masking)) {
+    if (nameCombo("masking (G)", maskingChoices(), masking)) {
         config.terms.masking = Masking(masking);
     }
-    if (nameCombo("diffuse", diffuseNames(), diffuse)) {
+    if (nameCombo("diffuse", diffuseChoices(), diffuse)) {
         config.terms.diffuse = DiffuseTerm(diffuse);
     }
     ImGui::EndDisabled();
+    if (const std::string note = maskingMismatchNote(effectiveTerms(config.model, config.terms));
+        !note.empty()) {
+        ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.8f, 0.3f, 1.0f));
+        ImGui::TextWrapped("%s", note.c_str());
+        ImGui::PopStyleColor();
+    }
     ImGui::PopID();
 }
 
 void viewControls(Session& session) {
     ShadingConfig& shading = session.shading();
-    const ViewInfo& current = viewInfo(shading.view);
+    const ViewRow& current = rowOf(shading.view);
     if (ImGui::BeginCombo("view", std::string(current.name).c_str())) {
-        for (const std::uint32_t id : viewsFor(shading.model)) {
+        for (const View id : viewsFor(shading.model)) {
             // With a split view, a view must exist for both halves' models.
-            if (session.splitRight() && !viewAvailable(id, session.splitRight()->model)) {
+            if (session.splitRight() && !viewOffered(id, session.splitRight()->model)) {
                 continue;
             }
-            const ViewInfo& view = viewInfo(id);
+            const ViewRow& view = rowOf(id);
             if (ImGui::Selectable(std::string(view.name).c_str(), id == shading.view)) {
                 shading.view = id;
             }
             if (ImGui::IsItemHovered()) {
-                ImGui::SetTooltip("%s", std::string(view.description).c_str());
+                ImGui::SetTooltip("%s", std::string(view.help).c_str());
             }
         }
         ImGui::EndCombo();
