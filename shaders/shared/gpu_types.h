@@ -45,49 +45,8 @@ using mat4 = glm::mat4;
 #define SL_CONSTANT_INDEX_TEXTURES 16
 #define SL_SPEC_ENCODE_SRGB 0  // output pass: 1 when the target format is UNORM, not SRGB
 
-#define SL_NDF_BLINN_PHONG 0
-#define SL_NDF_BECKMANN 1
-#define SL_NDF_GGX 2
-#define SL_MASKING_COOK_TORRANCE 0
-#define SL_MASKING_SMITH_GGX 1
-#define SL_MASKING_SCHLICK_GGX 2
-#define SL_DIFFUSE_LAMBERT 0
-#define SL_DIFFUSE_BURLEY 1
-
-// ---- Views: what the scene pass writes (SL_SPEC_VIEW) -------------------------------------
-// Vector views write raw world-space components (red = x); term views write the term's
-// value for light 0. The host's view table (src/render/views.cpp) names each one.
-#define SL_VIEW_FINAL 0
-#define SL_VIEW_NORMAL 1
-#define SL_VIEW_VIEW_DIR 2
-#define SL_VIEW_LIGHT_DIR 3
-#define SL_VIEW_POSITION 4
-#define SL_VIEW_HALF_DIR 5
-// Terms of light 0's contribution (and the per-scene ambient / emission):
-#define SL_VIEW_AMBIENT 6
-#define SL_VIEW_EMISSIVE 7
-#define SL_VIEW_DIFFUSE 8
-#define SL_VIEW_SPECULAR 9
-#define SL_VIEW_N_DOT_L 10
-#define SL_VIEW_N_DOT_H 11
-#define SL_VIEW_N_DOT_V 12
-#define SL_VIEW_H_DOT_V 13
-// Microfacet terms (PBR models only):
-#define SL_VIEW_D 14
-#define SL_VIEW_F 15
-#define SL_VIEW_G 16
-#define SL_VIEW_F0 17
-// Inputs of the textured materials (texture maps already applied):
-#define SL_VIEW_UV 18                // texture coordinate 0 (u, v, 0)
-#define SL_VIEW_BASE_COLOR 19        // c_diff / c_mat after base-colour map and vertex colour
-#define SL_VIEW_METALNESS 20         // M
-#define SL_VIEW_ROUGHNESS 21         // roughness a = sqrt(2 / (alpha_p + 2))
-#define SL_VIEW_SHININESS 22         // alpha_p
-#define SL_VIEW_OCCLUSION 23         // ambient occlusion factor 1 + strength (texel - 1)
-#define SL_VIEW_ALPHA 24             // opacity
-#define SL_VIEW_TANGENT 25           // unit tangent T of the shading frame
-#define SL_VIEW_BITANGENT 26         // unit bitangent B of the shading frame
-#define SL_VIEW_GEOMETRIC_NORMAL 27  // interpolated vertex normal (before normal mapping)
+// Their values (SL_VIEW_*, SL_NDF_*, SL_MASKING_*, SL_DIFFUSE_*) are generated from the
+// shading registry (src/shading/registry.cpp) into shaders/generated/shading_vocabulary.glsl.
 
 // ---- Limits ------------------------------------------------------------------------------
 #define SL_MAX_LIGHTS 1024

@@ -8,6 +8,7 @@
 
 #include "app/commands.hpp"
 #include "app/context_options.hpp"
+#include "app/frame_clock.hpp"
 #include "app/scene_switch.hpp"
 #include "app/screenshot.hpp"
 #include "app/session.hpp"
@@ -18,7 +19,7 @@
 #include "render/frame_loop.hpp"
 #include "render/renderer.hpp"
 #include "render/swapchain.hpp"
-#include "render/views.hpp"
+#include "shading/registry.hpp"
 #include "vk/context.hpp"
 
 namespace shadelab {
@@ -34,7 +35,7 @@ std::string titleFor(const Session& session, double fps) {
     char buffer[384];
     std::snprintf(buffer, sizeof(buffer), "shadelab - %s - %s - view %s - %zu light%s%s - %.0f fps",
                   session.scene().name.c_str(), model.c_str(),
-                  std::string(viewInfo(session.shading().view).name).c_str(), lights,
+                  std::string(rowOf(session.shading().view).name).c_str(), lights,
                   lights == 1 ? "" : "s", session.animating() ? "" : " (paused)", fps);
     return buffer;
 }
@@ -92,11 +93,10 @@ void view(const ViewCommand& command, const std::shared_ptr<vk::ValidationLog>& 
         Window::pollEvents();
         const auto now = Clock::now();
         const double frameMs = std::chrono::duration<double, std::milli>(now - last).count();
-        // Clamp long stalls (window drag, breakpoint) so the camera does not jump.
-        const float seconds = std::min(float(frameMs / 1000.0), 0.25f);
         last = now;
         stats.addFrame(frameMs);
-        input.update(seconds);
+        // The camera's step is capped after a stall, the animation's is not (frame_clock.hpp).
+        input.update(frameStep(frameMs / 1000.0));
 
         const VkExtent2D size = window.framebufferSize();
         if (size.width == 0 || size.height == 0) {

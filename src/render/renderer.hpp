@@ -75,7 +75,7 @@ class Renderer {
         VkDescriptorSet set = VK_NULL_HANDLE;
     };
     // The last member: blended (alpha BLEND materials) or not.
-    using PipelineKey = std::tuple<ShadingModel, std::uint32_t, Ndf, Masking, DiffuseTerm, bool>;
+    using PipelineKey = std::tuple<ShadingModel, View, Ndf, Masking, DiffuseTerm, bool>;
 
     void sortDraws(const glm::vec3& camera);
     void recordDraws(VkCommandBuffer commands, std::size_t begin, std::size_t end) const;

@@ -17,20 +17,16 @@ Unique<VkShaderModule> createShaderModule(const Context& context,
                                           std::span<const std::uint32_t> spirv,
                                           const std::string& name);
 
-enum class VertexInput {
-    None,  // fullscreen passes generate their vertices
-    Mesh,  // one interleaved vertex buffer: GraphicsPipelineDesc::vertexStride, vertexAttributes
-};
-
 struct GraphicsPipelineDesc {
     VkPipelineLayout layout = VK_NULL_HANDLE;
     VkShaderModule vertexShader = VK_NULL_HANDLE;
     VkShaderModule fragmentShader = VK_NULL_HANDLE;
     // Fragment-stage specialization constants: constant_id i gets value i of this list.
     std::vector<std::uint32_t> fragmentConstants;
-    VertexInput vertexInput = VertexInput::None;
-    std::uint32_t vertexStride = 0;
-    std::vector<VkVertexInputAttributeDescription> vertexAttributes;  // all of binding 0
+    // The vertex layout, as the caller's vertex type defines it; empty for passes that
+    // generate their vertices (fullscreen triangles).
+    std::vector<VkVertexInputBindingDescription> vertexBindings;
+    std::vector<VkVertexInputAttributeDescription> vertexAttributes;
     // Straight-alpha blending over the colour target (src a, 1 - src a), with depth test but
     // no depth writes: for transparent surfaces drawn after the opaque ones.
     bool alphaBlend = false;

@@ -16,6 +16,7 @@
 #include "render/headless.hpp"
 #include "shading/conversions.hpp"
 #include "shading/models.hpp"
+#include "shading/registry.hpp"
 #include "shading/textures.hpp"
 #include "shared/gpu_types.h"
 #include "test_scenes.hpp"
@@ -93,11 +94,11 @@ class TexturedShading : public GpuTest {
             std::make_unique<HeadlessRenderer>(context(), scene_, VkExtent2D{kWidth, kHeight});
     }
 
-    FrameInput input(ShadingModel model, std::uint32_t view) const {
+    FrameInput input(ShadingModel model, View view) const {
         return makeInput(camera_, kAspect, lights_, {model, view, {}}, ambient_);
     }
 
-    FrameImages render(ShadingModel model, std::uint32_t view) {
+    FrameImages render(ShadingModel model, View view) {
         return renderer_->render(input(model, view));
     }
 
@@ -106,7 +107,7 @@ class TexturedShading : public GpuTest {
     int forEachTexturedPixel(
         ShadingModel model,
         const std::function<void(std::uint32_t, std::uint32_t, const glm::dvec2&)>& check) {
-        const FrameImages uvs = render(model, SL_VIEW_UV);
+        const FrameImages uvs = render(model, View::Uv);
         int checked = 0;
         for (std::uint32_t y = 0; y < kHeight; ++y) {
             for (std::uint32_t x = 0; x < kWidth; ++x) {
@@ -187,7 +188,7 @@ Scene texturedQuadScene(bool srgbColours = true) {
 
 TEST_F(TexturedShading, UvViewIsTheInterpolatedTextureCoordinate) {
     build(texturedQuadScene());
-    const FrameImages uvs = render(ShadingModel::BlinnPhong, SL_VIEW_UV);
+    const FrameImages uvs = render(ShadingModel::BlinnPhong, View::Uv);
     const glm::mat4 viewProjection = camera_.projection(kAspect) * camera_.view();
     double worst = 0.0;
     int pixels = 0;
@@ -214,7 +215,7 @@ TEST_F(TexturedShading, BaseColorViewIsFactorTimesTheTexelTheReferenceLooksUp) {
         SCOPED_TRACE(srgb ? "sRGB texture" : "linear texture");
         build(texturedQuadScene(srgb));
         const Material& material = scene_.materials[0];
-        const FrameImages shown = render(ShadingModel::BlinnPhong, SL_VIEW_BASE_COLOR);
+        const FrameImages shown = render(ShadingModel::BlinnPhong, View::BaseColor);
         double worstRelative = 0.0;
         std::set<std::uint32_t> texelsSeen;
         const int checked = forEachTexturedPixel(
@@ -245,10 +246,10 @@ TEST_F(TexturedShading, FinalImageMatchesTheReferenceFedWithItsOwnTexels) {
     build(texturedQuadScene(false));
     const Material& material = scene_.materials[0];
     for (const auto model : {ShadingModel::BlinnPhong, ShadingModel::Pbr}) {
-        const FrameImages positions = render(model, SL_VIEW_POSITION);
-        const FrameImages normals = render(model, SL_VIEW_NORMAL);
-        const FrameImages shaded = render(model, SL_VIEW_FINAL);
-        const FrameInput frame = input(model, SL_VIEW_FINAL);
+        const FrameImages positions = render(model, View::Position);
+        const FrameImages normals = render(model, View::Normal);
+        const FrameImages shaded = render(model, View::Final);
+        const FrameInput frame = input(model, View::Final);
         reference::SceneLighting lighting;
         lighting.camera = glm::dvec3(frame.cameraPosition);
         lighting.ambient = glm::dvec3(frame.ambient);
@@ -257,28 +258,26 @@ TEST_F(TexturedShading, FinalImageMatchesTheReferenceFedWithItsOwnTexels) {
         }
         int failures = 0;
         std::string first;
-        const int checked = forEachTexturedPixel(
-            model, [&](std::uint32_t x, std::uint32_t y, const glm::dvec2& uv) {
-                const reference::TexturedInputs inputs = reference::applyTextures(
-                    material, reference::lookUpTexels(scene_, material, uv));
-                reference::ShadingPoint point{rgb(positions, x, y), rgb(normals, x, y)};
-                const glm::dvec3 want =
-                    reference::shade(reference::toReference(model), inputs.params,
-                                     reference::toReference(model, {}), point, lighting);
-                const glm::dvec3 got = rgb(shaded, x, y);
-                for (int c = 0; c < 3; ++c) {
-                    const double error = std::abs(got[c] - want[c]);
-                    if (!(error <= kTolerance.absolute + kTolerance.relative * std::abs(want[c]))) {
-                        if (failures++ == 0) {
-                            first = "pixel " + std::to_string(x) + "," + std::to_string(y) +
-                                    ": gpu " + vectorText(got) + " reference " + vectorText(want);
-                        }
+        const int checked = forEachTexturedPixel(model, [&](std::uint32_t x, std::uint32_t y,
+                                                            const glm::dvec2& uv) {
+            const reference::TexturedInputs inputs =
+                reference::applyTextures(material, reference::lookUpTexels(scene_, material, uv));
+            reference::ShadingPoint point{rgb(positions, x, y), rgb(normals, x, y)};
+            const glm::dvec3 want =
+                reference::shade(model, inputs.params, effectiveTerms(model, {}), point, lighting);
+            const glm::dvec3 got = rgb(shaded, x, y);
+            for (int c = 0; c < 3; ++c) {
+                const double error = std::abs(got[c] - want[c]);
+                if (!(error <= kTolerance.absolute + kTolerance.relative * std::abs(want[c]))) {
+                    if (failures++ == 0) {
+                        first = "pixel " + std::to_string(x) + "," + std::to_string(y) + ": gpu " +
+                                vectorText(got) + " reference " + vectorText(want);
                     }
                 }
-            });
+            }
+        });
         EXPECT_GT(checked, 2500);
-        EXPECT_EQ(failures, 0) << nameOf(shadingModelNames(), std::uint32_t(model)) << ": "
-                               << first;
+        EXPECT_EQ(failures, 0) << rowOf(model).name << ": " << first;
     }
 }
 
@@ -327,11 +326,11 @@ TEST_F(TexturedShading, MirroredUvsShadeTheNormalMapMirrored) {
             reference::perturbedNormal(n, glm::dvec3(-1.0, 0.0, 0.0), b, texel, 0.8);
         ASSERT_GT(std::abs(leftNormal.x), 0.2);  // the tilt is visible
 
-        const FrameImages positions = render(ShadingModel::BlinnPhong, SL_VIEW_POSITION);
-        const FrameImages normals = render(ShadingModel::BlinnPhong, SL_VIEW_NORMAL);
-        const FrameImages tangents = render(ShadingModel::BlinnPhong, SL_VIEW_TANGENT);
-        const FrameImages bitangents = render(ShadingModel::BlinnPhong, SL_VIEW_BITANGENT);
-        const FrameImages geometric = render(ShadingModel::BlinnPhong, SL_VIEW_GEOMETRIC_NORMAL);
+        const FrameImages positions = render(ShadingModel::BlinnPhong, View::Position);
+        const FrameImages normals = render(ShadingModel::BlinnPhong, View::Normal);
+        const FrameImages tangents = render(ShadingModel::BlinnPhong, View::Tangent);
+        const FrameImages bitangents = render(ShadingModel::BlinnPhong, View::Bitangent);
+        const FrameImages geometric = render(ShadingModel::BlinnPhong, View::GeometricNormal);
         double worst = 0.0;
         int leftPixels = 0;
         int rightPixels = 0;
@@ -374,7 +373,7 @@ TEST_F(TexturedShading, AlphaMaskDiscardsTexelsBelowTheCutoff) {
     addQuad(scene, {});
     build(scene);
 
-    const FrameImages positions = render(ShadingModel::BlinnPhong, SL_VIEW_POSITION);
+    const FrameImages positions = render(ShadingModel::BlinnPhong, View::Position);
     const glm::mat4 viewProjection = camera_.projection(kAspect) * camera_.view();
     int kept = 0;
     int discarded = 0;
@@ -437,8 +436,8 @@ TEST_F(TexturedShading, AlphaBlendMixesTheReferenceColoursOfBothSurfaces) {
         }
         build(scene);
 
-        const FrameImages shaded = render(ShadingModel::BlinnPhong, SL_VIEW_FINAL);
-        const FrameInput frame = input(ShadingModel::BlinnPhong, SL_VIEW_FINAL);
+        const FrameImages shaded = render(ShadingModel::BlinnPhong, View::Final);
+        const FrameInput frame = input(ShadingModel::BlinnPhong, View::Final);
         const glm::mat4 viewProjection = frame.viewProjection;
         reference::SceneLighting lighting;
         lighting.camera = glm::dvec3(frame.cameraPosition);
@@ -447,9 +446,8 @@ TEST_F(TexturedShading, AlphaBlendMixesTheReferenceColoursOfBothSurfaces) {
             lighting.lights.push_back({glm::dvec3(light.position), glm::dvec3(light.color)});
         }
         const auto radiance = [&](const Material& material, const glm::dvec3& p) {
-            return reference::shade(reference::ShadingModel::BlinnPhong,
-                                    reference::toReference(material), {},
-                                    {p, glm::dvec3(0.0, 0.0, 1.0)}, lighting);
+            return reference::shade(ShadingModel::BlinnPhong, reference::toReference(material),
+                                    PbrTerms{}, {p, glm::dvec3(0.0, 0.0, 1.0)}, lighting);
         };
         int blended = 0;
         double worst = 0.0;
@@ -492,9 +490,8 @@ TEST_F(TexturedShading, SingleSidedBackFacesAreCulledDoubleSidedOnesFaceTheViewe
         build(singleQuad(doubleSided));
         for (const float side : {1.0f, -1.0f}) {
             camera_ = makeCamera({0.0f, 0.0f, 3.2f * side}, {0.0f, 0.0f, 0.0f});
-            const FrameImages normals = render(ShadingModel::BlinnPhong, SL_VIEW_NORMAL);
-            const FrameImages geometric =
-                render(ShadingModel::BlinnPhong, SL_VIEW_GEOMETRIC_NORMAL);
+            const FrameImages normals = render(ShadingModel::BlinnPhong, View::Normal);
+            const FrameImages geometric = render(ShadingModel::BlinnPhong, View::GeometricNormal);
             int pixels = 0;
             double worst = 0.0;
             for (std::uint32_t y = 0; y < kHeight; ++y) {
