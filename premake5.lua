@@ -72,6 +72,10 @@ if generating then
                 error(("shadelab: lib%s not found; apt-get install %s"):format(table.unpack(dependency)), 0)
             end
         end
+        -- glslang ships static libraries only; its header stands for the package
+        if not os.findheader("glslang/Public/ShaderLang.h") then
+            error("shadelab: glslang not found; apt-get install glslang-dev", 0)
+        end
         if not os.pathsearch("glslc", os.getenv("PATH")) then
             error("shadelab: glslc not found; apt-get install glslc", 0)
         end
@@ -131,22 +135,56 @@ workspace "shadelab"
 local function link_shadelab_core()
     links { "shadelab_core", "imgui_backends", "volk" }
     filter "system:not windows"
-        links { "imgui", "glfw", "tinyobjloader", "meshoptimizer", "stb", "dl", "pthread" }
+        links { "imgui", "glfw", "tinyobjloader", "meshoptimizer", "stb",
+              -- the run-time GLSL compiler (cmake/Dependencies.cmake), in link order
+              "SPIRV", "glslang-default-resource-limits", "glslang", "MachineIndependent",
+              "OSDependent", "HLSL", "OGLCompiler", "GenericCodeGen", "SPVRemapper",
+              "SPIRV-Tools-opt", "SPIRV-Tools", "dl", "pthread" }
     filter "system:windows"
-        links { "imgui", "glfw3", "tinyobjloader", "meshoptimizer" }
+        links { "imgui", "glfw3", "tinyobjloader", "meshoptimizer", "SPIRV",
+                "glslang-default-resource-limits", "glslang", "MachineIndependent", "OSDependent",
+                "GenericCodeGen", "SPIRV-Tools-opt", "SPIRV-Tools" }
+        libdirs { vulkan_sdk .. "/Lib" } -- the Vulkan SDK's glslang and SPIRV-Tools libraries
     filter {}
+end
+
+-- The shader table (shaders/shader_modules.hpp) is the one list of shaders: its file names, one
+-- row per line, as cmake/Shaders.cmake reads them; and the C++ that embeds their SPIR-V in table
+-- order, as shadelab_write_embedded_shader_list writes it.
+local shader_files = {}
+for row in io.lines(root .. "/shaders/shader_modules.hpp") do
+    local file = row:match('^%s*ShaderModuleInfo{"([^"]+)", ShaderStage::')
+    if file then
+        table.insert(shader_files, "shaders/" .. file)
+    end
+end
+if #shader_files == 0 then
+    error("shadelab: no shader rows found in shaders/shader_modules.hpp", 0)
+end
+if generating then
+    local text = "// Generated from shaders/shader_modules.hpp by premake5.lua.\n"
+    local names = {}
+    for index, file in ipairs(shader_files) do
+        local name = "kSpirv" .. (index - 1)
+        text = text .. "const std::uint32_t " .. name .. "[] =\n#include \"" .. path.getname(file)
+            .. ".spv.inc\"\n    ;\n"
+        table.insert(names, name)
+    end
+    text = text .. "const std::span<const std::uint32_t> kEmbeddedSpirv[] = {" .. table.concat(names, ", ") .. "};\n"
+    os.mkdir(generated)
+    os.writefile_ifnotequal(text, generated .. "/embedded_shader_list.inc")
 end
 
 -- The sources shadelab_core includes or compiles that the build generates, in a project of its
 -- own that is finished before shadelab_core starts (make -j included): git_commit.cpp, and every
--- shaders/*.vert and *.frag compiled to a C initializer list with CMake's glslc flags
+-- shader of the table compiled to a C initializer list with CMake's glslc flags
 -- (cmake/Shaders.cmake). The depfile is written as CMake's is, but premake's generators do not
 -- read depfiles: every shader lists every included file as an input instead.
 project "generated"
     kind "Utility"
     location "build/premake"
     prebuildcommands { '"' .. _PREMAKE_COMMAND .. '" --file="' .. _MAIN_SCRIPT .. '" shadelab-git-commit' }
-    files { "shaders/*.vert", "shaders/*.frag" }
+    files(shader_files)
 
     filter "files:**.vert or **.frag"
         buildmessage "glslc %{file.name}"

@@ -7,6 +7,19 @@ find_package(tinyobjloader REQUIRED)
 find_package(meshoptimizer REQUIRED)
 find_package(Threads REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+# The run-time GLSL compiler of --shader-dir: glslang (the front end inside glslc) and the
+# SPIRV-Tools optimiser, as static libraries, in link order: glslang's SPIR-V back end and
+# default limits, glslang, SPIRV-Tools. (Debian's libshaderc.so cannot be used: it leaves
+# glslang's symbols for the program to define, and was built against glslang 11, while
+# glslang-dev is 12.)
+pkg_check_modules(GLSLANG REQUIRED IMPORTED_TARGET glslang)
+pkg_check_modules(SPIRV_TOOLS REQUIRED IMPORTED_TARGET SPIRV-Tools)
+find_library(GLSLANG_SPIRV_LIBRARY NAMES libSPIRV.a SPIRV REQUIRED)
+find_library(GLSLANG_RESOURCE_LIMITS_LIBRARY NAMES libglslang-default-resource-limits.a
+             glslang-default-resource-limits REQUIRED)
+add_library(glsl_compiler INTERFACE)
+target_link_libraries(glsl_compiler INTERFACE ${GLSLANG_SPIRV_LIBRARY}
+    ${GLSLANG_RESOURCE_LIMITS_LIBRARY} PkgConfig::GLSLANG PkgConfig::SPIRV_TOOLS)
 
 find_path(VOLK_INCLUDE_DIR volk.h REQUIRED)
 find_path(CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)

@@ -1,58 +1,20 @@
 // Embeds the SPIR-V that glslc wrote as C initializer lists (-mfmt=c) at build time.
 #include "embedded_shaders.hpp"
 
+#include <iterator>
+
 namespace shadelab::shaders {
 
 namespace {
-const std::uint32_t kBlinnPhongVert[] =
-#include "BlinnPhong.vert.spv.inc"
-    ;
-const std::uint32_t kBlinnPhongFrag[] =
-#include "BlinnPhong.frag.spv.inc"
-    ;
-const std::uint32_t kPbrVert[] =
-#include "PBR.vert.spv.inc"
-    ;
-const std::uint32_t kPbrFrag[] =
-#include "PBR.frag.spv.inc"
-    ;
-const std::uint32_t kFullscreenVert[] =
-#include "fullscreen.vert.spv.inc"
-    ;
-const std::uint32_t kOutputFrag[] =
-#include "output.frag.spv.inc"
-    ;
-const std::uint32_t kLightMarkerVert[] =
-#include "light_marker.vert.spv.inc"
-    ;
-const std::uint32_t kLightMarkerFrag[] =
-#include "light_marker.frag.spv.inc"
-    ;
+// Written by the build from kShaderModules: kEmbeddedSpirv, one entry per row, in table order.
+#include "embedded_shader_list.inc"
+
+static_assert(std::size(kEmbeddedSpirv) == kShaderModuleCount,
+              "the build's list of embedded shaders must be generated from kShaderModules");
 }  // namespace
 
-std::span<const std::uint32_t> blinnPhongVert() {
-    return kBlinnPhongVert;
-}
-std::span<const std::uint32_t> blinnPhongFrag() {
-    return kBlinnPhongFrag;
-}
-std::span<const std::uint32_t> pbrVert() {
-    return kPbrVert;
-}
-std::span<const std::uint32_t> pbrFrag() {
-    return kPbrFrag;
-}
-std::span<const std::uint32_t> fullscreenVert() {
-    return kFullscreenVert;
-}
-std::span<const std::uint32_t> outputFrag() {
-    return kOutputFrag;
-}
-std::span<const std::uint32_t> lightMarkerVert() {
-    return kLightMarkerVert;
-}
-std::span<const std::uint32_t> lightMarkerFrag() {
-    return kLightMarkerFrag;
+std::span<const std::uint32_t> embeddedSpirv(ShaderId id) {
+    return kEmbeddedSpirv[id.index];
 }
 
 }  // namespace shadelab::shaders

@@ -3,16 +3,11 @@
 #include <cstdint>
 #include <span>
 
+#include "shader_modules.hpp"
+
 namespace shadelab::shaders {
 
-// SPIR-V of each shader stage, compiled at build time and linked into the binary.
-std::span<const std::uint32_t> blinnPhongVert();
-std::span<const std::uint32_t> blinnPhongFrag();
-std::span<const std::uint32_t> pbrVert();
-std::span<const std::uint32_t> pbrFrag();
-std::span<const std::uint32_t> fullscreenVert();
-std::span<const std::uint32_t> outputFrag();
-std::span<const std::uint32_t> lightMarkerVert();
-std::span<const std::uint32_t> lightMarkerFrag();
+// SPIR-V of a row of kShaderModules, compiled at build time and linked into the binary.
+std::span<const std::uint32_t> embeddedSpirv(ShaderId id);
 
 }  // namespace shadelab::shaders

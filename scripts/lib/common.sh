@@ -8,7 +8,7 @@ SHADELAB_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 SHADELAB_PACKAGES=(
     build-essential cmake ninja-build pkg-config git
     libvulkan-dev libvulkan-volk-dev vulkan-validationlayers mesa-vulkan-drivers vulkan-tools
-    glslc spirv-tools
+    glslc spirv-tools glslang-dev
     libglfw3-dev libglm-dev libtinyobjloader-dev libstb-dev libimgui-dev
     libmeshoptimizer-dev libcli11-dev libgtest-dev
     xvfb xauth xdotool x11-utils

@@ -110,10 +110,12 @@ void bench(const BenchCommand& command, const std::shared_ptr<vk::ValidationLog>
     if (!command.json.empty()) {
         jsonFile.emplace(command.json);
     }
+    const ShaderCode shaders = shaderCodeFor(command.scene.shaderDir);  // errors before the device
     const vk::Context context(contextOptionsFor(command.device, log));
     Session session(command.scene);
     const VkExtent2D extent{command.size.width, command.size.height};
-    HeadlessRenderer headless(context, session.scene(), extent, command.scene.hdrPrecision);
+    HeadlessRenderer headless(context, session.scene(), extent, command.scene.hdrPrecision,
+                              shaders);
     const float aspect = float(extent.width) / float(extent.height);
 
     using Clock = std::chrono::steady_clock;

@@ -38,6 +38,7 @@ struct SceneOptions {
     bool animate = true;                    // false: lights stay at their start positions
     bool lightMarkers = false;              // draw a dot at each active light
     HdrPrecision hdrPrecision = HdrPrecision::Float32;  // --hdr-format
+    std::filesystem::path shaderDir;  // --shader-dir: GLSL compiled at run time; empty: built in
     glm::vec3 background{0.015f, 0.015f, 0.02f};
 };
 

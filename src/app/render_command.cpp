@@ -25,11 +25,13 @@ bool hasExtension(const std::filesystem::path& path, const char* extension) {
 void render(const RenderCommand& command, const std::shared_ptr<vk::ValidationLog>& log) {
     using Clock = std::chrono::steady_clock;
     const auto start = Clock::now();
+    const ShaderCode shaders = shaderCodeFor(command.scene.shaderDir);  // errors before the device
     const vk::Context context(contextOptionsFor(command.device, log));
 
     Session session(command.scene);
     const VkExtent2D extent{command.size.width, command.size.height};
-    HeadlessRenderer renderer(context, session.scene(), extent, command.scene.hdrPrecision);
+    HeadlessRenderer renderer(context, session.scene(), extent, command.scene.hdrPrecision,
+                              shaders);
     // Frame i shows animation time T (i + 1) / N; the last frame is exactly T, so the image
     // does not depend on how many frames led up to it.
     const SceneOptions& options = command.scene;

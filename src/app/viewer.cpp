@@ -11,6 +11,7 @@
 #include "app/scene_switch.hpp"
 #include "app/screenshot.hpp"
 #include "app/session.hpp"
+#include "app/shader_reloader.hpp"
 #include "app/ui/control_panel.hpp"
 #include "app/ui/ui_layer.hpp"
 #include "app/viewer_input.hpp"
@@ -19,6 +20,7 @@
 #include "render/renderer.hpp"
 #include "render/swapchain.hpp"
 #include "render/views.hpp"
+#include "util/printable.hpp"
 #include "vk/context.hpp"
 
 namespace shadelab {
@@ -56,7 +58,31 @@ class FrameStats {
     ViewerStats stats_;
 };
 
+// Swaps in the shaders of a live edit, or reports why it failed (the last good ones stay).
+void applyShaderUpdate(ShaderReloader::Update& update, Renderer& renderer, PanelState& panel) {
+    panel.shaderErrors = update.errors;
+    if (!update.errors.empty()) {
+        for (const std::string& error : update.errors) {
+            std::fprintf(stderr, "shadelab: %s\n", printableLine(error).c_str());
+        }
+        std::fflush(stderr);
+        return;
+    }
+    renderer.replaceShaders(update.replacements);
+    std::string files;
+    for (const std::string& file : update.files) {
+        files += (files.empty() ? "" : ", ") + file;
+    }
+    std::printf("shadelab: shaders reloaded: %s\n", printableLine(files).c_str());
+    std::fflush(stdout);
+}
+
 void view(const ViewCommand& command, const std::shared_ptr<vk::ValidationLog>& log) {
+    // Shader errors at start end the program before a window opens, as in a headless render.
+    std::optional<ShaderReloader> reloader;
+    if (!command.scene.shaderDir.empty()) {
+        reloader.emplace(command.scene.shaderDir);
+    }
     Window window(int(command.size.width), int(command.size.height), "shadelab");
     vk::ContextOptions contextOptions = contextOptionsFor(command.device, log);
     contextOptions.instanceExtensions = Window::requiredInstanceExtensions();
@@ -68,9 +94,11 @@ void view(const ViewCommand& command, const std::shared_ptr<vk::ValidationLog>& 
     Session session(command.scene);
     Swapchain swapchain(
         context, [&] { return window.framebufferSize(); }, command.vsync);
-    Renderer renderer(context, session.scene(), swapchain.format(), command.scene.hdrPrecision);
+    Renderer renderer(context, session.scene(), swapchain.format(), command.scene.hdrPrecision,
+                      reloader ? reloader->initialCode() : embeddedShaderCode());
     FrameLoop frames(context);
     PanelState panel;
+    panel.shaderDir = command.scene.shaderDir.string();
     ViewerInput input(window, session, panel);
     // The window's callbacks first: the UI's GLFW backend chains to them.
     window.setCallbacks(input.callbacks([&] { swapchain.invalidate(); }));
@@ -102,6 +130,12 @@ void view(const ViewCommand& command, const std::shared_ptr<vk::ValidationLog>& 
         if (size.width == 0 || size.height == 0) {
             Window::waitEvents(0.1);  // minimized: nothing to draw into
             continue;
+        }
+        // A frame boundary: shaders saved since the last frame are swapped in here.
+        if (reloader) {
+            if (auto update = reloader->poll(now)) {
+                applyShaderUpdate(*update, renderer, panel);
+            }
         }
         const FrameLoop::Frame frame = frames.begin();
         if (const auto gpu = renderer.collectGpuTimes(frame.slot)) {

@@ -55,6 +55,7 @@ struct SceneTexts {
     std::string split;
     std::string splitAt = "0.5";
     std::string hdrFormat = "rgba32f";
+    std::string shaderDir;
     TermTexts terms;
 };
 
@@ -162,6 +163,9 @@ void addSceneOptions(CLI::App* command, SceneTexts& texts) {
     command->add_option("--hdr-format", texts.hdrFormat,
                         "the scene pass's target: rgba32f (exact), or rgba16f (half the bytes "
                         "per pixel; PFM values rounded to half precision)");
+    command->add_option("--shader-dir", texts.shaderDir,
+                        "compile the GLSL shaders of this folder at start (the viewer: again "
+                        "whenever one is saved) instead of using the built-in SPIR-V");
 }
 
 // "MODEL[:NDF[:MASKING[:DIFFUSE]]]" of --split.
@@ -256,6 +260,7 @@ SceneOptions toSceneOptions(const SceneTexts& texts, bool markersByDefault) {
             parseSplitPart(texts.split, texts.split.substr(comma + 1), options.shading.view);
     }
     options.splitPosition = float(parseNumber("--split-at", texts.splitAt, 0.0, 1.0));
+    options.shaderDir = texts.shaderDir;
     if (texts.hdrFormat == "rgba16f") {
         options.hdrPrecision = HdrPrecision::Float16;
     } else if (texts.hdrFormat != "rgba32f") {

@@ -7,9 +7,10 @@
 namespace shadelab {
 
 HeadlessRenderer::HeadlessRenderer(const vk::Context& context, const Scene& scene,
-                                   VkExtent2D extent, HdrPrecision precision)
+                                   VkExtent2D extent, HdrPrecision precision,
+                                   const ShaderCode& code)
     : context_(context),
-      renderer_(context, scene, OffscreenTarget::kFormat, precision),
+      renderer_(context, scene, OffscreenTarget::kFormat, precision, code),
       target_(context, extent, precision),
       frames_(context) {}
 

@@ -14,7 +14,8 @@ namespace shadelab {
 class HeadlessRenderer {
   public:
     HeadlessRenderer(const vk::Context& context, const Scene& scene, VkExtent2D extent,
-                     HdrPrecision precision = HdrPrecision::Float32);
+                     HdrPrecision precision = HdrPrecision::Float32,
+                     const ShaderCode& code = embeddedShaderCode());
 
     // What happened in one frame, for benchmarks.
     struct FrameReport {

@@ -7,7 +7,6 @@
 #include <cstring>
 #include <string>
 
-#include "embedded_shaders.hpp"
 #include "shared/gpu_types.h"
 #include "vk/barriers.hpp"
 #include "vk/check.hpp"
@@ -27,6 +26,14 @@ bool isSrgb(VkFormat format) {
            format == VK_FORMAT_A8B8G8R8_SRGB_PACK32;
 }
 
+// The scene pass's shader modules: Blinn-Phong's, or PBR's (pbr and pbr-custom).
+shaders::ShaderId sceneVertexShader(bool blinnPhong) {
+    return blinnPhong ? shaders::shaderId("BlinnPhong.vert") : shaders::shaderId("PBR.vert");
+}
+shaders::ShaderId sceneFragmentShader(bool blinnPhong) {
+    return blinnPhong ? shaders::shaderId("BlinnPhong.frag") : shaders::shaderId("PBR.frag");
+}
+
 }  // namespace
 
 namespace {
@@ -40,7 +47,7 @@ GpuScene timedUpload(const vk::Context& context, const Scene& scene, double& mil
 }  // namespace
 
 Renderer::Renderer(const vk::Context& context, const Scene& scene, VkFormat outputFormat,
-                   HdrPrecision precision)
+                   HdrPrecision precision, const ShaderCode& code)
     : context_(context),
       outputFormat_(outputFormat),
       precision_(precision),
@@ -54,16 +61,10 @@ Renderer::Renderer(const vk::Context& context, const Scene& scene, VkFormat outp
     VK_CHECK(vkCreatePipelineCache(device, &cacheInfo, nullptr, &cache));
     pipelineCache_ = {device, cache};
 
-    blinnPhongVert_ = vk::createShaderModule(context, shaders::blinnPhongVert(), "BlinnPhong.vert");
-    blinnPhongFrag_ = vk::createShaderModule(context, shaders::blinnPhongFrag(), "BlinnPhong.frag");
-    pbrVert_ = vk::createShaderModule(context, shaders::pbrVert(), "PBR.vert");
-    pbrFrag_ = vk::createShaderModule(context, shaders::pbrFrag(), "PBR.frag");
-    fullscreenVert_ = vk::createShaderModule(context, shaders::fullscreenVert(), "fullscreen.vert");
-    outputFrag_ = vk::createShaderModule(context, shaders::outputFrag(), "output.frag");
-    lightMarkerVert_ =
-        vk::createShaderModule(context, shaders::lightMarkerVert(), "light_marker.vert");
-    lightMarkerFrag_ =
-        vk::createShaderModule(context, shaders::lightMarkerFrag(), "light_marker.frag");
+    for (std::uint32_t i = 0; i < shaders::kShaderModuleCount; ++i) {
+        modules_[i] =
+            vk::createShaderModule(context, code[i], std::string(shaders::kShaderModules[i].file));
+    }
 
     VkSamplerCreateInfo samplerInfo{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
     samplerInfo.magFilter = VK_FILTER_NEAREST;
@@ -79,23 +80,30 @@ Renderer::Renderer(const vk::Context& context, const Scene& scene, VkFormat outp
     createLayouts();
     createFrameSlots();
 
+    createOutputPipeline();
+    createLightMarkerPipeline();
+}
+
+void Renderer::createOutputPipeline() {
     vk::GraphicsPipelineDesc output;
     output.layout = outputPipelineLayout_;
-    output.vertexShader = fullscreenVert_;
-    output.fragmentShader = outputFrag_;
-    output.fragmentConstants = {isSrgb(outputFormat) ? 0u : 1u};
-    output.colorFormat = outputFormat;
+    output.vertexShader = modules_[shaders::shaderId("fullscreen.vert").index];
+    output.fragmentShader = modules_[shaders::shaderId("output.frag").index];
+    output.fragmentConstants = {isSrgb(outputFormat_) ? 0u : 1u};
+    output.colorFormat = outputFormat_;
     outputPipeline_ =
-        vk::createGraphicsPipeline(context, pipelineCache_, output, "output pass pipeline");
+        vk::createGraphicsPipeline(context_, pipelineCache_, output, "output pass pipeline");
+}
 
+void Renderer::createLightMarkerPipeline() {
     vk::GraphicsPipelineDesc markers;
     markers.layout = scenePipelineLayout_;
-    markers.vertexShader = lightMarkerVert_;
-    markers.fragmentShader = lightMarkerFrag_;
+    markers.vertexShader = modules_[shaders::shaderId("light_marker.vert").index];
+    markers.fragmentShader = modules_[shaders::shaderId("light_marker.frag").index];
     markers.colorFormat = hdrFormat_;
     markers.depthFormat = kDepthFormat;
     lightMarkerPipeline_ =
-        vk::createGraphicsPipeline(context, pipelineCache_, markers, "light marker pipeline");
+        vk::createGraphicsPipeline(context_, pipelineCache_, markers, "light marker pipeline");
 }
 
 Renderer::~Renderer() {
@@ -279,8 +287,8 @@ VkPipeline Renderer::scenePipeline(const ShadingConfig& config) {
     const bool blinnPhong = config.model == ShadingModel::BlinnPhong;
     vk::GraphicsPipelineDesc desc;
     desc.layout = scenePipelineLayout_;
-    desc.vertexShader = blinnPhong ? blinnPhongVert_ : pbrVert_;
-    desc.fragmentShader = blinnPhong ? blinnPhongFrag_ : pbrFrag_;
+    desc.vertexShader = modules_[sceneVertexShader(blinnPhong).index];
+    desc.fragmentShader = modules_[sceneFragmentShader(blinnPhong).index];
     // Term choices are specialization constants: the compiler removes the unused
     // variants, so no fragment branches on them.
     desc.fragmentConstants = {config.view, u32(terms.ndf), u32(terms.masking), u32(terms.diffuse)};
@@ -293,6 +301,53 @@ VkPipeline Renderer::scenePipeline(const ShadingConfig& config) {
     const VkPipeline handle = pipeline;
     scenePipelines_.emplace(key, std::move(pipeline));
     return handle;
+}
+
+void Renderer::replaceShaders(
+    const std::vector<std::pair<shaders::ShaderId, std::vector<std::uint32_t>>>& replacements) {
+    // Modules first: creating them cannot disturb a frame in flight, and a pipeline keeps
+    // no reference to the module it was created from, so the old modules can go at once.
+    std::uint32_t affected = 0;
+    for (const auto& [id, spirv] : replacements) {
+        modules_[id.index] = vk::createShaderModule(context_, spirv, std::string(id.info().file));
+        affected |= id.info().pipelines;
+    }
+    if (affected & shaders::kOutputPipeline) {
+        retire(std::move(outputPipeline_));
+        createOutputPipeline();
+    }
+    if (affected & shaders::kLightMarkerPipeline) {
+        retire(std::move(lightMarkerPipeline_));
+        createLightMarkerPipeline();
+    }
+    // Scene pipelines are created on first use, as at start-up: the next record() builds
+    // the ones it needs from the new modules.
+    for (auto entry = scenePipelines_.begin(); entry != scenePipelines_.end();) {
+        const bool blinnPhong = std::get<0>(entry->first) == ShadingModel::BlinnPhong;
+        const std::uint32_t uses = sceneVertexShader(blinnPhong).info().pipelines |
+                                   sceneFragmentShader(blinnPhong).info().pipelines;
+        if (uses & affected) {
+            retire(std::move(entry->second));
+            entry = scenePipelines_.erase(entry);
+        } else {
+            ++entry;
+        }
+    }
+}
+
+void Renderer::retire(vk::Unique<VkPipeline> pipeline) {
+    // Any slot may have a frame in flight that binds it.
+    retired_.push_back({std::move(pipeline), (1u << kFramesInFlight) - 1});
+}
+
+void Renderer::releaseRetired(std::uint32_t slot) {
+    // The caller of record() has waited for this slot's previous frame, so every frame this
+    // slot ran before the pipeline retired is over; once that holds for every slot, no
+    // frame that could bind the pipeline is left.
+    for (RetiredPipeline& retired : retired_) {
+        retired.slotsInFlight &= ~(1u << slot);
+    }
+    std::erase_if(retired_, [](const RetiredPipeline& r) { return r.slotsInFlight == 0; });
 }
 
 void Renderer::writeFrameData(FrameSlot& slot, const FrameInput& input) const {
@@ -315,6 +370,7 @@ void Renderer::writeFrameData(FrameSlot& slot, const FrameInput& input) const {
 
 void Renderer::record(VkCommandBuffer commands, std::uint32_t slotIndex, const FrameInput& input,
                       const OutputTarget& target) {
+    releaseRetired(slotIndex);
     ensureTargets(target.extent);
     FrameSlot& slot = slots_[slotIndex];
     // Safe to overwrite: the caller waited for this slot's fence, so the GPU is done with it.

@@ -7,6 +7,7 @@
 #include "render/frame_input.hpp"
 #include "render/gpu_scene.hpp"
 #include "render/gpu_timer.hpp"
+#include "render/shader_compiler.hpp"
 #include "vk/handles.hpp"
 #include "vk/memory.hpp"
 
@@ -35,8 +36,10 @@ class Renderer {
   public:
     static constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
 
+    // `code`: the SPIR-V of every shader module (embedded, or compiled from --shader-dir).
     Renderer(const vk::Context& context, const Scene& scene, VkFormat outputFormat,
-             HdrPrecision precision = HdrPrecision::Float32);
+             HdrPrecision precision = HdrPrecision::Float32,
+             const ShaderCode& code = embeddedShaderCode());
     ~Renderer();
     Renderer(const Renderer&) = delete;
     Renderer& operator=(const Renderer&) = delete;
@@ -46,6 +49,13 @@ class Renderer {
     // SHADER_READ_ONLY_OPTIMAL and the target in COLOR_ATTACHMENT_OPTIMAL.
     void record(VkCommandBuffer commands, std::uint32_t slot, const FrameInput& input,
                 const OutputTarget& target);
+
+    // Replaces the given shader modules (edited sources, compiled again) between frames and
+    // rebuilds the pipelines built from them (kShaderModules says which). Frames in flight
+    // keep their old pipelines, which are destroyed once record() has been called for every
+    // frame slot, that is, once the caller has waited for every frame that could use them.
+    void replaceShaders(
+        const std::vector<std::pair<shaders::ShaderId, std::vector<std::uint32_t>>>& replacements);
 
     // Replaces the scene's buffers (a model loaded at runtime). Waits for the device: frames
     // in flight still read the old buffers.
@@ -80,6 +90,10 @@ class Renderer {
     void createFrameSlots();
     void ensureTargets(VkExtent2D extent);
     VkPipeline scenePipeline(const ShadingConfig& config);
+    void createOutputPipeline();
+    void createLightMarkerPipeline();
+    void retire(vk::Unique<VkPipeline> pipeline);
+    void releaseRetired(std::uint32_t slot);
     void writeFrameData(FrameSlot& slot, const FrameInput& input) const;
     void recordScenePass(VkCommandBuffer commands, const FrameSlot& slot, const FrameInput& input);
     void recordOutputPass(VkCommandBuffer commands, const OutputTarget& target, int dividerColumn);
@@ -99,17 +113,16 @@ class Renderer {
     vk::Unique<VkPipelineLayout> outputPipelineLayout_;
     vk::Unique<VkDescriptorPool> descriptorPool_;
     vk::Unique<VkSampler> hdrSampler_;
-    vk::Unique<VkShaderModule> blinnPhongVert_;
-    vk::Unique<VkShaderModule> blinnPhongFrag_;
-    vk::Unique<VkShaderModule> pbrVert_;
-    vk::Unique<VkShaderModule> pbrFrag_;
-    vk::Unique<VkShaderModule> fullscreenVert_;
-    vk::Unique<VkShaderModule> outputFrag_;
-    vk::Unique<VkShaderModule> lightMarkerVert_;
-    vk::Unique<VkShaderModule> lightMarkerFrag_;
+    std::array<vk::Unique<VkShaderModule>, shaders::kShaderModuleCount> modules_;
     vk::Unique<VkPipeline> outputPipeline_;
     vk::Unique<VkPipeline> lightMarkerPipeline_;
     std::map<PipelineKey, vk::Unique<VkPipeline>> scenePipelines_;
+    // Pipelines replaced by replaceShaders(), kept while a frame in flight may use them.
+    struct RetiredPipeline {
+        vk::Unique<VkPipeline> pipeline;
+        std::uint32_t slotsInFlight;  // bit s: slot s may still run a frame that uses it
+    };
+    std::vector<RetiredPipeline> retired_;
     std::vector<std::uint32_t> drawOrder_;  // this frame's order of scene_.draws
     std::vector<float> drawDistance_;
     std::array<FrameSlot, kFramesInFlight> slots_;

@@ -59,6 +59,25 @@ void shadingControls(const char* id, ShadingConfig& config) {
     ImGui::PopID();
 }
 
+// --shader-dir: where the shaders come from, and the errors of the last compile, if any
+// (the last good shaders keep rendering meanwhile).
+void shaderStatus(const PanelState& state) {
+    if (state.shaderDir.empty() ||
+        !ImGui::CollapsingHeader("Shaders", ImGuiTreeNodeFlags_DefaultOpen)) {
+        return;
+    }
+    ImGui::TextWrapped("live from %s", state.shaderDir.c_str());
+    if (state.shaderErrors.empty()) {
+        ImGui::TextDisabled("compiled; saving a file rebuilds its pipelines");
+        return;
+    }
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.4f, 0.4f, 1.0f));
+    for (const std::string& error : state.shaderErrors) {
+        ImGui::TextWrapped("%s", error.c_str());
+    }
+    ImGui::PopStyleColor();
+}
+
 void viewControls(Session& session) {
     ShadingConfig& shading = session.shading();
     const ViewInfo& current = viewInfo(shading.view);
@@ -201,6 +220,7 @@ PanelRequests drawControlPanel(Session& session, const ViewerStats& stats, Panel
         ImGui::PlotLines("##frames", stats.frameHistory.data(), int(stats.frameHistory.size()), 0,
                          "frame ms", 0.0f, FLT_MAX, ImVec2(0, 50));
     }
+    shaderStatus(state);
     ImGui::End();
     return requests;
 }

@@ -3,6 +3,7 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "render/gpu_timer.hpp"
 
@@ -26,7 +27,9 @@ struct PanelState {
     bool visible = true;
     bool help = false;
     char loadPath[1024] = {};
-    std::string loadError;  // shown in red until the next successful load
+    std::string loadError;                  // shown in red until the next successful load
+    std::string shaderDir;                  // --shader-dir, empty without it
+    std::vector<std::string> shaderErrors;  // of the last shader compile that failed
 };
 
 // The control panel: shading model, each PBR term, view, split view, lights (count, colours,

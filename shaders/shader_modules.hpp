@@ -1,0 +1,65 @@
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <stdexcept>
+#include <string_view>
+
+namespace shadelab::shaders {
+
+enum class ShaderStage : std::uint8_t { Vertex, Fragment };
+
+// The pipelines built from a shader module: when its source, or a file it includes, changes
+// while the viewer runs, these are rebuilt.
+enum PipelineUse : std::uint32_t {
+    kBlinnPhongScenePipelines = 1u << 0,  // the blinn-phong model's scene pass, every view
+    kPbrScenePipelines = 1u << 1,         // pbr and pbr-custom, every view and term choice
+    kOutputPipeline = 1u << 2,            // clamps and encodes the HDR image into the target
+    kLightMarkerPipeline = 1u << 3,       // a dot at each light
+};
+
+struct ShaderModuleInfo {
+    std::string_view file;  // in shaders/; its extension names the stage, as for glslc
+    ShaderStage stage;
+    std::uint32_t pipelines;  // PipelineUse bits
+};
+
+// Every shader module, one row each. This table is the only list: the build reads the file
+// names from it (shaders/CMakeLists.txt and premake5.lua match the rows by the pattern
+// `{"FILE", ShaderStage::`, one row per line), embeds the SPIR-V of each row in table order
+// (embedded_shaders.cpp), and the run-time compiler of --shader-dir compiles the same files.
+// Adding a shader is a row here plus the pipeline that uses it, found by shaderId("FILE").
+// clang-format off
+inline constexpr std::array kShaderModules = {
+    ShaderModuleInfo{"BlinnPhong.vert", ShaderStage::Vertex, kBlinnPhongScenePipelines},
+    ShaderModuleInfo{"BlinnPhong.frag", ShaderStage::Fragment, kBlinnPhongScenePipelines},
+    ShaderModuleInfo{"PBR.vert", ShaderStage::Vertex, kPbrScenePipelines},
+    ShaderModuleInfo{"PBR.frag", ShaderStage::Fragment, kPbrScenePipelines},
+    ShaderModuleInfo{"fullscreen.vert", ShaderStage::Vertex, kOutputPipeline},
+    ShaderModuleInfo{"output.frag", ShaderStage::Fragment, kOutputPipeline},
+    ShaderModuleInfo{"light_marker.vert", ShaderStage::Vertex, kLightMarkerPipeline},
+    ShaderModuleInfo{"light_marker.frag", ShaderStage::Fragment, kLightMarkerPipeline},
+};
+// clang-format on
+
+inline constexpr std::size_t kShaderModuleCount = kShaderModules.size();
+
+// A row of kShaderModules.
+struct ShaderId {
+    std::uint32_t index = 0;
+    const ShaderModuleInfo& info() const { return kShaderModules[index]; }
+    friend bool operator==(ShaderId, ShaderId) = default;
+};
+
+// The row of `file`; a name missing from the table does not compile.
+consteval ShaderId shaderId(std::string_view file) {
+    for (std::uint32_t i = 0; i < kShaderModuleCount; ++i) {
+        if (kShaderModules[i].file == file) {
+            return {i};
+        }
+    }
+    throw std::logic_error("not a row of kShaderModules");
+}
+
+}  // namespace shadelab::shaders

@@ -1,0 +1,219 @@
+// The shader table against the shaders folder, the run-time compiler against the build's
+// glslc, and live reloading of a folder of edited shaders.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+
+#include <spirv-tools/libspirv.hpp>
+
+#include "app/shader_reloader.hpp"
+#include "embedded_shaders.hpp"
+#include "obj_test_support.hpp"
+#include "render/shader_compiler.hpp"
+#include "user_error.hpp"
+
+namespace shadelab {
+namespace {
+
+using shaders::kShaderModules;
+using shaders::shaderId;
+using testing_support::makeTempFolder;
+using testing_support::userErrorOf;
+
+const std::filesystem::path kShaders = std::filesystem::path(SHADELAB_SOURCE_DIR) / "shaders";
+
+std::string readText(const std::filesystem::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+void writeText(const std::filesystem::path& path, const std::string& text) {
+    std::ofstream(path, std::ios::binary | std::ios::trunc) << text;
+}
+
+// A copy of the checkout's shaders to edit.
+std::filesystem::path copyOfShaders() {
+    const auto folder = makeTempFolder("shaders");
+    std::filesystem::copy(kShaders, folder, std::filesystem::copy_options::recursive);
+    return folder;
+}
+
+// `text` with `line` inserted before its 1-based line `number`.
+std::string insertLine(const std::string& text, int number, const std::string& line) {
+    std::size_t position = 0;
+    for (int i = 1; i < number; ++i) {
+        position = text.find('\n', position) + 1;
+    }
+    return text.substr(0, position) + line + "\n" + text.substr(position);
+}
+
+TEST(ShaderTable, ListsEveryShaderOfTheFolderOnce) {
+    std::set<std::string> files;
+    for (const auto& entry : std::filesystem::directory_iterator(kShaders)) {
+        const std::string extension = entry.path().extension().string();
+        if (extension == ".vert" || extension == ".frag") {
+            files.insert(entry.path().filename().string());
+        }
+    }
+    std::set<std::string> rows;
+    for (const auto& row : kShaderModules) {
+        EXPECT_TRUE(rows.insert(std::string(row.file)).second) << row.file << " twice";
+        const bool vertex = row.file.ends_with(".vert");
+        EXPECT_EQ(row.stage, vertex ? shaders::ShaderStage::Vertex : shaders::ShaderStage::Fragment)
+            << row.file;
+        EXPECT_NE(row.pipelines, 0u) << row.file << " is used by no pipeline";
+    }
+    EXPECT_EQ(rows, files) << "every shaders/*.vert and *.frag needs a row in shader_modules.hpp";
+}
+
+TEST(ShaderTable, EmbedsTheSpirvOfEachRow) {
+    for (std::uint32_t i = 0; i < shaders::kShaderModuleCount; ++i) {
+        const auto spirv = shaders::embeddedSpirv({i});
+        ASSERT_GT(spirv.size(), 5u) << kShaderModules[i].file;
+        EXPECT_EQ(spirv[0], 0x07230203u) << kShaderModules[i].file << ": not SPIR-V";
+    }
+}
+
+TEST(ShaderCompiler, CompilesTheCheckoutsShadersToValidSpirv) {
+    // The words differ from glslc's (glslang 12 here, glslc's own glslang 11 at build time);
+    // tests/gpu/test_runtime_shaders.cpp shows that they render the same images.
+    const spvtools::SpirvTools validator(SPV_ENV_VULKAN_1_3);
+    for (std::uint32_t i = 0; i < shaders::kShaderModuleCount; ++i) {
+        const ShaderCompilation compilation = compileShader(kShaders, {i});
+        ASSERT_TRUE(compilation.ok()) << compilation.errors.front().text();
+        ASSERT_GT(compilation.spirv.size(), 5u);
+        EXPECT_EQ(compilation.spirv[0], 0x07230203u) << kShaderModules[i].file;
+        EXPECT_EQ(compilation.spirv[1], 0x00010600u) << "SPIR-V 1.6, Vulkan 1.3's";
+        EXPECT_TRUE(validator.Validate(compilation.spirv)) << kShaderModules[i].file;
+    }
+}
+
+TEST(ShaderCompiler, ListsTheIncludedFilesAsSources) {
+    const ShaderCompilation compilation = compileShader(kShaders, shaderId("PBR.frag"));
+    ASSERT_TRUE(compilation.ok());
+    const auto has = [&](const std::filesystem::path& path) {
+        return std::count(compilation.sources.begin(), compilation.sources.end(),
+                          path.lexically_normal()) > 0;
+    };
+    EXPECT_TRUE(has(kShaders / "PBR.frag"));
+    EXPECT_TRUE(has(kShaders / "brdf.glsl"));
+    EXPECT_TRUE(has(kShaders / "shared" / "gpu_types.h"));
+}
+
+TEST(ShaderCompiler, NamesFileAndLineOfAnError) {
+    const auto folder = copyOfShaders();
+    writeText(folder / "PBR.frag",
+              insertLine(readText(folder / "PBR.frag"), 14, "float broken = ;"));
+    const ShaderCompilation compilation = compileShader(folder, shaderId("PBR.frag"));
+    ASSERT_FALSE(compilation.ok());
+    EXPECT_TRUE(compilation.spirv.empty());
+    const ShaderDiagnostic& error = compilation.errors.front();
+    EXPECT_EQ(error.file, (folder / "PBR.frag").lexically_normal().string());
+    EXPECT_EQ(error.line, 14);
+    EXPECT_EQ(error.text().rfind(error.file + ":14: error: ", 0), 0u) << error.text();
+    // Other modules are unaffected.
+    EXPECT_TRUE(compileShader(folder, shaderId("BlinnPhong.frag")).ok());
+}
+
+TEST(ShaderCompiler, NamesTheIncludedFileOfAnError) {
+    const auto folder = copyOfShaders();
+    writeText(folder / "brdf.glsl", insertLine(readText(folder / "brdf.glsl"), 3, "}"));
+    const ShaderCompilation compilation = compileShader(folder, shaderId("BlinnPhong.frag"));
+    ASSERT_FALSE(compilation.ok());
+    EXPECT_EQ(compilation.errors.front().file, (folder / "brdf.glsl").lexically_normal().string());
+    EXPECT_EQ(compilation.errors.front().line, 3);
+}
+
+TEST(ShaderCompiler, ReportsAMissingIncludeAndAMissingSource) {
+    const auto folder = copyOfShaders();
+    std::filesystem::remove(folder / "brdf.glsl");
+    const ShaderCompilation include = compileShader(folder, shaderId("PBR.frag"));
+    ASSERT_FALSE(include.ok());
+    EXPECT_EQ(include.errors.front().file, (folder / "PBR.frag").lexically_normal().string());
+    EXPECT_GT(include.errors.front().line, 0);
+    std::filesystem::remove(folder / "output.frag");
+    const ShaderCompilation source = compileShader(folder, shaderId("output.frag"));
+    ASSERT_FALSE(source.ok());
+    EXPECT_EQ(source.errors.front().text(),
+              (folder / "output.frag").lexically_normal().string() + ": error: no such file");
+}
+
+TEST(ShaderCompiler, AFolderWithAnErrorIsOneUserError) {
+    const auto folder = copyOfShaders();
+    writeText(folder / "brdf.glsl", insertLine(readText(folder / "brdf.glsl"), 3, "}"));
+    const std::string message = userErrorOf([&] { compileShaderDirectory(folder); });
+    // Both scene fragment shaders include brdf.glsl: one error, reported once.
+    EXPECT_EQ(message, (folder / "brdf.glsl").lexically_normal().string() + ":3: error: " +
+                           compileShader(folder, shaderId("PBR.frag")).errors.front().message)
+        << message;
+    EXPECT_EQ(message.find('\n'), std::string::npos);
+    EXPECT_EQ(userErrorOf([&] { compileShaderDirectory(folder / "missing"); }),
+              "--shader-dir " + (folder / "missing").string() + ": not a folder");
+}
+
+TEST(ShaderReloader, RecompilesTheModulesOfASavedFile) {
+    const auto folder = copyOfShaders();
+    ShaderReloader reloader(folder);
+    auto now = ShaderReloader::Clock::now();
+    EXPECT_FALSE(reloader.poll(now));  // nothing changed
+    const auto later = [&] { return now += std::chrono::seconds(1); };
+
+    writeText(folder / "PBR.frag", readText(folder / "PBR.frag") + "// edited\n");
+    auto update = reloader.poll(later());
+    ASSERT_TRUE(update);
+    EXPECT_TRUE(update->errors.empty());
+    EXPECT_EQ(update->files, std::vector<std::string>{"PBR.frag"});
+    ASSERT_EQ(update->replacements.size(), 1u);
+    EXPECT_EQ(update->replacements[0].first, shaderId("PBR.frag"));
+    EXPECT_FALSE(update->replacements[0].second.empty());
+    EXPECT_FALSE(reloader.poll(later()));
+
+    // An included file belongs to every module that includes it.
+    writeText(folder / "brdf.glsl", readText(folder / "brdf.glsl") + "// edited\n");
+    update = reloader.poll(later());
+    ASSERT_TRUE(update);
+    EXPECT_EQ(update->files, (std::vector<std::string>{"BlinnPhong.frag", "PBR.frag"}));
+}
+
+TEST(ShaderReloader, KeepsTheLastGoodCodeUntilTheErrorIsFixed) {
+    const auto folder = copyOfShaders();
+    ShaderReloader reloader(folder);
+    auto now = ShaderReloader::Clock::now();
+    const auto later = [&] { return now += std::chrono::seconds(1); };
+    const std::string good = readText(folder / "PBR.frag");
+    writeText(folder / "PBR.frag", insertLine(good, 14, "float broken = ;"));
+    auto update = reloader.poll(later());
+    ASSERT_TRUE(update);
+    EXPECT_TRUE(update->replacements.empty());
+    ASSERT_FALSE(update->errors.empty());
+    EXPECT_NE(update->errors.front().find("PBR.frag:14: error: "), std::string::npos);
+    EXPECT_EQ(reloader.errors(), update->errors);
+
+    // Polls are rate-limited: no check before kPollInterval has passed.
+    writeText(folder / "PBR.frag", good + "\n");
+    EXPECT_FALSE(reloader.poll(now + ShaderReloader::kPollInterval / 2));
+    update = reloader.poll(later());
+    ASSERT_TRUE(update);
+    EXPECT_TRUE(update->errors.empty());
+    EXPECT_EQ(update->replacements.size(), 1u);
+    EXPECT_TRUE(reloader.errors().empty());
+}
+
+TEST(ShaderReloader, StartUpErrorsAreAUserError) {
+    const auto folder = copyOfShaders();
+    writeText(folder / "output.frag", "#version 460\nvoid main() { nonsense }\n");
+    const std::string message = userErrorOf([&] { ShaderReloader reloader(folder); });
+    EXPECT_EQ(
+        message.rfind((folder / "output.frag").lexically_normal().string() + ":2: error: ", 0), 0u)
+        << message;
+}
+
+}  // namespace
+}  // namespace shadelab
