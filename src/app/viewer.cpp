@@ -157,12 +157,12 @@ void view(const ViewCommand& command, const std::shared_ptr<vk::ValidationLog>& 
                         session.frameInput(float(extent.width) / float(extent.height)),
                         image->target);
         if (screenshot && !screenshot->withUi) {
-            screenshots.record(frame.commands, image->target.image, swapchain.format(), extent,
+            screenshots.record(frame.commands, image->target, swapchain.format(),
                                screenshot->linear ? &renderer : nullptr);
         }
         ui.record(frame.commands, swapchain, *image);
         if (screenshot && screenshot->withUi) {
-            screenshots.record(frame.commands, image->target.image, swapchain.format(), extent,
+            screenshots.record(frame.commands, image->target, swapchain.format(),
                                screenshot->linear ? &renderer : nullptr);
         }
         swapchain.recordPresentTransition(frame.commands, *image);

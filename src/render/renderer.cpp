@@ -7,6 +7,7 @@
 #include <cstring>
 #include <string>
 
+#include "render/frame_capture.hpp"
 #include "shared/gpu_types.h"
 #include "vk/barriers.hpp"
 #include "vk/check.hpp"
@@ -545,19 +546,15 @@ void Renderer::recordOutputPass(VkCommandBuffer commands, const OutputTarget& ta
     vkCmdEndRendering(commands);
 }
 
-void Renderer::recordHdrReadback(VkCommandBuffer commands, VkBuffer buffer) const {
-    // Tightly packed texels of the HDR format: 16 bytes (RGBA32F) or 8 (RGBA16F) each.
-    vk::barrier(commands,
-                {// The output pass has sampled the image; the copy only reads too, but the
-                 // layout changes, which must wait for those reads.
-                 {hdr_.get(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-                  VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
-                  VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT}});
-    VkBufferImageCopy region{};
-    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-    region.imageExtent = {hdr_.extent.width, hdr_.extent.height, 1};
-    vkCmdCopyImageToBuffer(commands, hdr_.get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, buffer, 1,
-                           &region);
+ReadbackSource Renderer::hdrReadbackSource() const {
+    // The output pass has sampled the image; the copy only reads too, but the layout
+    // changes, which must wait for those reads.
+    return {hdr_.get(),
+            hdr_.extent,
+            VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+            VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+            VK_ACCESS_2_NONE,
+            false};
 }
 
 }  // namespace shadelab

@@ -16,6 +16,7 @@ namespace shadelab {
 namespace vk {
 class Context;
 }
+struct ReadbackSource;
 
 inline constexpr std::uint32_t kFramesInFlight = 2;
 
@@ -68,8 +69,9 @@ class Renderer {
     bool gpuTimesAvailable() const { return timer_.available(); }
     double uploadMilliseconds() const { return uploadMs_; }
 
-    // Copies the HDR image (after record()) into `buffer` as tightly packed RGBA32F rows.
-    void recordHdrReadback(VkCommandBuffer commands, VkBuffer buffer) const;
+    // The HDR image as a readback source (see frame_capture.hpp), after record(): the
+    // output pass has sampled it.
+    ReadbackSource hdrReadbackSource() const;
 
     VkExtent2D extent() const { return hdr_.extent; }
     HdrPrecision hdrPrecision() const { return precision_; }

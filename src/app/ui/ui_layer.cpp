@@ -4,23 +4,12 @@
 
 #include <imgui.h>
 #include <imgui_impl_glfw.h>
-#include <imgui_impl_vulkan.h>
 
 #include "app/window.hpp"
-#include "util/errors.hpp"
-#include "vk/check.hpp"
-#include "vk/commands.hpp"
-#include "vk/context.hpp"
 
 namespace shadelab {
 
 namespace {
-
-void checkImguiResult(VkResult result) {
-    if (result != VK_SUCCESS) {
-        vk::throwVulkanError("ImGui Vulkan backend", result, __FILE__, __LINE__);
-    }
-}
 
 bool isSrgb(VkFormat format) {
     return format == VK_FORMAT_B8G8R8A8_SRGB || format == VK_FORMAT_R8G8B8A8_SRGB;
@@ -30,63 +19,9 @@ float srgbToLinear(float value) {
     return value <= 0.04045f ? value / 12.92f : std::pow((value + 0.055f) / 1.055f, 2.4f);
 }
 
-PFN_vkVoidFunction loadFunction(const char* name, void* instance) {
-    // Through the instance: valid for device functions too (dispatched by the loader).
-    return vkGetInstanceProcAddr(static_cast<VkInstance>(instance), name);
-}
-
 }  // namespace
 
-UiLayer::UiLayer(Window& window, const vk::Context& context, const Swapchain& swapchain)
-    : context_(context) {
-    const VkDevice device = context.device();
-    const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 16}};
-    VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-    poolInfo.flags = VK_DESCRIPTOR_POOL_CREATE_FREE_DESCRIPTOR_SET_BIT;  // the backend frees sets
-    poolInfo.maxSets = 16;
-    poolInfo.poolSizeCount = 1;
-    poolInfo.pPoolSizes = sizes;
-    VkDescriptorPool pool = VK_NULL_HANDLE;
-    VK_CHECK(vkCreateDescriptorPool(device, &poolInfo, nullptr, &pool));
-    pool_ = {device, pool};
-    context.setName(pool, "UI descriptor pool");
-
-    // Loads what the output pass wrote and leaves the image ready for the present barrier.
-    VkAttachmentDescription attachment{};
-    attachment.format = swapchain.format();
-    attachment.samples = VK_SAMPLE_COUNT_1_BIT;
-    attachment.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
-    attachment.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-    attachment.stencilLoadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
-    attachment.stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
-    attachment.initialLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-    attachment.finalLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-    const VkAttachmentReference reference{0, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
-    VkSubpassDescription subpass{};
-    subpass.pipelineBindPoint = VK_PIPELINE_BIND_POINT_GRAPHICS;
-    subpass.colorAttachmentCount = 1;
-    subpass.pColorAttachments = &reference;
-    // The output pass's colour writes must land before the UI blends over them.
-    VkSubpassDependency dependency{};
-    dependency.srcSubpass = VK_SUBPASS_EXTERNAL;
-    dependency.dstSubpass = 0;
-    dependency.srcStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
-    dependency.srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
-    dependency.dstStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
-    dependency.dstAccessMask =
-        VK_ACCESS_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
-    VkRenderPassCreateInfo renderPassInfo{VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO};
-    renderPassInfo.attachmentCount = 1;
-    renderPassInfo.pAttachments = &attachment;
-    renderPassInfo.subpassCount = 1;
-    renderPassInfo.pSubpasses = &subpass;
-    renderPassInfo.dependencyCount = 1;
-    renderPassInfo.pDependencies = &dependency;
-    VkRenderPass renderPass = VK_NULL_HANDLE;
-    VK_CHECK(vkCreateRenderPass(device, &renderPassInfo, nullptr, &renderPass));
-    renderPass_ = {device, renderPass};
-    context.setName(renderPass, "UI render pass");
-
+UiLayer::UiLayer(Window& window, const vk::Context& context, const Swapchain& swapchain) {
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
     ImGuiIO& io = ImGui::GetIO();
@@ -102,40 +37,20 @@ UiLayer::UiLayer(Window& window, const vk::Context& context, const Swapchain& sw
     }
     // Chains to the window's own callbacks, which were installed first.
     ImGui_ImplGlfw_InitForVulkan(window.handle(), true);
-    VkInstance instance = context.instance();
-    if (!ImGui_ImplVulkan_LoadFunctions(loadFunction, instance)) {
-        throw UserError("the ImGui Vulkan backend could not load its Vulkan functions");
-    }
-    imageCount_ = swapchain.imageCount();
-    ImGui_ImplVulkan_InitInfo info{};
-    info.Instance = instance;
-    info.PhysicalDevice = context.physicalDevice();
-    info.Device = device;
-    info.QueueFamily = context.queueFamily();
-    info.Queue = context.queue();
-    info.DescriptorPool = pool_;
-    info.MinImageCount = std::max(2u, imageCount_);
-    info.ImageCount = std::max(2u, imageCount_);
-    info.MSAASamples = VK_SAMPLE_COUNT_1_BIT;
-    info.CheckVkResultFn = checkImguiResult;
-    ImGui_ImplVulkan_Init(&info, renderPass_);
-    vk::submitAndWait(
-        context, [](VkCommandBuffer commands) { ImGui_ImplVulkan_CreateFontsTexture(commands); });
-    ImGui_ImplVulkan_DestroyFontUploadObjects();
+    overlay_ = std::make_unique<UiOverlayPass>(context, swapchain);
 }
 
 UiLayer::~UiLayer() {
-    vkDeviceWaitIdle(context_.device());
     if (frameStarted_) {
         ImGui::EndFrame();
     }
-    ImGui_ImplVulkan_Shutdown();
+    overlay_.reset();  // the Vulkan backend goes before the context it belongs to
     ImGui_ImplGlfw_Shutdown();
     ImGui::DestroyContext();
 }
 
 void UiLayer::beginFrame() {
-    ImGui_ImplVulkan_NewFrame();
+    UiOverlayPass::newFrame();
     ImGui_ImplGlfw_NewFrame();
     ImGui::NewFrame();
     frameStarted_ = true;
@@ -148,44 +63,11 @@ bool UiLayer::wantsMouse() const {
     return ImGui::GetIO().WantCaptureMouse;
 }
 
-void UiLayer::ensureFramebuffers(const Swapchain& swapchain) {
-    if (framebufferGeneration_ == swapchain.recreations()) {
-        return;
-    }
-    // Called after acquire, when a recreated swapchain has already waited for the device.
-    framebuffers_.clear();
-    for (std::uint32_t i = 0; i < swapchain.imageCount(); ++i) {
-        const VkImageView view = swapchain.view(i);
-        VkFramebufferCreateInfo info{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO};
-        info.renderPass = renderPass_;
-        info.attachmentCount = 1;
-        info.pAttachments = &view;
-        info.width = swapchain.extent().width;
-        info.height = swapchain.extent().height;
-        info.layers = 1;
-        VkFramebuffer framebuffer = VK_NULL_HANDLE;
-        VK_CHECK(vkCreateFramebuffer(context_.device(), &info, nullptr, &framebuffer));
-        framebuffers_.emplace_back(context_.device(), framebuffer);
-    }
-    if (swapchain.imageCount() != imageCount_) {
-        imageCount_ = swapchain.imageCount();
-        ImGui_ImplVulkan_SetMinImageCount(std::max(2u, imageCount_));
-    }
-    framebufferGeneration_ = swapchain.recreations();
-}
-
 void UiLayer::record(VkCommandBuffer commands, const Swapchain& swapchain,
                      const Swapchain::Acquired& image) {
     ImGui::Render();
     frameStarted_ = false;
-    ensureFramebuffers(swapchain);
-    VkRenderPassBeginInfo begin{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
-    begin.renderPass = renderPass_;
-    begin.framebuffer = framebuffers_[image.index];
-    begin.renderArea = {{0, 0}, swapchain.extent()};
-    vkCmdBeginRenderPass(commands, &begin, VK_SUBPASS_CONTENTS_INLINE);
-    ImGui_ImplVulkan_RenderDrawData(ImGui::GetDrawData(), commands);
-    vkCmdEndRenderPass(commands);
+    overlay_->record(commands, swapchain, image, ImGui::GetDrawData());
 }
 
 }  // namespace shadelab

@@ -1,9 +1,9 @@
 #pragma once
 
-#include <vector>
+#include <memory>
 
 #include "render/swapchain.hpp"
-#include "vk/handles.hpp"
+#include "render/ui_overlay_pass.hpp"
 
 namespace shadelab {
 
@@ -12,9 +12,8 @@ namespace vk {
 class Context;
 }
 
-// Dear ImGui on top of the swapchain image: the GLFW backend for input, the Vulkan backend
-// for drawing. The Vulkan backend of the Debian package (1.86) predates dynamic rendering,
-// so the UI pass alone uses a classic render pass, loading what the output pass wrote.
+// Dear ImGui on top of the swapchain image: the ImGui context, its style and the GLFW
+// backend for input here; the drawing is render/'s UiOverlayPass.
 class UiLayer {
   public:
     UiLayer(Window& window, const vk::Context& context, const Swapchain& swapchain);
@@ -35,14 +34,7 @@ class UiLayer {
     bool wantsMouse() const;
 
   private:
-    void ensureFramebuffers(const Swapchain& swapchain);
-
-    const vk::Context& context_;
-    vk::Unique<VkDescriptorPool> pool_;
-    vk::Unique<VkRenderPass> renderPass_;
-    std::vector<vk::Unique<VkFramebuffer>> framebuffers_;
-    std::uint64_t framebufferGeneration_ = ~0ull;
-    std::uint32_t imageCount_ = 0;
+    std::unique_ptr<UiOverlayPass> overlay_;  // made once the ImGui context exists
     bool frameStarted_ = false;
 };
 
