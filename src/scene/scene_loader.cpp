@@ -8,7 +8,7 @@
 #include "scene/materialtest.hpp"
 #include "scene/mesh_cache.hpp"
 #include "scene/mesh_optimize.hpp"
-#include "scene/obj_loader.hpp"
+#include "scene/obj/obj_loader.hpp"
 #include "scene/text_input.hpp"
 #include "util/errors.hpp"
 #include "util/hash.hpp"
@@ -65,14 +65,7 @@ Scene loadScene(const std::string& path, const SceneLoadOptions& options) {
         return scene;
     }
 
-    // A pipe can be read only once, and has no content to key a cache entry by: parse it.
-    std::error_code statusError;
-    if (!std::filesystem::is_regular_file(path, statusError)) {
-        Scene scene = loadObjFileText(path, readTextFile(path, path));
-        checkCoordinateRange(scene, path);
-        optimizeTimed(scene, start);
-        return scene;
-    }
+    // hashFile refuses anything but a regular file (openInputFile), before reading a byte.
     // The cache check streams the file through a small buffer; only a cache miss maps it
     // whole for parsing. Peak memory on a hit stays close to the scene itself.
     const FileDigest digest = hashFile(path, path);
