@@ -22,7 +22,7 @@
 #include "io/image_files.hpp"
 #include "io/input_file.hpp"
 #include "obj_test_support.hpp"
-#include "scene/obj_loader.hpp"
+#include "scene/obj/obj_loader.hpp"
 #include "scene/scene_loader.hpp"
 
 namespace shadelab {
