@@ -15,6 +15,11 @@ from test_viewer import Viewer, VirtualDisplay  # noqa: E402
 RELOAD_SECONDS = 10
 
 
+def panel_top(rows):
+    """The top of the control panel (placed at 10, 10 and 360 wide), above its Scene section."""
+    return [row[10:370] for row in rows[10:110]]
+
+
 class LiveShaders(common.TempDirTestCase):
     def setUp(self):
         super().setUp()
@@ -29,7 +34,7 @@ class LiveShaders(common.TempDirTestCase):
         pbr = os.path.join(shaders, "PBR.frag")
         with open(pbr) as f:
             original = f.read()
-        with Viewer(self.display.display, "--size", "160x120", "--shader-dir", shaders,
+        with Viewer(self.display.display, "--size", "400x300", "--shader-dir", shaders,
                     cwd=self.temp) as viewer:
             viewer.wait_for_line(r"panel=on split=off")
             window = viewer.window()
@@ -49,8 +54,8 @@ class LiveShaders(common.TempDirTestCase):
 
             shots = []
 
-            def screenshot():
-                viewer.key(window, "F12")
+            def screenshot(keys="F12"):
+                viewer.key(window, keys)
                 wait_for_count(r"^shadelab: screenshot .*\.png$", viewer.stdout, len(shots) + 1,
                                timeout=60)
                 line = [line for line in list(viewer.stdout)
@@ -67,8 +72,9 @@ class LiveShaders(common.TempDirTestCase):
             swapped = wait_for_count(reloaded, viewer.stdout, 1)
             self.assertLess(swapped - saved, RELOAD_SECONDS)
             edited = screenshot()
+            compiled_window = screenshot("ctrl+F12")
             self.assertNotEqual(edited, before)
-            self.assertGreater(sum(row.count(MAGENTA) for row in edited), 160 * 120 // 4)
+            self.assertGreater(sum(row.count(MAGENTA) for row in edited), 400 * 300 // 8)
 
             # A syntax error: reported with file and line, the image stays as it was.
             with open(pbr, "w") as f:
@@ -77,6 +83,10 @@ class LiveShaders(common.TempDirTestCase):
             located = "^shadelab: " + re.escape(pbr) + f":{error_line}: error: "
             wait_for_count(located, viewer.stderr, 1)
             self.assertEqual(screenshot(), edited)
+            # The panel's Shaders section, at its top, shows the error: the window differs there
+            # from the shot taken before it, while the scene did not change.
+            with_error = screenshot("ctrl+F12")
+            self.assertNotEqual(panel_top(with_error), panel_top(compiled_window))
             self.assertEqual(count(reloaded, viewer.stdout), 1)
 
             # Fixed: the original shader, and the original image, are back.

@@ -157,6 +157,7 @@ PanelRequests drawControlPanel(Session& session, const ViewerStats& stats, Panel
         ImGui::End();
         return requests;
     }
+    shaderStatus(state);  // first: an error being worked on must not hide below the fold
     const Scene& scene = session.scene();
     if (ImGui::CollapsingHeader("Scene", ImGuiTreeNodeFlags_DefaultOpen)) {
         ImGui::Text("%s", scene.name.c_str());
@@ -220,7 +221,6 @@ PanelRequests drawControlPanel(Session& session, const ViewerStats& stats, Panel
         ImGui::PlotLines("##frames", stats.frameHistory.data(), int(stats.frameHistory.size()), 0,
                          "frame ms", 0.0f, FLT_MAX, ImVec2(0, 50));
     }
-    shaderStatus(state);
     ImGui::End();
     return requests;
 }
