@@ -9,7 +9,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "embedded_shaders.hpp"
+#include "render/frame_capture.hpp"
 #include "scene/scene.hpp"
 #include "shared/gpu_types.h"
 #include "vk/barriers.hpp"
@@ -30,6 +30,18 @@ bool isSrgb(VkFormat format) {
            format == VK_FORMAT_A8B8G8R8_SRGB_PACK32;
 }
 
+// The scene pass's shader modules of a model: the files its registry row names, with the
+// stage's extension (".vert" or ".frag").
+shaders::ShaderId sceneShader(ShadingModel model, std::string_view extension) {
+    const std::string file = std::string(rowOf(model).shader) + std::string(extension);
+    for (std::uint32_t i = 0; i < shaders::kShaderModuleCount; ++i) {
+        if (shaders::kShaderModules[i].file == file) {
+            return {i};
+        }
+    }
+    throw std::logic_error("no shader module " + file + " in the shader table");
+}
+
 }  // namespace
 
 namespace {
@@ -43,7 +55,7 @@ GpuScene timedUpload(const vk::Context& context, const Scene& scene, double& mil
 }  // namespace
 
 Renderer::Renderer(const vk::Context& context, const Scene& scene, VkFormat outputFormat,
-                   HdrPrecision precision)
+                   HdrPrecision precision, const ShaderCode& code)
     : context_(context),
       outputFormat_(outputFormat),
       precision_(precision),
@@ -57,16 +69,10 @@ Renderer::Renderer(const vk::Context& context, const Scene& scene, VkFormat outp
     VK_CHECK(vkCreatePipelineCache(device, &cacheInfo, nullptr, &cache));
     pipelineCache_ = {device, cache};
 
-    blinnPhongVert_ = vk::createShaderModule(context, shaders::blinnPhongVert(), "BlinnPhong.vert");
-    blinnPhongFrag_ = vk::createShaderModule(context, shaders::blinnPhongFrag(), "BlinnPhong.frag");
-    pbrVert_ = vk::createShaderModule(context, shaders::pbrVert(), "PBR.vert");
-    pbrFrag_ = vk::createShaderModule(context, shaders::pbrFrag(), "PBR.frag");
-    fullscreenVert_ = vk::createShaderModule(context, shaders::fullscreenVert(), "fullscreen.vert");
-    outputFrag_ = vk::createShaderModule(context, shaders::outputFrag(), "output.frag");
-    lightMarkerVert_ =
-        vk::createShaderModule(context, shaders::lightMarkerVert(), "light_marker.vert");
-    lightMarkerFrag_ =
-        vk::createShaderModule(context, shaders::lightMarkerFrag(), "light_marker.frag");
+    for (std::uint32_t i = 0; i < shaders::kShaderModuleCount; ++i) {
+        modules_[i] =
+            vk::createShaderModule(context, code[i], std::string(shaders::kShaderModules[i].file));
+    }
 
     VkSamplerCreateInfo samplerInfo{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
     samplerInfo.magFilter = VK_FILTER_NEAREST;
@@ -82,23 +88,30 @@ Renderer::Renderer(const vk::Context& context, const Scene& scene, VkFormat outp
     createLayouts();
     createFrameSlots();
 
+    createOutputPipeline();
+    createLightMarkerPipeline();
+}
+
+void Renderer::createOutputPipeline() {
     vk::GraphicsPipelineDesc output;
     output.layout = outputPipelineLayout_;
-    output.vertexShader = fullscreenVert_;
-    output.fragmentShader = outputFrag_;
-    output.fragmentConstants = {isSrgb(outputFormat) ? 0u : 1u};
-    output.colorFormat = outputFormat;
+    output.vertexShader = modules_[shaders::shaderId("fullscreen.vert").index];
+    output.fragmentShader = modules_[shaders::shaderId("output.frag").index];
+    output.fragmentConstants = {isSrgb(outputFormat_) ? 0u : 1u};
+    output.colorFormat = outputFormat_;
     outputPipeline_ =
-        vk::createGraphicsPipeline(context, pipelineCache_, output, "output pass pipeline");
+        vk::createGraphicsPipeline(context_, pipelineCache_, output, "output pass pipeline");
+}
 
+void Renderer::createLightMarkerPipeline() {
     vk::GraphicsPipelineDesc markers;
     markers.layout = scenePipelineLayout_;
-    markers.vertexShader = lightMarkerVert_;
-    markers.fragmentShader = lightMarkerFrag_;
+    markers.vertexShader = modules_[shaders::shaderId("light_marker.vert").index];
+    markers.fragmentShader = modules_[shaders::shaderId("light_marker.frag").index];
     markers.colorFormat = hdrFormat_;
     markers.depthFormat = kDepthFormat;
     lightMarkerPipeline_ =
-        vk::createGraphicsPipeline(context, pipelineCache_, markers, "light marker pipeline");
+        vk::createGraphicsPipeline(context_, pipelineCache_, markers, "light marker pipeline");
 }
 
 Renderer::~Renderer() {
@@ -282,16 +295,8 @@ VkPipeline Renderer::scenePipeline(const ShadingConfig& config) {
     const ModelRow& model = rowOf(config.model);
     vk::GraphicsPipelineDesc desc;
     desc.layout = scenePipelineLayout_;
-    // The model's row names its shaders.
-    if (model.shader == "BlinnPhong") {
-        desc.vertexShader = blinnPhongVert_;
-        desc.fragmentShader = blinnPhongFrag_;
-    } else if (model.shader == "PBR") {
-        desc.vertexShader = pbrVert_;
-        desc.fragmentShader = pbrFrag_;
-    } else {
-        throw std::logic_error("no shader module for " + std::string(model.shader));
-    }
+    desc.vertexShader = modules_[sceneShader(config.model, ".vert").index];
+    desc.fragmentShader = modules_[sceneShader(config.model, ".frag").index];
     // Term choices are specialization constants (SL_SPEC_VIEW, SL_SPEC_NDF, SL_SPEC_MASKING,
     // SL_SPEC_DIFFUSE) whose values are the registry's enumerators (shading_vocabulary.glsl is
     // generated from them): the compiler removes the unused variants, so no fragment branches
@@ -311,6 +316,53 @@ VkPipeline Renderer::scenePipeline(const ShadingConfig& config) {
     const VkPipeline handle = pipeline;
     scenePipelines_.emplace(key, std::move(pipeline));
     return handle;
+}
+
+void Renderer::replaceShaders(
+    const std::vector<std::pair<shaders::ShaderId, std::vector<std::uint32_t>>>& replacements) {
+    // Modules first: creating them cannot disturb a frame in flight, and a pipeline keeps
+    // no reference to the module it was created from, so the old modules can go at once.
+    std::uint32_t affected = 0;
+    for (const auto& [id, spirv] : replacements) {
+        modules_[id.index] = vk::createShaderModule(context_, spirv, std::string(id.info().file));
+        affected |= id.info().pipelines;
+    }
+    if (affected & shaders::kOutputPipeline) {
+        retire(std::move(outputPipeline_));
+        createOutputPipeline();
+    }
+    if (affected & shaders::kLightMarkerPipeline) {
+        retire(std::move(lightMarkerPipeline_));
+        createLightMarkerPipeline();
+    }
+    // Scene pipelines are created on first use, as at start-up: the next record() builds
+    // the ones it needs from the new modules.
+    for (auto entry = scenePipelines_.begin(); entry != scenePipelines_.end();) {
+        const ShadingModel model = std::get<0>(entry->first);
+        const std::uint32_t uses = sceneShader(model, ".vert").info().pipelines |
+                                   sceneShader(model, ".frag").info().pipelines;
+        if (uses & affected) {
+            retire(std::move(entry->second));
+            entry = scenePipelines_.erase(entry);
+        } else {
+            ++entry;
+        }
+    }
+}
+
+void Renderer::retire(vk::Unique<VkPipeline> pipeline) {
+    // Any slot may have a frame in flight that binds it.
+    retired_.push_back({std::move(pipeline), (1u << kFramesInFlight) - 1});
+}
+
+void Renderer::releaseRetired(std::uint32_t slot) {
+    // The caller of record() has waited for this slot's previous frame, so every frame this
+    // slot ran before the pipeline retired is over; once that holds for every slot, no
+    // frame that could bind the pipeline is left.
+    for (RetiredPipeline& retired : retired_) {
+        retired.slotsInFlight &= ~(1u << slot);
+    }
+    std::erase_if(retired_, [](const RetiredPipeline& r) { return r.slotsInFlight == 0; });
 }
 
 void Renderer::writeFrameData(FrameSlot& slot, const FrameInput& input) const {
@@ -333,6 +385,7 @@ void Renderer::writeFrameData(FrameSlot& slot, const FrameInput& input) const {
 
 void Renderer::record(VkCommandBuffer commands, std::uint32_t slotIndex, const FrameInput& input,
                       const OutputTarget& target) {
+    releaseRetired(slotIndex);
     ensureTargets(target.extent);
     FrameSlot& slot = slots_[slotIndex];
     // Safe to overwrite: the caller waited for this slot's fence, so the GPU is done with it.
@@ -507,19 +560,15 @@ void Renderer::recordOutputPass(VkCommandBuffer commands, const OutputTarget& ta
     vkCmdEndRendering(commands);
 }
 
-void Renderer::recordHdrReadback(VkCommandBuffer commands, VkBuffer buffer) const {
-    // Tightly packed texels of the HDR format: 16 bytes (RGBA32F) or 8 (RGBA16F) each.
-    vk::barrier(commands,
-                {// The output pass has sampled the image; the copy only reads too, but the
-                 // layout changes, which must wait for those reads.
-                 {hdr_.get(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-                  VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
-                  VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT}});
-    VkBufferImageCopy region{};
-    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-    region.imageExtent = {hdr_.extent.width, hdr_.extent.height, 1};
-    vkCmdCopyImageToBuffer(commands, hdr_.get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, buffer, 1,
-                           &region);
+ReadbackSource Renderer::hdrReadbackSource() const {
+    // The output pass has sampled the image; the copy only reads too, but the layout
+    // changes, which must wait for those reads.
+    return {hdr_.get(),
+            hdr_.extent,
+            VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+            VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+            VK_ACCESS_2_NONE,
+            false};
 }
 
 }  // namespace shadelab
