@@ -292,7 +292,6 @@ VkPipeline Renderer::scenePipeline(const ShadingConfig& config) {
     if (const auto found = scenePipelines_.find(key); found != scenePipelines_.end()) {
         return found->second;
     }
-    const ModelRow& model = rowOf(config.model);
     vk::GraphicsPipelineDesc desc;
     desc.layout = scenePipelineLayout_;
     desc.vertexShader = modules_[sceneShader(config.model, ".vert").index];
