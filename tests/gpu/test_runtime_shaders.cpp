@@ -33,7 +33,7 @@ class RuntimeShaders : public GpuTest {
         scene_ = makeSphereAndPlane({}, material_, material_);
     }
     FrameInput input(ShadingModel model, PbrTerms terms = {}) const {
-        return makeInput(camera_, float(kWidth) / kHeight, lights_, {model, 0, terms},
+        return makeInput(camera_, float(kWidth) / kHeight, lights_, {model, View::Final, terms},
                          {0.05f, 0.06f, 0.07f});
     }
 
@@ -71,11 +71,10 @@ TEST_F(RuntimeShaders, CompiledShadersMatchTheReference) {
         lighting.lights.push_back({glm::dvec3(light.position), glm::dvec3(light.color)});
     }
     const Comparison result = compareWithReference(
-        renderer, frame, SL_VIEW_FINAL,
+        renderer, frame, View::Final,
         [&](const reference::ShadingPoint& point) {
-            return reference::shade(
-                reference::toReference(ShadingModel::PbrCustom), reference::toReference(material_),
-                reference::toReference(ShadingModel::PbrCustom, terms), point, lighting);
+            return reference::shade(ShadingModel::PbrCustom, reference::toReference(material_),
+                                    terms, point, lighting);
         },
         kTolerance);
     EXPECT_GT(result.pixels, 2000);

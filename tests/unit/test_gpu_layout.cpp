@@ -132,8 +132,10 @@ std::vector<std::uint32_t> cppFrameUniforms() {
 }
 
 TEST(GpuLayout, GlslFrameUniformsMatchTheCppStruct) {
-    for (const auto& [name, spirv] : {std::pair{"PBR.frag", shaders::pbrFrag()},
-                                      std::pair{"BlinnPhong.frag", shaders::blinnPhongFrag()}}) {
+    for (const auto& [name, spirv] :
+         {std::pair{"PBR.frag", shaders::embeddedSpirv(shaders::shaderId("PBR.frag"))},
+          std::pair{"BlinnPhong.frag",
+                    shaders::embeddedSpirv(shaders::shaderId("BlinnPhong.frag"))}}) {
         const SpirvLayout layout(spirv);
         const auto frame = layout.blockMemberStruct(0, SL_BINDING_FRAME, false);
         ASSERT_TRUE(frame) << name << ": no FrameUniforms block at binding " << SL_BINDING_FRAME;
@@ -142,7 +144,7 @@ TEST(GpuLayout, GlslFrameUniformsMatchTheCppStruct) {
 }
 
 TEST(GpuLayout, GlslStorageStructsMatchTheCppStructs) {
-    const SpirvLayout layout(shaders::pbrFrag());
+    const SpirvLayout layout(shaders::embeddedSpirv(shaders::shaderId("PBR.frag")));
     const auto light = layout.blockMemberStruct(0, SL_BINDING_LIGHTS, true);
     ASSERT_TRUE(light) << "no GpuLight[] at binding " << SL_BINDING_LIGHTS;
     EXPECT_EQ(layout.lastStride(), sizeof(GpuLight));
