@@ -46,6 +46,7 @@ struct ViewCommand {
     SceneOptions scene;
     ImageSize size{1280, 720};
     bool vsync = true;
+    bool stdinCommands = false;  // --stdin-commands: read viewer commands (viewer_commands.hpp)
 };
 
 struct RenderCommand {

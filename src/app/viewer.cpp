@@ -14,13 +14,16 @@
 #include "app/session.hpp"
 #include "app/ui/control_panel.hpp"
 #include "app/ui/ui_layer.hpp"
+#include "app/viewer_commands.hpp"
 #include "app/viewer_input.hpp"
 #include "app/window.hpp"
 #include "render/frame_loop.hpp"
 #include "render/renderer.hpp"
 #include "render/swapchain.hpp"
 #include "render/views.hpp"
+#include "util/printable.hpp"
 #include "vk/context.hpp"
+#include "vk/handles.hpp"
 
 namespace shadelab {
 
@@ -78,6 +81,7 @@ void view(const ViewCommand& command, const std::shared_ptr<vk::ValidationLog>& 
     UiLayer ui(window, context, swapchain);
     input.setUiCapture([&] { return ui.wantsKeyboard(); }, [&] { return ui.wantsMouse(); });
     ScreenshotCapture screenshots(context);
+    ViewerCommands commands(command.stdinCommands);
     std::printf("shadelab: viewing %s on %s\n", session.scene().name.c_str(),
                 context.info().name.c_str());
     input.printState();
@@ -152,6 +156,20 @@ void view(const ViewCommand& command, const std::shared_ptr<vk::ValidationLog>& 
         if (auto dropped = input.consumeDrop()) {
             std::snprintf(panel.loadPath, sizeof(panel.loadPath), "%s", dropped->c_str());
             toLoad = std::move(dropped);
+        }
+        for (const std::string& line : commands.poll()) {
+            if (line.rfind("load ", 0) == 0) {
+                toLoad = line.substr(5);
+                std::snprintf(panel.loadPath, sizeof(panel.loadPath), "%s", toLoad->c_str());
+            } else if (line == "stats") {
+                std::printf("shadelab: stats frames=%llu vulkan-objects=%lld\n",
+                            static_cast<unsigned long long>(frames.framesSubmitted()),
+                            static_cast<long long>(vk::liveObjectCount().load()));
+                std::fflush(stdout);
+            } else {
+                std::fprintf(stderr, "shadelab: unknown viewer command '%s' (load PATH, stats)\n",
+                             printableLine(line).c_str());
+            }
         }
         if (toLoad) {
             if (auto error = switchScene(session, renderer, *toLoad, command.scene.useCache)) {

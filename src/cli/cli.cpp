@@ -292,6 +292,10 @@ int runCli(int argc, char** argv) {
     addSceneOptions(view, viewScene);
     view->add_option("--size", viewSize, "initial window size WIDTHxHEIGHT");
     view->add_flag("--no-vsync", noVsync, "present without waiting for vertical sync");
+    bool stdinCommands = false;
+    view->add_flag("--stdin-commands", stdinCommands,
+                   "read commands from standard input between frames, one a line: "
+                   "'load PATH' loads a scene, 'stats' prints frames and live Vulkan objects");
     addDeviceOptions(view, viewDevice);
 
     DeviceTexts renderDevice;
@@ -437,6 +441,7 @@ int runCli(int argc, char** argv) {
     command.scene = toSceneOptions(viewScene, true);
     command.size = parseSize("--size", viewSize);
     command.vsync = !noVsync;
+    command.stdinCommands = stdinCommands;
     return runViewer(command);
 }
 

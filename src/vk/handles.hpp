@@ -2,9 +2,23 @@
 
 #include <volk.h>
 
+#include <atomic>
+#include <cstdint>
 #include <utility>
 
 namespace shadelab::vk {
+
+// How many device-level Vulkan objects the program's Unique owners hold right now: incremented
+// when a Unique takes a handle, decremented when it destroys one. Every object shadelab creates
+// itself lives in a Unique (descriptor sets and command buffers are freed with their pools,
+// which do), so a count that keeps growing while the viewer runs is an object kept too long.
+// What the ImGui backend creates through its own function pointers is not counted; the
+// validation layer reports anything left at device destruction. Atomic: headless renders and
+// tests may create objects from several threads.
+inline std::atomic<std::int64_t>& liveObjectCount() {
+    static std::atomic<std::int64_t> count{0};
+    return count;
+}
 
 // How each device-level handle type is destroyed, and its object type for debug names.
 template <typename T>
@@ -57,7 +71,11 @@ template <typename T>
 class Unique {
   public:
     Unique() = default;
-    Unique(VkDevice device, T handle) : device_(device), handle_(handle) {}
+    Unique(VkDevice device, T handle) : device_(device), handle_(handle) {
+        if (handle_ != VK_NULL_HANDLE) {
+            liveObjectCount().fetch_add(1, std::memory_order_relaxed);
+        }
+    }
     Unique(const Unique&) = delete;
     Unique& operator=(const Unique&) = delete;
     Unique(Unique&& other) noexcept
@@ -76,6 +94,7 @@ class Unique {
         if (handle_ != VK_NULL_HANDLE) {
             HandleTraits<T>::destroy(device_, handle_);
             handle_ = VK_NULL_HANDLE;
+            liveObjectCount().fetch_sub(1, std::memory_order_relaxed);
         }
     }
 

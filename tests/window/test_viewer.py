@@ -31,13 +31,13 @@ class VirtualDisplay:
 class Viewer:
     """shadelab view in the virtual display; collects its output lines as they come."""
 
-    def __init__(self, display, *args, cwd=None, env_extra=None):
+    def __init__(self, display, *args, cwd=None, env_extra=None, stdin=None):
         env = common.test_environment(dict({"DISPLAY": display}, **(env_extra or {})))
         env.pop("WAYLAND_DISPLAY", None)
         self.display = display
         self.process = subprocess.Popen([common.BINARY, "view", "--validation", *args],
-                                        stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                                        text=True, env=env, cwd=cwd)
+                                        stdin=stdin, stdout=subprocess.PIPE,
+                                        stderr=subprocess.PIPE, text=True, env=env, cwd=cwd)
         self.stdout = []
         self.stderr = []
         self._threads = [threading.Thread(target=self._collect, args=(self.process.stdout, self.stdout)),
