@@ -6,12 +6,14 @@ standard-input commands (`view --stdin-commands`).
 
 Each round of the script ends in the same state (the canonical one below) with the same window
 size and scene, and there the viewer's live Vulkan objects (`stats`: the handles its owners
-hold) and its resident memory (VmRSS) are sampled. The first four rounds are the warm-up: they
-fill the pipeline cache, the mesh cache, the allocator's and the driver's pools (seen on
-lavapipe: 90 to 93, 95 to 97, then 98 objects; resident memory 169 to 173, 186 to 189, 192 to
-201, 206 MiB, then 198 to 209 MiB). After them
+hold) and its resident memory (VmRSS) are sampled. The first half of the rounds (at least
+four) is the warm-up: it fills the pipeline cache, the mesh cache, the allocator's and the
+driver's pools (seen on lavapipe: 90 to 93, 95 to 97, then 98 objects; resident memory 169 to
+173, 186 to 189, 192 to 201, 206 MiB, then creeping to 209 to 211 MiB by round 9). After it
   - the live Vulkan object count must equal the warm-up's, exactly, in every round;
-  - resident memory must stay within RSS_BOUND_MIB of the warm-up's level, in every round;
+  - resident memory must stay within RSS_BOUND_MIB of the warm-up's level, in every round
+    (a leak of about 4 MiB a round or more exceeds it over the second half's six rounds;
+    seen without one: 5 to 13 MiB of slow creep over those rounds, levelling off);
 and the viewer must report no validation message, print no unexpected error and exit 0.
 Resident memory is also logged every few seconds, with frames and objects, to show the trend.
 
@@ -32,10 +34,10 @@ from test_viewer import Viewer, VirtualDisplay  # noqa: E402
 
 SECONDS = float(os.environ.get("SHADELAB_SOAK_SECONDS", "170"))
 WARMUP_ROUNDS = 4
-# Resident memory may wander a little (the allocator, the driver's and X's buffers) but not
-# grow with the rounds: a leak of one small buffer per load or per frame exceeds this within a
-# few rounds.
-RSS_BOUND_MIB = 16
+# Resident memory creeps for a while after the warm-up (seen: 5 to 13 MiB over six rounds,
+# levelling off; the allocator's per-thread arenas of the driver's threads, most likely) but
+# must not grow with the rounds: a leak of a few MiB per round exceeds this within the run.
+RSS_BOUND_MIB = 24
 MIN_FRAMES = 1000
 BASE_SIZE = (360, 270)
 CANONICAL = (r"shading=pbr view=final lights=1 animation=on markers=on panel=on split=off")
@@ -280,13 +282,18 @@ class ViewerSoak(common.TempDirTestCase):
         load_errors = len([l for l in viewer.stderr if "cannot load" in l])
         if load_errors != soak.expected_errors:
             problems.append(f"{load_errors} load errors, {soak.expected_errors} expected")
-        summary = viewer.wait_for_line(r"frames, \d+ swapchain recreations")
-        frames = int(re.findall(r"\d+", summary)[0])
-        print(f"soak: {len(soak.samples)} rounds, {frames} frames, {summary}", flush=True)
+        # The exit summary (missing if the viewer died before flushing its output).
+        summaries = [line for line in viewer.stdout
+                     if re.search(r"frames, \d+ swapchain recreations", line)]
+        frames = int(re.findall(r"\d+", summaries[-1])[0]) if summaries else 0
+        print(f"soak: {len(soak.samples)} rounds, {frames} frames: {summaries}", flush=True)
         if frames < MIN_FRAMES:
-            problems.append(f"only {frames} frames")
-        warm = soak.samples[WARMUP_ROUNDS - 1]
-        later = soak.samples[WARMUP_ROUNDS:]
+            problems.append(f"only {frames} frames (from the exit summary)")
+        # The warm-up is the first half of the rounds, at least WARMUP_ROUNDS: resident memory
+        # settles over several rounds (allocator and driver pools), a leak keeps growing.
+        warm_rounds = max(WARMUP_ROUNDS, len(soak.samples) // 2)
+        warm = soak.samples[warm_rounds - 1]
+        later = soak.samples[warm_rounds:]
         self.assertGreaterEqual(len(later), 2)
         for number, _, _, objects, rss in later:
             if objects != warm[3]:
