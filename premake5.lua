@@ -218,6 +218,14 @@ project "shadelab"
     files { "src/main.cpp" }
     link_shadelab_core()
 
+-- The developer tool of tools/CMakeLists.txt that rewrites shaders/generated/ from the shading
+-- registry (run it by hand: write_shading_glsl shaders).
+project "write_shading_glsl"
+    kind "ConsoleApp"
+    location "build/premake"
+    files { "tools/write_shading_glsl.cpp" }
+    link_shadelab_core()
+
 -- The unit, GPU and robustness test programs of tests/CMakeLists.txt and
 -- tests/robustness/CMakeLists.txt, with their definitions: where the sources are (tests read the
 -- README and the fuzz corpus from there) and the program they belong to. The end-to-end and

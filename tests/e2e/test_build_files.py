@@ -183,8 +183,8 @@ class BuildFiles(unittest.TestCase):
                 if element.tag.endswith("}ClCompile") and "Include" in element.attrib:
                     path = element.attrib["Include"].replace("\\", "/")
                     path = os.path.normpath(os.path.join(self.root, "build", "premake", path))
-                    if path.startswith(self.root + "/src") or path.startswith(self.root + "/tests") \
-                            or path.startswith(self.root + "/shaders"):
+                    # The project's own sources (volk and ImGui come from the stand-ins).
+                    if path.startswith(self.root + "/") and "/build/" not in path:
                         ours.add(path.replace(self.root, "<root>"))
         expected = {s for s in self.cmake["Release"] if s.startswith("<root>/")}
         self.assertEqual(sorted(expected - ours), [], "missing from the Visual Studio projects")
