@@ -10,6 +10,10 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
 find_path(VOLK_INCLUDE_DIR volk.h REQUIRED)
 find_path(CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)
+# tinygltf (libtinygltf-dev) is compiled from its header (src/scene/gltf/tinygltf_implementation.cpp)
+# with nlohmann-json3-dev for its JSON parsing; both are header-only here.
+find_path(TINYGLTF_INCLUDE_DIR tiny_gltf.h REQUIRED)
+find_path(NLOHMANN_JSON_INCLUDE_DIR nlohmann/json.hpp REQUIRED)
 find_program(GLSLC glslc REQUIRED)
 
 # volk ships as volk.c + volk.h; it is compiled once into its own static library.

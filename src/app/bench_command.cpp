@@ -84,6 +84,7 @@ void writeJson(ReplacingFile& file, const BenchCommand& command, const vk::Conte
     out << "  \"frames\": " << command.frames << ",\n  \"warmup\": " << command.warmup << ",\n";
     out << "  \"load\": {\"cache_hit\": " << (scene.load.cacheHit ? "true" : "false")
         << ", \"read_ms\": " << scene.load.readMs << ", \"process_ms\": " << scene.load.processMs
+        << ", \"texture_decode_ms\": " << scene.load.textureMs
         << ", \"upload_ms\": " << renderer.uploadMilliseconds() << "},\n";
     out << "  \"gpu_ms\": ";
     if (results.gpuTimes) {
@@ -183,9 +184,10 @@ void bench(const BenchCommand& command, const std::shared_ptr<vk::ValidationLog>
     printRow("CPU record ms", results.cpuRecord);
     printRow("frame interval ms", results.frameInterval);
     std::printf("  %-20s %10.1f\n", "frames per second", results.fps);
-    std::printf("load: %s %.1f ms, process %.1f ms, upload %.1f ms\n",
+    std::printf("load: %s %.1f ms, process %.1f ms, texture decode %.1f ms, upload %.1f ms\n",
                 scene.load.cacheHit ? "cache read" : "parse", scene.load.readMs,
-                scene.load.processMs, headless.renderer().uploadMilliseconds());
+                scene.load.processMs, scene.load.textureMs,
+                headless.renderer().uploadMilliseconds());
     if (!command.json.empty()) {
         writeJson(*jsonFile, command, context, session, headless.renderer(), results);
         std::printf("wrote %s\n", command.json.string().c_str());

@@ -84,6 +84,9 @@ struct AlbedoCommand {
 int runViewer(const ViewCommand& command);
 int runRender(const RenderCommand& command);
 int runGenerateMaterialTest(const std::filesystem::path& directory);
+
+// Writes texturetest.obj, texturetest.mtl and its PNG textures into `directory`.
+int runGenerateTextureTest(const std::filesystem::path& directory);
 int runAlbedo(const AlbedoCommand& command);
 int runBench(const BenchCommand& command);
 int runGenerateCity(const GenerateCityCommand& command);

@@ -4,6 +4,7 @@
 #include "io/replacing_file.hpp"
 #include "scene/city_generator.hpp"
 #include "scene/materialtest.hpp"
+#include "scene/texturetest.hpp"
 #include "util/errors.hpp"
 
 namespace shadelab {
@@ -32,6 +33,21 @@ void writeModel(const std::filesystem::path& directory, const std::string& name,
 
 int runGenerateMaterialTest(const std::filesystem::path& directory) {
     writeModel(directory, kMaterialTestName, generateMaterialTest());
+    return 0;
+}
+
+int runGenerateTextureTest(const std::filesystem::path& directory) {
+    std::error_code error;
+    std::filesystem::create_directories(directory, error);
+    if (error) {
+        throw UserError(directory.string() + ": cannot create folder: " + error.message());
+    }
+    for (const GeneratedFile& file : generateTextureTest()) {
+        ReplacingFile out(directory / file.name);
+        out.write(reinterpret_cast<const char*>(file.bytes.data()), file.bytes.size());
+        out.commit();
+        std::printf("%s\n", (directory / file.name).string().c_str());
+    }
     return 0;
 }
 

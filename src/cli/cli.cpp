@@ -266,8 +266,8 @@ SceneOptions toSceneOptions(const SceneTexts& texts, bool markersByDefault) {
 
 bool isSubcommandName(const std::string& argument) {
     return argument == "view" || argument == "render" || argument == "bench" ||
-           argument == "generate-materialtest" || argument == "generate-city" ||
-           argument == "albedo";
+           argument == "generate-materialtest" || argument == "generate-texturetest" ||
+           argument == "generate-city" || argument == "albedo";
 }
 
 }  // namespace
@@ -317,6 +317,12 @@ int runCli(int argc, char** argv) {
     CLI::App* generate = app.add_subcommand(
         "generate-materialtest", "write the built-in material-test scene as materialtest.obj/.mtl");
     generate->add_option("directory", directory, "folder to write into");
+
+    std::string textureDirectory = ".";
+    CLI::App* textureTest = app.add_subcommand(
+        "generate-texturetest",
+        "write the textured material-test scene (texturetest.obj/.mtl and PNG textures)");
+    textureTest->add_option("directory", textureDirectory, "folder to write into");
 
     DeviceTexts benchDevice;
     SceneTexts benchScene;
@@ -388,6 +394,9 @@ int runCli(int argc, char** argv) {
 
     if (*generate) {
         return runGenerateMaterialTest(directory);
+    }
+    if (*textureTest) {
+        return runGenerateTextureTest(textureDirectory);
     }
     if (*benchApp) {
         BenchCommand command;

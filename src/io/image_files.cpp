@@ -48,6 +48,22 @@ void writePng(const std::filesystem::path& path, std::uint32_t width, std::uint3
     out.commit();
 }
 
+std::vector<std::uint8_t> encodePng(std::uint32_t width, std::uint32_t height, int channels,
+                                    const std::vector<std::uint8_t>& pixels) {
+    std::vector<std::uint8_t> encoded;
+    const auto append = [](void* context, void* data, int size) {
+        auto* bytes = static_cast<std::vector<std::uint8_t>*>(context);
+        bytes->insert(bytes->end(), static_cast<std::uint8_t*>(data),
+                      static_cast<std::uint8_t*>(data) + size);
+    };
+    if (pixels.size() != std::size_t(width) * height * std::size_t(channels) ||
+        !stbi_write_png_to_func(append, &encoded, int(width), int(height), channels, pixels.data(),
+                                int(width) * channels)) {
+        throw UserError("PNG encoding failed");
+    }
+    return encoded;
+}
+
 void writePfm(const std::filesystem::path& path, std::uint32_t width, std::uint32_t height,
               const std::vector<float>& rgba) {
     static_assert(std::endian::native == std::endian::little, "PFM writer assumes little endian");

@@ -10,6 +10,11 @@ namespace shadelab {
 void writePng(const std::filesystem::path& path, std::uint32_t width, std::uint32_t height,
               const std::vector<std::uint8_t>& rgba);
 
+// Encodes 8-bit pixels of `channels` channels (1 grey, 2 grey+alpha, 3 RGB, 4 RGBA; top row
+// first) as PNG bytes, for texture files. Throws UserError on failure.
+std::vector<std::uint8_t> encodePng(std::uint32_t width, std::uint32_t height, int channels,
+                                    const std::vector<std::uint8_t>& pixels);
+
 // Writes float RGBA pixels (top row first) as a little-endian colour PFM ("PF"): linear,
 // unclamped 32-bit floats. PFM stores the bottom row first; this takes care of it.
 void writePfm(const std::filesystem::path& path, std::uint32_t width, std::uint32_t height,

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "io/file_descriptor.hpp"
+#include "scene/scene_textures.hpp"
 #include "scene/text_input.hpp"
 #include "util/errors.hpp"
 #include "util/hash.hpp"
@@ -20,7 +21,9 @@ namespace shadelab {
 namespace {
 
 constexpr char kMagic[8] = {'S', 'H', 'L', 'B', 'M', 'E', 'S', 'H'};
-constexpr std::uint32_t kFormatVersion = 2;  // 2: vertices carry uv, tangent and colour
+// 2: vertices carry uv, tangent and colour. 3: materials carry texture slots and alpha, and
+// the entry lists textures and where their images are (decoded again on every load).
+constexpr std::uint32_t kFormatVersion = 3;
 
 struct Header {
     char magic[8];
@@ -37,6 +40,8 @@ struct Header {
 };
 static_assert(std::is_trivially_copyable_v<Header> && sizeof(Header) == 80);
 static_assert(sizeof(Vertex) == 64, "the cache stores vertices as 16 floats");
+// Texture slots and textures are stored as their bytes; these sizes are part of the format.
+static_assert(std::is_trivially_copyable_v<TextureSlot> && sizeof(TextureSlot) == 28);
 
 // The metadata section, written and read field by field.
 class Writer {
@@ -121,6 +126,40 @@ std::vector<char> metadataOf(const Scene& scene) {
         out.put(m.emissive);
         out.put(m.shininess);
         out.put(m.metalness);
+        for (const TextureSlot* slot : textureSlots(m)) {
+            out.put(*slot);
+        }
+        out.put(m.roughnessFactor);
+        out.put(m.normalScale);
+        out.put(m.occlusionStrength);
+        out.put(m.opacity);
+        out.put(std::uint8_t(m.alphaMode));
+        out.put(m.alphaCutoff);
+        out.put<std::uint8_t>(m.doubleSided ? 1 : 0);
+    }
+    out.put<std::uint64_t>(scene.textures.size());
+    for (const Texture& texture : scene.textures) {
+        // Field by field: the struct has padding, whose bytes would make entries differ.
+        out.put(texture.image);
+        out.put<std::uint8_t>(texture.srgb ? 1 : 0);
+        const SamplerSettings& sampler = texture.sampler;
+        for (const auto value : {std::uint8_t(sampler.wrapU), std::uint8_t(sampler.wrapV),
+                                 std::uint8_t(sampler.magFilter), std::uint8_t(sampler.minFilter),
+                                 std::uint8_t(sampler.mipFilter), std::uint8_t(sampler.mipmaps)}) {
+            out.put(value);
+        }
+    }
+    out.put<std::uint64_t>(scene.images.size());
+    for (std::size_t i = 0; i < scene.images.size(); ++i) {
+        out.putString(scene.images[i].source);
+        const ImageSource empty;
+        const ImageSource& source = i < scene.imageSources.size() ? scene.imageSources[i] : empty;
+        out.putString(source.file);
+        out.put(source.offset);
+        out.put(source.length);
+        out.putString(std::string(source.bytes.begin(), source.bytes.end()));
+        out.put<std::uint8_t>(source.bumpMap ? 1 : 0);
+        out.put(source.bumpScale);
     }
     out.put<std::uint64_t>(scene.draws.size());
     for (const auto& draw : scene.draws) {
@@ -143,7 +182,8 @@ void readMetadata(const std::vector<char>& bytes, Scene& scene) {
         file.present = in.get<std::uint8_t>() != 0;
         file.hash = in.get<std::uint64_t>();
     }
-    scene.materials.resize(in.getCount(8 + 44));
+    constexpr std::size_t kMaterialBytes = 8 + 44 + 8 * sizeof(TextureSlot) + 16 + 1 + 4 + 1;
+    scene.materials.resize(in.getCount(kMaterialBytes));
     for (auto& m : scene.materials) {
         m.name = in.getString();
         m.diffuse = in.get<glm::vec3>();
@@ -151,6 +191,54 @@ void readMetadata(const std::vector<char>& bytes, Scene& scene) {
         m.emissive = in.get<glm::vec3>();
         m.shininess = in.get<float>();
         m.metalness = in.get<float>();
+        for (TextureSlot* slot : textureSlots(m)) {
+            *slot = in.get<TextureSlot>();
+        }
+        m.roughnessFactor = in.get<float>();
+        m.normalScale = in.get<float>();
+        m.occlusionStrength = in.get<float>();
+        m.opacity = in.get<float>();
+        m.alphaMode = AlphaMode(in.get<std::uint8_t>());
+        m.alphaCutoff = in.get<float>();
+        m.doubleSided = in.get<std::uint8_t>() != 0;
+    }
+    scene.textures.resize(in.getCount(4 + 1 + 6));
+    for (auto& texture : scene.textures) {
+        texture.image = in.get<std::uint32_t>();
+        texture.srgb = in.get<std::uint8_t>() != 0;
+        const auto wrap = [&] {
+            const auto value = in.get<std::uint8_t>();
+            if (value > std::uint8_t(TextureWrap::ClampToEdge)) {
+                throw Truncated();
+            }
+            return TextureWrap(value);
+        };
+        const auto filter = [&] {
+            const auto value = in.get<std::uint8_t>();
+            if (value > std::uint8_t(TextureFilter::Linear)) {
+                throw Truncated();
+            }
+            return TextureFilter(value);
+        };
+        texture.sampler.wrapU = wrap();
+        texture.sampler.wrapV = wrap();
+        texture.sampler.magFilter = filter();
+        texture.sampler.minFilter = filter();
+        texture.sampler.mipFilter = filter();
+        texture.sampler.mipmaps = in.get<std::uint8_t>() != 0;
+    }
+    scene.images.resize(in.getCount(8 + 8 + 16 + 8 + 1 + 4));
+    scene.imageSources.resize(scene.images.size());
+    for (std::size_t i = 0; i < scene.images.size(); ++i) {
+        scene.images[i].source = in.getString();
+        ImageSource& source = scene.imageSources[i];
+        source.file = in.getString();
+        source.offset = in.get<std::uint64_t>();
+        source.length = in.get<std::uint64_t>();
+        const std::string encoded = in.getString();
+        source.bytes.assign(encoded.begin(), encoded.end());
+        source.bumpMap = in.get<std::uint8_t>() != 0;
+        source.bumpScale = in.get<float>();
     }
     scene.draws.resize(in.getCount(sizeof(DrawRange)));
     for (auto& draw : scene.draws) {
@@ -304,6 +392,24 @@ std::optional<Scene> MeshCache::load(const std::filesystem::path& objPath, std::
             draw.indexCount > scene.indices.size() - draw.firstIndex ||
             draw.materialIndex >= scene.materials.size()) {
             return fail("corrupt (draw out of range)");
+        }
+    }
+    // Texture references must fit too; the images themselves are checked when decoded.
+    for (const Texture& texture : scene.textures) {
+        if (texture.image >= scene.images.size()) {
+            return fail("corrupt (texture out of range)");
+        }
+    }
+    for (const Material& material : scene.materials) {
+        for (const TextureSlot* slot : textureSlots(material)) {
+            if (slot->texture < -1 ||
+                (slot->present() && std::size_t(slot->texture) >= scene.textures.size()) ||
+                slot->channel > 3) {
+                return fail("corrupt (texture slot out of range)");
+            }
+        }
+        if (std::uint8_t(material.alphaMode) > std::uint8_t(AlphaMode::Blend)) {
+            return fail("corrupt (alpha mode out of range)");
         }
     }
     for (const std::uint32_t index : scene.indices) {

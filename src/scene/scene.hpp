@@ -123,6 +123,22 @@ struct LoadStats {
     bool cacheHit = false;
     double readMs = 0.0;     // reading and parsing the OBJ/MTL text, or reading the cache
     double processMs = 0.0;  // building the indexed mesh and optimising it (0 on a cache hit)
+    double textureMs = 0.0;  // reading and decoding texture images (on every load, hit or not)
+};
+
+// Where an image's encoded bytes (PNG, JPEG) are: `length` bytes at `offset` of `file`
+// (length 0: the whole file), or, for glTF data URIs, `bytes` themselves (file empty). The mesh
+// cache stores these references, so a cache hit decodes the same images again.
+struct ImageSource {
+    std::string file;
+    std::uint64_t offset = 0;
+    std::uint64_t length = 0;
+    std::vector<std::uint8_t> bytes;
+    // OBJ map_Bump / bump: a normal map if it looks like one, else a height map converted to a
+    // normal map after decoding, with `bumpScale` (-bm) scaling the slopes (README, "Models and
+    // textures").
+    bool bumpMap = false;
+    float bumpScale = 1.0f;
 };
 
 // A file a scene was built from, as the mesh cache checks it: its content hash, or absent.
@@ -142,9 +158,12 @@ struct Scene {
     std::vector<Material> materials;
     std::vector<Texture> textures;
     std::vector<TextureImage> images;
+    std::vector<ImageSource> imageSources;  // one per image; kept after decoding
     Bounds bounds;
-    std::vector<std::string> warnings;      // non-fatal problems found while loading
-    std::vector<SourceFile> materialFiles;  // the MTL files the OBJ named, read or not
+    std::vector<std::string> warnings;  // non-fatal problems found while loading
+    // The files besides the model itself that the scene was built from, read or not: the MTL
+    // files an OBJ names, a glTF file's external buffers and images, texture files.
+    std::vector<SourceFile> materialFiles;
     LoadStats load;
 
     std::size_t triangleCount() const { return indices.size() / 3; }

@@ -1,14 +1,18 @@
 #include "scene/scene_loader.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <chrono>
 #include <cmath>
+#include <span>
 
+#include "scene/gltf/gltf_loader.hpp"
 #include "scene/materialtest.hpp"
 #include "scene/mesh_cache.hpp"
 #include "scene/mesh_optimize.hpp"
 #include "scene/obj/obj_loader.hpp"
+#include "scene/scene_textures.hpp"
 #include "scene/text_input.hpp"
 #include "util/errors.hpp"
 #include "util/hash.hpp"
@@ -54,6 +58,22 @@ void checkCoordinateRange(const Scene& scene, const std::string& label) {
                     "; shadelab renders models within 1e16 units of the origin");
 }
 
+bool isGltfPath(const std::string& path) {
+    std::string extension = std::filesystem::path(path).extension().string();
+    std::transform(extension.begin(), extension.end(), extension.begin(),
+                   [](unsigned char c) { return char(std::tolower(c)); });
+    return extension == ".gltf" || extension == ".glb";
+}
+
+// Parses the model in `text` by its format (told by the file name's extension).
+Scene parseModel(const std::string& path, std::string_view text) {
+    if (isGltfPath(path)) {
+        return loadGltfBytes(
+            path, std::span(reinterpret_cast<const std::uint8_t*>(text.data()), text.size()));
+    }
+    return loadObjFileText(path, text);
+}
+
 }  // namespace
 
 Scene loadScene(const std::string& path, const SceneLoadOptions& options) {
@@ -68,9 +88,10 @@ Scene loadScene(const std::string& path, const SceneLoadOptions& options) {
     // A pipe can be read only once, and has no content to key a cache entry by: parse it.
     std::error_code statusError;
     if (!std::filesystem::is_regular_file(path, statusError)) {
-        Scene scene = loadObjFileText(path, readTextFile(path, path));
+        Scene scene = parseModel(path, readTextFile(path, path));
         checkCoordinateRange(scene, path);
         optimizeTimed(scene, start);
+        decodeSceneTextures(scene);
         return scene;
     }
     // The cache check streams the file through a small buffer; only a cache miss maps it
@@ -89,12 +110,13 @@ Scene loadScene(const std::string& path, const SceneLoadOptions& options) {
                 cache->load(path, digest.hash, digest.size, cacheProblem)) {
             cached->load = {true, millisecondsSince(start), 0.0};
             checkCoordinateRange(*cached, path);
+            decodeSceneTextures(*cached);
             return std::move(*cached);
         }
     }
 
     const MappedText file(path, path);
-    Scene scene = loadObjFileText(path, file.text());
+    Scene scene = parseModel(path, file.text());
     checkCoordinateRange(scene, path);
     optimizeTimed(scene, start);
     if (cache) {
@@ -109,6 +131,8 @@ Scene loadScene(const std::string& path, const SceneLoadOptions& options) {
     if (!cacheProblem.empty()) {
         scene.warnings.push_back(cacheProblem);
     }
+    // Decoded images are not cached: the entry holds where they are, decoded on every load.
+    decodeSceneTextures(scene);
     return scene;
 }
 

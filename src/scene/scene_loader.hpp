@@ -14,10 +14,12 @@ struct SceneLoadOptions {
     std::optional<std::filesystem::path> cacheDirectory;
 };
 
-// Loads the OBJ at `path` (the built-in material-test scene when `path` is empty), ready for
-// the GPU: parsed and checked, or read from the mesh cache when an entry for exactly this
-// content exists, then optimised (see optimizeForGpu). Problems with the cache are one warning
-// in Scene::warnings and never fatal: the model is parsed instead. Fills Scene::load.
+// Loads the model at `path` (the built-in material-test scene when `path` is empty), ready for
+// the GPU: an OBJ, or glTF 2.0 when the name ends in .gltf or .glb (any case); parsed and checked,
+// or read from the mesh cache when an entry for exactly this content exists, then optimised (see
+// optimizeForGpu). Problems with the cache are one warning in Scene::warnings and never fatal: the
+// model is parsed instead. Texture images are decoded on every load (decodeSceneTextures), cache
+// hit or not. Fills Scene::load.
 Scene loadScene(const std::string& path, const SceneLoadOptions& options = {});
 
 }  // namespace shadelab

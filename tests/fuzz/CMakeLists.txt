@@ -34,12 +34,16 @@ endfunction()
 
 # src/scene (the OBJ/MTL loader, the mesh cache) and the utilities it uses, nothing of Vulkan.
 file(GLOB_RECURSE scene_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/scene/*.cpp)
-set(scene_support ${PROJECT_SOURCE_DIR}/src/util/format.cpp ${PROJECT_SOURCE_DIR}/src/util/hash.cpp)
+set(scene_support ${PROJECT_SOURCE_DIR}/src/util/format.cpp ${PROJECT_SOURCE_DIR}/src/util/hash.cpp
+    ${PROJECT_SOURCE_DIR}/src/io/image_decode.cpp ${PROJECT_SOURCE_DIR}/src/io/image_files.cpp
+    ${PROJECT_SOURCE_DIR}/src/io/replacing_file.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/stb_image_instrumented.c)
 function(shadelab_scene_fuzzer_settings target)
     target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/src)
     target_compile_definitions(${target} PRIVATE GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS)
     target_link_libraries(${target} PRIVATE glm::glm tinyobjloader::tinyobjloader
-                                            meshoptimizer::meshoptimizer)
+                                            meshoptimizer::meshoptimizer PkgConfig::STB
+                                            Threads::Threads)
 endfunction()
 
 # The OBJ/MTL loader.
@@ -50,5 +54,17 @@ shadelab_scene_fuzzer_settings(fuzz_obj)
 shadelab_add_fuzzer(mesh_cache fuzz_mesh_cache.cpp mesh_cache_fuzz_case.cpp ${scene_sources}
                     ${scene_support})
 shadelab_scene_fuzzer_settings(fuzz_mesh_cache)
+
+# The glTF loader with the decoding of its images; seeds are hand-made glTF and GLB files.
+shadelab_add_fuzzer(gltf fuzz_gltf_loader.cpp gltf_fuzz_case.cpp obj_fuzz_case.cpp
+                    ${scene_sources} ${scene_support})
+shadelab_scene_fuzzer_settings(fuzz_gltf)
+target_include_directories(fuzz_gltf PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+
+# The texture image decoder alone; seeds are small PNG files of every layout.
+shadelab_add_fuzzer(image fuzz_image_decode.cpp gltf_fuzz_case.cpp obj_fuzz_case.cpp
+                    ${scene_sources} ${scene_support})
+shadelab_scene_fuzzer_settings(fuzz_image)
+target_include_directories(fuzz_image PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
 file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/fuzzers.txt CONTENT "${SHADELAB_FUZZER_LIST}")

@@ -116,9 +116,17 @@ ObjFuzzInput splitObjFuzzInput(std::string_view data) {
     return {data.substr(0, separator), data.substr(separator + 1)};
 }
 
-std::string sceneViolation(const Scene& scene) {
+std::string sceneViolation(const Scene& scene, std::string_view warningPrefix) {
     for (const std::string& warning : scene.warnings) {
-        if (std::string violation = messageViolation("a warning", warning); !violation.empty()) {
+        std::string violation;
+        if (warningPrefix.empty()) {
+            violation = messageViolation("a warning", warning);
+        } else if (warning.find_first_of("\r\n") != std::string::npos) {
+            violation = "a warning spans several lines: " + warning;
+        } else if (!warning.starts_with(warningPrefix)) {
+            violation = "a warning does not name a file of the model: " + warning;
+        }
+        if (!violation.empty()) {
             return violation;
         }
     }

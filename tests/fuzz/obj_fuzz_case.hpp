@@ -32,7 +32,8 @@ struct ObjFuzzResult {
 // are bugs and propagate.
 ObjFuzzResult runObjFuzzCase(std::string_view data);
 
-// The first broken invariant of a loaded scene, or "" when there is none.
-std::string sceneViolation(const Scene& scene);
+// The first broken invariant of a loaded scene, or "" when there is none. Warnings must name
+// the model as the OBJ cases do, or, with `warningPrefix`, start with it.
+std::string sceneViolation(const Scene& scene, std::string_view warningPrefix = {});
 
 }  // namespace shadelab::fuzz

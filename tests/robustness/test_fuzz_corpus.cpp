@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "gltf_fuzz_case.hpp"
 #include "mesh_cache_fuzz_case.hpp"
 #include "obj_fuzz_case.hpp"
 
@@ -47,6 +48,30 @@ TEST(FuzzCorpus, EveryObjInputKeepsTheLoaderContract) {
     // The seeds mix valid and invalid models; both kinds must be there to steer the fuzzer.
     EXPECT_GT(loaded, 0u);
     EXPECT_LT(loaded, files.size());
+}
+
+TEST(FuzzCorpus, EveryGltfInputKeepsTheLoaderContract) {
+    const auto files = corpusFiles("gltf");
+    ASSERT_GE(files.size(), 10u) << "the seed corpus went missing";
+    std::size_t loaded = 0;
+    for (const auto& file : files) {
+        SCOPED_TRACE(file.filename().string());
+        fuzz::GltfFuzzResult result;
+        ASSERT_NO_THROW(result = fuzz::runGltfFuzzCase(readBytes(file)));
+        EXPECT_EQ(result.violation, "");
+        loaded += result.loaded ? 1 : 0;
+    }
+    EXPECT_GT(loaded, 0u);
+    EXPECT_LT(loaded, files.size());
+}
+
+TEST(FuzzCorpus, EveryImageInputKeepsTheDecoderContract) {
+    const auto files = corpusFiles("image");
+    ASSERT_GE(files.size(), 5u) << "the seed corpus went missing";
+    for (const auto& file : files) {
+        SCOPED_TRACE(file.filename().string());
+        EXPECT_EQ(fuzz::runImageFuzzCase(readBytes(file)), "");
+    }
 }
 
 TEST(FuzzCorpus, EveryMeshCacheInputKeepsTheCacheContract) {

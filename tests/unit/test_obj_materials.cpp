@@ -211,7 +211,7 @@ TEST(ObjMaterials, RejectsBadNumbersInMaterials) {
               "scene.mtl:1: contains a NUL byte; is it a binary file, or UTF-16 text?");
 }
 
-TEST(ObjMaterials, IgnoresTextureMapsAndUnknownKeysWithOneWarningEach) {
+TEST(ObjMaterials, ReadsTextureMapsAndIgnoresUnknownKeysWithOneWarning) {
     const Scene scene = loadObjFromText(quadsUsing({"m"}),
                                         "\xEF\xBB\xBFnewmtl m\r\n"
                                         "Kd 0.2 0.4 0.6\r\n"
@@ -227,15 +227,15 @@ TEST(ObjMaterials, IgnoresTextureMapsAndUnknownKeysWithOneWarningEach) {
                                         "scene");
     ASSERT_EQ(scene.materials.size(), 1u);
     EXPECT_EQ(scene.materials[0].diffuse, glm::vec3(0.2f, 0.4f, 0.6f));
-    EXPECT_EQ(countWarningsContaining(scene, "scene.mtl:3: texture maps are ignored (4 line(s))"),
-              1)
-        << allWarnings(scene);
+    // The texture maps are ones shadelab reads (from files: MTL text in memory has no folder
+    // to find them in), so nothing is reported as ignored.
+    EXPECT_EQ(countWarningsContaining(scene, "texture maps are ignored"), 0) << allWarnings(scene);
     EXPECT_EQ(
         countWarningsContaining(
             scene, "scene.mtl:7: ignored 2 line(s) with unsupported statements: Km, sharpness"),
         1)
         << allWarnings(scene);
-    EXPECT_EQ(scene.warnings.size(), 2u) << allWarnings(scene);
+    EXPECT_EQ(scene.warnings.size(), 1u) << allWarnings(scene);
 }
 
 TEST(ObjMaterials, WarnsAboutSettingsBeforeTheFirstNewmtl) {

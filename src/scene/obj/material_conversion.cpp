@@ -1,6 +1,7 @@
 #include "scene/obj/material_conversion.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace shadelab {
 namespace {
@@ -68,7 +69,8 @@ class Converter {
 }  // namespace
 
 Material convertMaterial(const tinyobj::material_t& parsed, const MtlMaterialInfo& info,
-                         const std::string& mtlLabel, std::vector<std::string>& warnings) {
+                         const std::string& mtlLabel, std::vector<std::string>& warnings,
+                         MtlTextureSet* textures, const MtlTextureFolders* folders) {
     const Material defaults = defaultMaterial();
     Converter convert(info, mtlLabel, warnings);
 
@@ -86,6 +88,35 @@ Material convertMaterial(const tinyobj::material_t& parsed, const MtlMaterialInf
         material.shininess = convert.atLeastZero("Pr", info.pr, parsed.roughness);
     } else if (info.ns.present()) {
         material.shininess = convert.atLeastZero("Ns", info.ns, parsed.shininess);
+    }
+    // tinyobjloader sets dissolve from d, or 1 - Tr; 1 when neither is given.
+    material.opacity =
+        std::isfinite(parsed.dissolve) ? std::clamp(float(parsed.dissolve), 0.0f, 1.0f) : 1.0f;
+    material.doubleSided = true;
+    if (textures != nullptr && folders != nullptr) {
+        const std::string where =
+            mtlLabel + ":" + std::to_string(info.line) + ": material '" + info.name + "'";
+        const auto add = [&](const std::string& name, const tinyobj::texture_option_t& options,
+                             bool srgb, bool bump = false) {
+            return textures->add(name, options, srgb, bump, *folders, where, warnings);
+        };
+        material.baseColor = add(parsed.diffuse_texname, parsed.diffuse_texopt, true);
+        material.specularMap = add(parsed.specular_texname, parsed.specular_texopt, true);
+        material.emissiveMap = add(parsed.emissive_texname, parsed.emissive_texopt, true);
+        material.roughnessMap = add(parsed.roughness_texname, parsed.roughness_texopt, false);
+        material.metalnessMap = add(parsed.metallic_texname, parsed.metallic_texopt, false);
+        material.opacityMap = add(parsed.alpha_texname, parsed.alpha_texopt, false);
+        // norm is a normal map; map_Bump / bump may be either (told apart once decoded).
+        if (!parsed.normal_texname.empty()) {
+            material.normalMap = add(parsed.normal_texname, parsed.normal_texopt, false);
+        } else {
+            material.normalMap = add(parsed.bump_texname, parsed.bump_texopt, false, true);
+        }
+        // map_d is read from r: a grey image's value (MTL's map_d is a scalar map).
+        material.opacityMap.channel = 0;
+    }
+    if (material.opacity < 1.0f || material.opacityMap.present()) {
+        material.alphaMode = AlphaMode::Blend;
     }
     return material;
 }

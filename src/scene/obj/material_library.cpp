@@ -16,7 +16,8 @@ MaterialLibrary::MaterialLibrary() {
 }
 
 void MaterialLibrary::addMtlText(std::string_view text, const std::string& mtlLabel,
-                                 std::vector<std::string>& warnings) {
+                                 std::vector<std::string>& warnings,
+                                 const MtlTextureFolders* folders) {
     MtlTextCheck check = checkMtlText(text, mtlLabel);
     warnings.insert(warnings.end(), check.warnings.begin(), check.warnings.end());
     if (check.materials.empty()) {
@@ -46,7 +47,8 @@ void MaterialLibrary::addMtlText(std::string_view text, const std::string& mtlLa
             continue;
         }
         Entry entry;
-        entry.material = convertMaterial(parsed[i], info, mtlLabel, entry.warnings);
+        entry.material =
+            convertMaterial(parsed[i], info, mtlLabel, entry.warnings, &textures_, folders);
         entry.definedAt = definedAt;
         byName_.emplace(info.name, static_cast<std::uint32_t>(entries_.size()));
         entries_.push_back(std::move(entry));

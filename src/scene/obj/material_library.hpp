@@ -7,6 +7,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "scene/obj/mtl_textures.hpp"
 #include "scene/scene.hpp"
 
 namespace shadelab {
@@ -23,8 +24,12 @@ class MaterialLibrary {
     // Checks `text` strictly (UserError "<mtlLabel>:<line>: ..." on bad input), parses it with
     // tinyobj::LoadMtl and adds its materials. A name that is already known keeps its first
     // definition (with a warning into `warnings`).
+    // `folders`, when given, locates the texture files its materials name (see MtlTextureSet).
     void addMtlText(std::string_view text, const std::string& mtlLabel,
-                    std::vector<std::string>& warnings);
+                    std::vector<std::string>& warnings, const MtlTextureFolders* folders = nullptr);
+
+    // The textures the materials' slots index.
+    const MtlTextureSet& textures() const { return textures_; }
 
     std::optional<std::uint32_t> find(std::string_view name) const;
 
@@ -42,6 +47,7 @@ class MaterialLibrary {
     };
 
     std::vector<Entry> entries_;
+    MtlTextureSet textures_;
     std::unordered_map<std::string, std::uint32_t> byName_;
 };
 

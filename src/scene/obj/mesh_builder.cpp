@@ -20,6 +20,10 @@ void MeshBuilder::addNormal(const glm::vec3& normal) {
     normals_.push_back(length > 0.0 ? glm::vec3(n / length) : glm::vec3(0.0f));
 }
 
+void MeshBuilder::addTexcoord(const glm::vec2& uv) {
+    texcoords_.push_back({uv.x, 1.0f - uv.y});
+}
+
 std::uint32_t MeshBuilder::resolve(int index, std::size_t defined, const char* what) const {
     const long long resolved =
         index > 0 ? static_cast<long long>(index) - 1 : static_cast<long long>(defined) + index;
@@ -47,7 +51,12 @@ void MeshBuilder::addFace(std::span<const ObjCorner> corners) {
                 normal = static_cast<std::int32_t>(n);
             }
         }
-        faceCorners_.push_back({position, normal});
+        std::int32_t texcoord = -1;
+        if (corner.texcoord != 0) {
+            texcoord = static_cast<std::int32_t>(
+                resolve(corner.texcoord, texcoords_.size(), "texture coordinate"));
+        }
+        faceCorners_.push_back({position, normal, texcoord});
         facePoints_.push_back(positions_[position]);
     }
 
@@ -119,20 +128,35 @@ std::vector<std::uint32_t> MeshBuilder::build(Scene& scene) {
     scene.draws.clear();
     scene.indices.reserve(3 * triangleCount);
     VertexDedupe dedupe(positions_.size());
+    // With texture coordinates a vertex is (position, normal, texcoord): the (normal, texcoord)
+    // pair gets a dense number of its own first, so the key still fits 64 bits.
+    const bool textured = !texcoords_.empty();
+    VertexDedupe attributePairs(textured ? normals_.size() + texcoords_.size() : 1);
     smoothNormals_.resize(positions_.size());
     for (const std::uint32_t triangle : order) {
         for (std::size_t k = 0; k < 3; ++k) {
             const Corner& corner = corners_[3 * triangle + k];
             // Generated normals are per position, so the position alone identifies the vertex.
-            const std::uint64_t key = (std::uint64_t{corner.position} << 32) |
-                                      static_cast<std::uint32_t>(corner.normal + 1);
+            std::uint32_t attributes = static_cast<std::uint32_t>(corner.normal + 1);
+            if (textured) {
+                bool newPair = false;
+                attributes =
+                    attributePairs.findOrInsert((std::uint64_t{attributes} << 32) |
+                                                    static_cast<std::uint32_t>(corner.texcoord + 1),
+                                                newPair);
+            }
+            const std::uint64_t key = (std::uint64_t{corner.position} << 32) | attributes;
             bool inserted = false;
             const std::uint32_t index = dedupe.findOrInsert(key, inserted);
             if (inserted) {
                 const glm::vec3 normal = corner.normal >= 0
                                              ? normals_[corner.normal]
                                              : generatedNormal(corner.position, triangle);
-                scene.vertices.push_back({positions_[corner.position], normal});
+                Vertex vertex{positions_[corner.position], normal};
+                if (corner.texcoord >= 0) {
+                    vertex.uv = texcoords_[std::size_t(corner.texcoord)];
+                }
+                scene.vertices.push_back(vertex);
             }
             scene.indices.push_back(index);
         }

@@ -19,6 +19,7 @@ namespace shadelab {
 struct ObjCorner {
     int position = 0;
     int normal = 0;
+    int texcoord = 0;
 };
 
 // Collects what the OBJ parser streams (positions, normals, faces, material switches),
@@ -30,6 +31,8 @@ class MeshBuilder {
 
     void addPosition(const glm::vec3& position);
     void addNormal(const glm::vec3& normal);
+    // OBJ's (u, v), v = 0 at the bottom of the image; stored as Vertex::uv's (u, 1 - v).
+    void addTexcoord(const glm::vec2& uv);
     void setMaterial(std::uint32_t materialId) { material_ = materialId; }
 
     // Indices must be in range (the text check guarantees it); faces with fewer than 3 corners
@@ -43,7 +46,8 @@ class MeshBuilder {
   private:
     struct Corner {
         std::uint32_t position;
-        std::int32_t normal;  // -1: generated
+        std::int32_t normal;    // -1: generated
+        std::int32_t texcoord;  // -1: none (uv 0, 0)
     };
 
     std::uint32_t resolve(int index, std::size_t defined, const char* what) const;
@@ -53,7 +57,8 @@ class MeshBuilder {
 
     const std::string& label_;
     std::vector<glm::vec3> positions_;
-    std::vector<glm::vec3> normals_;  // unit length, or zero where the file's normal was zero
+    std::vector<glm::vec3> normals_;    // unit length, or zero where the file's normal was zero
+    std::vector<glm::vec2> texcoords_;  // flipped to Vertex::uv's convention
     AngleWeightedNormals smoothNormals_;
     std::vector<Corner> corners_;                  // three per triangle
     std::vector<std::uint32_t> triangleMaterial_;  // one per triangle

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "scene/model_paths.hpp"
 #include "scene/text_input.hpp"
 #include "util/errors.hpp"
 
@@ -16,21 +17,6 @@ std::string trimBlanks(const std::string& text) {
         return {};
     }
     return text.substr(begin, text.find_last_not_of(" \t") - begin + 1);
-}
-
-// True when `path` is `folder` or below it; both absolute and lexically normal.
-bool isInside(const std::filesystem::path& path, const std::filesystem::path& folder) {
-    auto p = path.begin();
-    for (auto f = folder.begin(); f != folder.end(); ++f, ++p) {
-        // A trailing separator shows up as an empty last element of `folder`.
-        if (f->empty() && std::next(f) == folder.end()) {
-            break;
-        }
-        if (p == path.end() || *p != *f) {
-            return false;
-        }
-    }
-    return true;
 }
 
 }  // namespace
@@ -72,7 +58,7 @@ void MtlFileReader::load(const std::string& name) {
     }
     const std::filesystem::path resolved = (folder_ / name).lexically_normal();
     const std::string label = (displayFolder_ / name).lexically_normal().string();
-    if (!isInside(resolved, folder_)) {
+    if (!isInsideFolder(resolved, folder_)) {
         warnings_.push_back(where(name) + ": material library '" + name +
                             "' is outside the model's folder and is not read");
         return;
@@ -90,7 +76,10 @@ void MtlFileReader::load(const std::string& name) {
         return;
     }
     files_.push_back({resolved.string(), true, hash64(text)});
-    library_.addMtlText(text, label, warnings_);
+    // Texture names resolve relative to the MTL file, and must stay in the model's folder.
+    const MtlTextureFolders folders{resolved.parent_path(), folder_,
+                                    std::filesystem::path(label).parent_path()};
+    library_.addMtlText(text, label, warnings_, &folders);
 }
 
 // "<obj>:<line>" of the mtllib line that named `name`.

@@ -22,6 +22,11 @@ bool isOneOf(std::string_view key, const std::array<std::string_view, N>& keys) 
     return std::find(keys.begin(), keys.end(), key) != keys.end();
 }
 
+// The texture keys the material conversion reads (README, "Models and textures").
+constexpr std::array<std::string_view, 10> kSupportedTextureKeys = {
+    "map_Kd", "map_Ks", "map_Ke",   "map_Pr",   "map_Pm",
+    "map_d",  "norm",   "map_Bump", "map_bump", "bump"};
+
 bool isTextureKey(std::string_view key) {
     return key.starts_with("map_") || isOneOf(key, kTextureKeys);
 }
@@ -57,6 +62,9 @@ class MtlChecker : LineChecker {
             return;
         }
         if (isTextureKey(key)) {
+            if (isOneOf(key, kSupportedTextureKeys) && !tokens.remainder().empty()) {
+                return;
+            }
             if (textureLines_++ == 0) {
                 firstTextureLine_ = line_;
             }
@@ -131,8 +139,8 @@ class MtlChecker : LineChecker {
 
     void addSummaryWarnings() {
         if (textureLines_ > 0) {
-            warn(firstTextureLine_,
-                 "texture maps are ignored (" + std::to_string(textureLines_) + " line(s))");
+            warn(firstTextureLine_, "unsupported texture maps are ignored (" +
+                                        std::to_string(textureLines_) + " line(s))");
         }
         if (unknownLines_ > 0) {
             std::string keys;

@@ -13,6 +13,7 @@
 #include "scene/obj/mtl_file_reader.hpp"
 #include "scene/obj/obj_text_check.hpp"
 #include "scene/obj/triangulate.hpp"
+#include "scene/tangents.hpp"
 #include "scene/text_input.hpp"
 
 namespace shadelab {
@@ -56,11 +57,16 @@ void onNormal(void* user, tinyobj::real_t x, tinyobj::real_t y, tinyobj::real_t 
     guarded(user, [&](ParseContext& context) { context.builder.addNormal({x, y, z}); });
 }
 
+void onTexcoord(void* user, tinyobj::real_t u, tinyobj::real_t v, tinyobj::real_t) {
+    guarded(user, [&](ParseContext& context) { context.builder.addTexcoord({u, v}); });
+}
+
 void onFace(void* user, tinyobj::index_t* indices, int count) {
     guarded(user, [&](ParseContext& context) {
         context.corners.clear();
         for (int i = 0; i < count; ++i) {
-            context.corners.push_back({indices[i].vertex_index, indices[i].normal_index});
+            context.corners.push_back(
+                {indices[i].vertex_index, indices[i].normal_index, indices[i].texcoord_index});
         }
         context.builder.addFace(context.corners);
     });
@@ -106,6 +112,7 @@ void parseChecked(const ObjTextCheck& check, const std::string& label,
     tinyobj::callback_t callbacks;
     callbacks.vertex_cb = onVertex;
     callbacks.normal_cb = onNormal;
+    callbacks.texcoord_cb = onTexcoord;
     callbacks.index_cb = onFace;
     callbacks.usemtl_cb = onUsemtl;
     MemoryStream stream(check.body);
@@ -123,11 +130,20 @@ void parseChecked(const ObjTextCheck& check, const std::string& label,
     scene.load.processMs =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - buildStart)
             .count();
+    library.textures().fill(scene);
     for (const std::uint32_t id : materialIds) {
         scene.materials.push_back(library.material(id));
         const auto& conversionWarnings = library.warnings(id);
         scene.warnings.insert(scene.warnings.end(), conversionWarnings.begin(),
                               conversionWarnings.end());
+    }
+    // Normal maps need tangents; OBJ has none to give.
+    bool normalMapped = false;
+    for (const Material& material : scene.materials) {
+        normalMapped = normalMapped || material.normalMap.present();
+    }
+    if (normalMapped) {
+        generateTangents(scene.vertices, scene.indices);
     }
     computeBounds(scene);
 }
