@@ -6,13 +6,17 @@ failure, 2 malformed command line); on failure exactly one error line on stderr,
 warnings, each naming its fallback; and never an output file left behind by a failed run.
 The loader's messages in detail are unit tests (tests/unit/test_obj_*.cpp).
 """
+import base64
+import json
 import math
 import os
 import resource
 import shutil
 import signal
 import subprocess
+import struct
 import unittest
+import zlib
 
 import common
 
@@ -449,9 +453,12 @@ class MtlContent(BadInputCase):
         self.assert_fails(self.with_mtl(b"newmtl red\nKd 1\x00 0 0\n"), 1, "NUL byte")
         self.assert_fails(self.with_mtl("newmtl red\n".encode("utf-16")), 1, "UTF-16")
 
-    def test_texture_maps_are_ignored(self):
-        mtl = "newmtl red\nKd 1 0 0\nmap_Kd missing.png\nbump -bm 2 nothere.png\nmap_Ks\n"
-        self.assert_works(self.with_mtl(mtl), "texture maps are ignored (3 line(s))")
+    def test_missing_and_unsupported_texture_maps_warn(self):
+        mtl = ("newmtl red\nKd 1 0 0\nmap_Kd missing.png\nbump -bm 2 nothere.png\nmap_Ks\n"
+               "map_Ka ambient.png\n")
+        self.assert_works(self.with_mtl(mtl), "unsupported texture maps are ignored (2 line(s))",
+                          "missing.png: texture no such file; material 'red' uses the factor",
+                          "nothere.png: texture no such file")
 
     def test_duplicates_and_unknown_statements_warn(self):
         mtl = "Kd 1 1 1\nnewmtl red\nKd 1 0 0\nnewmtl red\nKd 0 1 0\nsheen 0.5\n"
@@ -460,6 +467,138 @@ class MtlContent(BadInputCase):
 
     def test_empty_library_falls_back(self):
         self.assert_works(self.with_mtl(""), "unknown material 'red'")
+
+
+def png_bytes(width, height, channels, pixels):
+    """A PNG of 8-bit pixels (zlib-compressed, CRCs right)."""
+    colour_type = {1: 0, 2: 4, 3: 2, 4: 6}[channels]
+    rows = b"".join(b"\0" + bytes(pixels[y * width * channels:(y + 1) * width * channels])
+                    for y in range(height))
+
+    def chunk(kind, data):
+        return (struct.pack(">I", len(data)) + kind + data +
+                struct.pack(">I", zlib.crc32(kind + data) & 0xFFFFFFFF))
+    return (b"\x89PNG\r\n\x1a\n" +
+            chunk(b"IHDR", struct.pack(">IIBBBBB", width, height, 8, colour_type, 0, 0, 0)) +
+            chunk(b"IDAT", zlib.compress(rows)) + chunk(b"IEND", b""))
+
+
+def gltf_triangle(image_uri=None, buffer_uri=None):
+    """A textured triangle as glTF JSON and its binary buffer."""
+    data = struct.pack("<9f", 0, 0, 0, 1, 0, 0, 0, 1, 0) + struct.pack("<6f", 0, 1, 1, 1, 0, 0)
+    data += struct.pack("<3H", 0, 1, 2) + b"\0\0"
+    model = {
+        "asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}],
+        "nodes": [{"mesh": 0}],
+        "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "TEXCOORD_0": 1},
+                                    "indices": 2, "material": 0}]}],
+        "materials": [{"name": "tex", "pbrMetallicRoughness": {"baseColorTexture": {"index": 0}},
+                       "doubleSided": True}],
+        "textures": [{"source": 0}],
+        "images": [{"uri": image_uri or "t.png"}],
+        "accessors": [
+            {"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"},
+            {"bufferView": 1, "componentType": 5126, "count": 3, "type": "VEC2"},
+            {"bufferView": 2, "componentType": 5123, "count": 3, "type": "SCALAR"}],
+        "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 36},
+                        {"buffer": 0, "byteOffset": 36, "byteLength": 24},
+                        {"buffer": 0, "byteOffset": 60, "byteLength": 6}],
+        "buffers": [{"byteLength": len(data), "uri": buffer_uri or (
+            "data:application/octet-stream;base64," + base64.b64encode(data).decode())}],
+    }
+    return model, data
+
+
+def glb_bytes(model, data):
+    del model["buffers"][0]["uri"]
+    text = json.dumps(model).encode()
+    text += b" " * (-len(text) % 4)
+    data += b"\0" * (-len(data) % 4)
+    body = (struct.pack("<I", len(text)) + b"JSON" + text +
+            struct.pack("<I", len(data)) + b"BIN\0" + data)
+    return b"glTF" + struct.pack("<II", 2, 12 + len(body)) + body
+
+
+class GltfContent(BadInputCase):
+    def gltf(self, model, name="model.gltf"):
+        return self.render(scene=self.write(name, json.dumps(model)))
+
+    def test_textured_gltf_and_glb_work(self):
+        self.write("t.png", png_bytes(2, 2, 4, [255, 0, 0, 255] * 4))
+        model, data = gltf_triangle()
+        self.assert_works(self.gltf(model))
+        model, data = gltf_triangle()
+        self.assert_works(self.render(scene=self.write("model.glb", glb_bytes(model, data))))
+
+    def test_malformed_models_are_refused(self):
+        cases = []
+        model, _ = gltf_triangle()
+        cases.append(("malformed JSON", json.dumps(model)[:150]))
+        model, _ = gltf_triangle()
+        model["bufferViews"][0]["byteLength"] = 100000
+        cases.append(("view out of range", json.dumps(model)))
+        model, _ = gltf_triangle()
+        model["accessors"][0]["count"] = 2 ** 62
+        cases.append(("overflowing count", json.dumps(model)))
+        model, _ = gltf_triangle()
+        model["nodes"] = [{"mesh": 0, "children": [1]}, {"children": [0]}]
+        cases.append(("cyclic nodes", json.dumps(model)))
+        model, _ = gltf_triangle()
+        model["extensionsRequired"] = ["KHR_draco_mesh_compression"]
+        cases.append(("required extension", json.dumps(model)))
+        model, _ = gltf_triangle(buffer_uri="data:application/octet-stream;base64,!!notbase64")
+        cases.append(("bad data URI", json.dumps(model)))
+        model, _ = gltf_triangle(buffer_uri="../outside.bin")
+        cases.append(("buffer outside the folder", json.dumps(model)))
+        for what, text in cases:
+            with self.subTest(what):
+                path = self.write("bad.gltf", text)
+                self.assert_fails(self.render(scene=path), 1, path + ": ")
+
+    def test_index_out_of_range_is_refused(self):
+        model, data = gltf_triangle()
+        data = data[:60] + struct.pack("<3H", 0, 1, 9) + b"\0\0"
+        model["buffers"][0]["uri"] = ("data:application/octet-stream;base64," +
+                                      base64.b64encode(data).decode())
+        self.assert_fails(self.gltf(model), 1, "index 9 is out of range (3 vertices)")
+
+    def test_truncated_glb_is_refused(self):
+        model, data = gltf_triangle()
+        glb = glb_bytes(model, data)
+        for size in (3, 12, 40, len(glb) - 8):
+            with self.subTest(size=size):
+                path = self.write("cut.glb", glb[:size])
+                self.assert_fails(self.render(scene=path), 1, path + ": ")
+
+    def test_buffer_fifo_does_not_hang(self):
+        os.mkfifo(self.path("pipe.bin"))
+        model, _ = gltf_triangle(buffer_uri="pipe.bin")
+        self.assert_fails(self.gltf(model), 1, "is a device or pipe, not a file")
+
+    def test_bad_textures_fall_back_to_the_factor(self):
+        good = png_bytes(16, 16, 4, [9] * 1024)
+        huge = bytearray(good)
+        huge[16:24] = struct.pack(">II", 30000, 30000)
+        zero = bytearray(good)
+        zero[16:20] = struct.pack(">I", 0)
+        cases = [("truncated.png", good[:50], "truncated.png: texture is"),
+                 ("huge.png", bytes(huge), "declares 30000 x 30000 texels"),
+                 ("zero.png", bytes(zero), "has no texels"),
+                 ("missing.png", None, "no such file")]
+        for name, content, fragment in cases:
+            with self.subTest(name):
+                if content is not None:
+                    self.write(name, content)
+                model, _ = gltf_triangle(image_uri=name)
+                self.assert_works(self.gltf(model), fragment, "material 'tex' uses the factor")
+        model, _ = gltf_triangle(image_uri="../../../../etc/passwd")
+        self.assert_works(self.gltf(model), "is outside the model's folder and is not read")
+        os.symlink("/dev/zero", self.path("zero-device.png"))
+        model, _ = gltf_triangle(image_uri="zero-device.png")
+        self.assert_works(self.gltf(model), "is a device or pipe, not a file")
+        os.mkfifo(self.path("fifo.png"))
+        model, _ = gltf_triangle(image_uri="fifo.png")
+        self.assert_works(self.gltf(model), "is a device or pipe, not a file")
 
 
 class CommandLine(BadInputCase):

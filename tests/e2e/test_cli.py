@@ -152,7 +152,7 @@ class CommandLine(common.TempDirTestCase):
             with open(report) as f:
                 data = json.load(f)
             self.assertEqual(data["load"]["cache_hit"], expected_hit)
-            for key in ("read_ms", "process_ms", "upload_ms"):
+            for key in ("read_ms", "process_ms", "texture_decode_ms", "upload_ms"):
                 self.assertGreaterEqual(data["load"][key], 0.0)
             self.assertEqual(data["resolution"], {"width": 64, "height": 48})
             self.assertGreaterEqual(data["scene"]["triangles"], 20000)
@@ -241,6 +241,18 @@ class CommandLine(common.TempDirTestCase):
             self.assertTrue(filecmp.cmp(self.path(name), committed, shallow=False),
                             f"assets/{name} differs from the generator's output; "
                             "regenerate it with `shadelab generate-materialtest assets`")
+
+    def test_generated_texture_test_renders_without_warnings(self):
+        result = run("generate-texturetest", self.temp)
+        self.assertEqual(result.returncode, 0, result.stderr)
+        for name in ("texturetest.obj", "texturetest.mtl", "checker.png", "bumps.png",
+                     "rough.png", "metal.png"):
+            self.assertTrue(os.path.isfile(self.path(name)), name)
+        image = self.path("texturetest.png")
+        result = run("render", "--size", "64x48", self.path("texturetest.obj"), "-o", image)
+        self.assertEqual(result.returncode, 0, result.stderr)
+        self.assertEqual(result.stderr, "")
+        self.assertTrue(os.path.isfile(image))
 
     def test_committed_material_test_renders_like_the_builtin_scene(self):
         builtin = self.path("builtin.pfm")
