@@ -1,5 +1,5 @@
 #version 460
-// Modified (normalised) Blinn-Phong, spec 2.2, per fragment in world space:
+// Modified (normalised) Blinn-Phong (README), per fragment in world space:
 // L_o = c_emit + c_ambient c_diff
 //       + sum over lights (c_diff / pi + (alpha_p + 2) / 8 (n.h)+^alpha_p c_spec) (n.l)+ c_light
 #include "fragment_common.glsl"
@@ -35,7 +35,7 @@ void main() {
     GpuMaterial m = materials[draw.materialIndex];
     vec3 emissive = m.emissive.rgb;
     vec3 ambient = frame.ambient.rgb * m.diffuse.rgb;
-    uint lightCount = frame.lightInfo.x;
+    uint lightCount = frame.lightCount;
 
     if (kView == SL_VIEW_FINAL) {
         vec3 radiance = emissive + ambient;

@@ -1,3 +1,3 @@
 #version 460
-// Vertex shader of the modified Blinn-Phong model (spec 2.2).
+// Vertex shader of the modified Blinn-Phong model (README, "Modified Blinn-Phong").
 #include "mesh_vertex.glsl"

@@ -1,8 +1,8 @@
 #version 460
-// Microfacet PBR, spec 2.3, per fragment in world space:
+// Microfacet PBR (README, "Microfacet PBR"), per fragment in world space:
 // L_o = c_emit + c_ambient c_mat + sum over lights f_r c_light (n.l)+,
 // f_r = L_diffuse + D F G / (4 (n.v)+ (n.l)+).
-// The same shader serves "pbr" (the spec's terms: Blinn-Phong D, Cook-Torrance G, Lambert
+// The same shader serves "pbr" (the README's fixed terms: Blinn-Phong D, Cook-Torrance G, Lambert
 // diffuse) and "pbr-custom": the terms are specialization constants, so each pipeline is
 // compiled with only its own terms and no fragment branches on the choice.
 #include "fragment_common.glsl"
@@ -43,7 +43,7 @@ LightTerms evaluateLight(Surface s, GpuMaterial m, uint index) {
     t.diffuse = diffuseBrdf * cLight * t.nDotL;
     // The specular term D F G / (4 (n.v)+ (n.l)+) is multiplied by (n.l)+, which cancels:
     // what remains, D F G / (4 (n.v)+), needs no epsilon. Where (n.l)+ or (n.v)+ is 0 the
-    // spec's form is 0 / 0 and the term is 0. As n.v -> 0, G falls at least as fast as n.v
+    // README's form is 0 / 0 and the term is 0. As n.v -> 0, G falls at least as fast as n.v
     // for every masking term, so the quotient stays finite; the 1e-20 bound only keeps a
     // denormal n.v (flushed to zero by some GPUs) from dividing zero by zero.
     t.specular = (nDotL > 0.0 && nDotV > 1e-20) ? t.d * t.f * t.g / (4.0 * nDotV) * cLight
@@ -59,7 +59,7 @@ void main() {
     GpuMaterial m = materials[draw.materialIndex];
     vec3 emissive = m.emissive.rgb;
     vec3 ambient = frame.ambient.rgb * m.diffuse.rgb;  // L_ambient = c_ambient c_mat
-    uint lightCount = frame.lightInfo.x;
+    uint lightCount = frame.lightCount;
 
     if (kView == SL_VIEW_FINAL) {
         vec3 radiance = emissive + ambient;

@@ -1,3 +1,3 @@
 #version 460
-// Vertex shader of the microfacet PBR model (spec 2.3).
+// Vertex shader of the microfacet PBR model (README, "Microfacet PBR").
 #include "mesh_vertex.glsl"

@@ -1,5 +1,5 @@
-// The terms of the shading models, one function each, written as the equations of the
-// spec (Sections 2.2, 2.3) and of the cited papers. Dot products passed in are the raw
+// The terms of the shading models, one function each, written as the README's equations
+// ("Shading models", "Custom PBR model") and those of the papers it cites. Dot products passed in are the raw
 // (unclamped) values unless the name says "clamped"; every function is finite for every
 // finite input (checked by the GPU tests against the double-precision reference in
 // src/shading/).
@@ -13,14 +13,14 @@ float powClamped(float x, float e) {
     return x > 0.0 ? pow(x, e) : (e == 0.0 ? 1.0 : 0.0);
 }
 
-// ---- Modified Blinn-Phong (spec 2.2, Hoffman 2010) --------------------------------------
+// ---- Modified Blinn-Phong (README, Hoffman 2010) --------------------------------------
 
 // (alpha_p + 2) / 8 * (n.h)+^alpha_p: the normalised specular lobe.
 float blinnPhongSpecularLobe(float nDotH, float shininess) {
     return (shininess + 2.0) / 8.0 * powClamped(nDotH, shininess);
 }
 
-// ---- Microfacet PBR (spec 2.3) -------------------------------------------------------------
+// ---- Microfacet PBR (README) ---------------------------------------------------------------
 
 // F0 = (1 - M) [0.04, 0.04, 0.04] + M c_mat.
 vec3 baseReflectivity(vec3 cMat, float metalness) {
@@ -42,7 +42,9 @@ float ndfBlinnPhong(float nDotH, float shininess) {
 
 // Roughness a of the Blinn-Phong / Beckmann correspondence (Walter et al. 2007):
 // a = sqrt(2 / (alpha_p + 2)). Clamped below at 1e-3 (alpha_p ~ 2e6): sharper lobes are
-// below float resolution, and a -> 0 would make GGX and Beckmann divide zero by zero.
+// below float resolution, and a -> 0 would make GGX and Beckmann divide zero by zero. The
+// double-precision reference (roughnessFromShininess in src/shading/terms.cpp) needs and has
+// no clamp; the two differ only above alpha_p = 2e6, beyond every shininess the GPU tests use.
 float roughnessFromShininess(float shininess) {
     return max(sqrt(2.0 / (shininess + 2.0)), 1e-3);
 }
@@ -97,19 +99,22 @@ float maskingCookTorrance(float nDotH, float nDotV, float nDotL, float vDotH) {
     return numerator >= vDotH ? 1.0 : numerator / vDotH;
 }
 
-// Smith's Lambda for GGX: (-1 + sqrt(1 + a^2 tan^2 theta)) / 2 with cos theta = c > 0.
-float smithLambdaGgx(float c, float a) {
-    float c2 = c * c;
-    float tan2 = (1.0 - c2) / max(c2, 1e-30);
-    return 0.5 * (-1.0 + sqrt(1.0 + a * a * tan2));
-}
-
-// Smith height-correlated masking-shadowing for GGX (Heitz 2014): G = 1 / (1 + L(v) + L(l)).
+// Smith height-correlated masking-shadowing for GGX (Heitz 2014): G = 1 / (1 + L(v) + L(l)),
+// L(w) = (-1 + sqrt(1 + a^2 tan^2 theta_w)) / 2. Evaluated, as the CPU reference does
+// (src/shading/terms.cpp), in the exactly equal form 2 (n.v)(n.l) / ((n.l) S(v) + (n.v) S(l)),
+// S(w) = sqrt(a^2 + (1 - a^2)(n.w)^2): it has no -1 + sqrt(1 + x) cancellation (which costs
+// float most of its digits for small a tan theta) and no tan^2 overflow at grazing angles.
 float maskingSmithGgx(float nDotV, float nDotL, float a) {
     if (nDotV <= 0.0 || nDotL <= 0.0) {
         return 0.0;
     }
-    return 1.0 / (1.0 + smithLambdaGgx(nDotV, a) + smithLambdaGgx(nDotL, a));
+    float a2 = a * a;
+    float cv = min(nDotV, 1.0);
+    float cl = min(nDotL, 1.0);
+    float sv = sqrt(a2 + (1.0 - a2) * cv * cv);
+    float sl = sqrt(a2 + (1.0 - a2) * cl * cl);
+    float denominator = cl * sv + cv * sl;
+    return denominator > 0.0 ? 2.0 * cv * cl / denominator : 0.0;
 }
 
 // Schlick-GGX (Karis 2013): G = G1(v) G1(l), G1(w) = (n.w) / ((n.w)(1 - k) + k), k = a / 2.
@@ -121,7 +126,7 @@ float maskingSchlickGgx(float nDotV, float nDotL, float a) {
     return schlickG1(nDotV, k) * schlickG1(nDotL, k);
 }
 
-// Lambert diffuse of the spec: c_mat / pi (1 - F) (1 - M).
+// Lambert diffuse of the README's "pbr": c_mat / pi (1 - F) (1 - M).
 vec3 diffuseLambert(vec3 cMat, vec3 fresnel, float metalness) {
     return cMat / PI * (1.0 - fresnel) * (1.0 - metalness);
 }

@@ -31,7 +31,7 @@ Surface surfaceAtFragment() {
     return s;
 }
 
-// Unit direction towards light `index` (pointing *towards* the light, as the spec's l).
+// Unit direction towards light `index` (pointing *towards* the light, as the README's l).
 vec3 lightDirection(Surface s, uint index) {
     return safeNormalize(lights[index].position.xyz - s.position, s.n);
 }
@@ -41,10 +41,10 @@ vec3 halfVector(Surface s, vec3 l) {
     return safeNormalize(l + s.v, s.n);
 }
 
-// Views shared by all models: the world-space vectors of spec Figure 2. `handled` is
+// Views shared by all models: the world-space vectors n, v, l, h of the README. `handled` is
 // false for any other view, which the model's shader then writes.
 bool writeVectorView(Surface s) {
-    vec3 l = frame.lightInfo.x > 0u ? lightDirection(s, 0u) : vec3(0.0);
+    vec3 l = frame.lightCount > 0u ? lightDirection(s, 0u) : vec3(0.0);
     switch (kView) {
         case SL_VIEW_NORMAL:
             outColor = vec4(s.n, 1.0);
@@ -59,7 +59,7 @@ bool writeVectorView(Surface s) {
             outColor = vec4(s.position, 1.0);
             return true;
         case SL_VIEW_HALF_DIR:
-            outColor = vec4(frame.lightInfo.x > 0u ? halfVector(s, l) : vec3(0.0), 1.0);
+            outColor = vec4(frame.lightCount > 0u ? halfVector(s, l) : vec3(0.0), 1.0);
             return true;
     }
     return false;

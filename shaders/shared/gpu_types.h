@@ -1,6 +1,6 @@
 // GPU-visible structs, binding indices and constants: the single definition, included by
-// both the C++ host code and the GLSL shaders. Uniform blocks use only vec4/mat4/uvec4
-// members, so std140 and the C++ layout agree without padding rules; src/render/
+// both the C++ host code and the GLSL shaders. Uniform blocks use only vec4/mat4 members and
+// scalars in groups of four, so std140 and the C++ layout agree without padding rules; src/render/
 // gpu_types_layout.cpp static_asserts every offset.
 #ifndef SHADELAB_GPU_TYPES_H
 #define SHADELAB_GPU_TYPES_H
@@ -45,8 +45,11 @@ struct FrameUniforms {
     mat4 viewProjection;  // world -> clip; shading happens in world space
     vec4 cameraPosition;  // xyz: camera position in world space
     vec4 ambient;         // rgb: scene ambient light c_ambient
-    uvec4 lightInfo;      // x: number of active lights (<= SL_MAX_LIGHTS)
-    vec4 viewport;        // xy: target size in pixels, zw: its reciprocal
+    uint lightCount;      // number of active lights, <= SL_MAX_LIGHTS
+    uint reserved0;       // lightCount's 16-byte slot, so that std140 and C++ agree
+    uint reserved1;
+    uint reserved2;
+    vec4 viewport;  // xy: target size in pixels, zw: its reciprocal
 };
 
 struct GpuLight {

@@ -197,7 +197,7 @@ void bench(const BenchCommand& command, const std::shared_ptr<vk::ValidationLog>
 int runBench(const BenchCommand& command) {
     const auto log = std::make_shared<vk::ValidationLog>();
     bench(command, log);
-    return reportValidation(command.device.validation, *log);
+    return validationExitCode(command.device, *log);
 }
 
 }  // namespace shadelab

@@ -19,4 +19,9 @@ inline vk::ContextOptions contextOptionsFor(const DeviceOptions& device,
     return options;
 }
 
+// The exit code --validation promises: with validation on, prints how many validation
+// messages there were and returns 1 if there were any, else 0. Call it after the context is
+// destroyed, so that messages about objects leaked at teardown count too.
+int validationExitCode(const DeviceOptions& device, const vk::ValidationLog& log);
+
 }  // namespace shadelab

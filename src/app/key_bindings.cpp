@@ -1,30 +1,64 @@
 #include "app/key_bindings.hpp"
 
+#include <GLFW/glfw3.h>
+
 namespace shadelab {
 
 const std::vector<KeyBinding>& keyBindings() {
+    using enum KeyCommand;
     static const std::vector<KeyBinding> bindings = {
-        {"W / A / S / D", "move forward / left / back / right"},
-        {"E / Q", "move up / down"},
-        {"Shift / Ctrl (held)", "move 5x faster / 5x slower"},
-        {"right mouse button", "toggle mouse-look"},
-        {"M / Shift+M", "next / previous shading model (blinn-phong, pbr, pbr-custom)"},
-        {"V / Shift+V", "next / previous debug view of the current model"},
+        {"W / A / S / D", "move forward / left / back / right", {}},
+        {"E / Q", "move up / down", {}},
+        {"Shift / Ctrl (held)", "move 5x faster / 5x slower", {}},
+        {"right mouse button", "toggle mouse-look", {}},
+        {"M / Shift+M",
+         "next / previous shading model (blinn-phong, pbr, pbr-custom)",
+         {{GLFW_KEY_M, CycleModel}}},
+        {"V / Shift+V",
+         "next / previous debug view of the current model",
+         {{GLFW_KEY_V, CycleView}}},
         {"N / G / B (Shift: backwards)",
-         "pbr-custom's NDF / masking term / diffuse term (switches to pbr-custom)"},
-        {"1 ... 9", "number of active lights"},
-        {"Space", "start / stop the light animation"},
-        {"L", "light markers on / off"},
-        {"X", "A/B split view on / off (drag the divider with the left mouse button)"},
-        {"F1", "control panel on / off"},
-        {"H", "help overlay listing every key, on / off"},
+         "pbr-custom's NDF / masking term / diffuse term (switches to pbr-custom)",
+         {{GLFW_KEY_N, CycleNdf}, {GLFW_KEY_G, CycleMasking}, {GLFW_KEY_B, CycleDiffuse}}},
+        {"1 ... 9",
+         "number of active lights",
+         {{GLFW_KEY_1, SetLightCount},
+          {GLFW_KEY_2, SetLightCount},
+          {GLFW_KEY_3, SetLightCount},
+          {GLFW_KEY_4, SetLightCount},
+          {GLFW_KEY_5, SetLightCount},
+          {GLFW_KEY_6, SetLightCount},
+          {GLFW_KEY_7, SetLightCount},
+          {GLFW_KEY_8, SetLightCount},
+          {GLFW_KEY_9, SetLightCount}}},
+        {"Space", "start / stop the light animation", {{GLFW_KEY_SPACE, ToggleAnimation}}},
+        {"L", "light markers on / off", {{GLFW_KEY_L, ToggleMarkers}}},
+        {"X",
+         "A/B split view on / off (drag the divider with the left mouse button)",
+         {{GLFW_KEY_X, ToggleSplit}}},
+        {"F1", "control panel on / off", {{GLFW_KEY_F1, TogglePanel}}},
+        {"H", "help overlay listing every key, on / off", {{GLFW_KEY_H, ToggleHelp}}},
         {"F12",
          "screenshot of the scene as PNG (Shift+F12: also a linear PFM; Ctrl+F12: the "
-         "window with the panel)"},
-        {"C", "print the camera as --camera-pos ... --camera-target ..."},
-        {"Escape", "quit"},
+         "window with the panel)",
+         {{GLFW_KEY_F12, Screenshot}}},
+        {"C",
+         "print the camera as --camera-pos ... --camera-target ...",
+         {{GLFW_KEY_C, PrintCamera}}},
+        {"Escape", "quit", {{GLFW_KEY_ESCAPE, Quit}}},
     };
     return bindings;
+}
+
+KeyCommand commandForKey(int key) {
+    for (const KeyBinding& binding : keyBindings()) {
+        for (const KeyPress& press : binding.presses) {
+            if (press.key == key) {
+                return press.command;
+            }
+        }
+    }
+    return KeyCommand::None;
 }
 
 }  // namespace shadelab

@@ -28,7 +28,7 @@ class LightRig {
   public:
     static constexpr double kAngularSpeed = 0.5;  // radians per second: one orbit in 12.6 s
     static constexpr std::size_t kRingLights = 8;
-    static constexpr std::size_t kMaxLights = 1024;
+    static constexpr std::size_t kMaxLights = shadelab::kMaxLights;
 
     explicit LightRig(const Bounds& bounds);
     // Explicit lights (--light) replace the generated ones.

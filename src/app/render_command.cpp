@@ -14,14 +14,6 @@ namespace shadelab {
 
 namespace {
 
-bool hasExtension(const std::filesystem::path& path, const char* extension) {
-    std::string actual = path.extension().string();
-    for (char& c : actual) {
-        c = char(std::tolower(static_cast<unsigned char>(c)));
-    }
-    return actual == extension;
-}
-
 void render(const RenderCommand& command, const std::shared_ptr<vk::ValidationLog>& log) {
     using Clock = std::chrono::steady_clock;
     const auto start = Clock::now();
@@ -45,7 +37,7 @@ void render(const RenderCommand& command, const std::shared_ptr<vk::ValidationLo
         },
         options.frames);
 
-    if (hasExtension(command.output, ".pfm")) {
+    if (imageFileKind(command.output) == ImageFileKind::Pfm) {
         writePfm(command.output, images.width, images.height, images.linear);
     } else {
         writePng(command.output, images.width, images.height, images.display);
@@ -65,7 +57,7 @@ void render(const RenderCommand& command, const std::shared_ptr<vk::ValidationLo
 int runRender(const RenderCommand& command) {
     const auto log = std::make_shared<vk::ValidationLog>();
     render(command, log);  // the context is gone when this returns
-    return reportValidation(command.device.validation, *log);
+    return validationExitCode(command.device, *log);
 }
 
 }  // namespace shadelab

@@ -6,6 +6,7 @@
 #include "app/session.hpp"
 #include "render/renderer.hpp"
 #include "scene/scene_loader.hpp"
+#include "util/printable.hpp"
 
 namespace shadelab {
 
@@ -19,7 +20,7 @@ std::optional<std::string> switchScene(Session& session, Renderer& renderer,
         return std::string(error.what());
     }
     for (const auto& warning : scene.warnings) {
-        std::fprintf(stderr, "shadelab: warning: %s\n", warning.c_str());
+        std::fprintf(stderr, "shadelab: warning: %s\n", printableLine(warning).c_str());
     }
     session.replaceScene(std::move(scene));
     return std::nullopt;

@@ -5,7 +5,6 @@
 #include "scene/scene_loader.hpp"
 #include "shading/registry.hpp"
 #include "util/printable.hpp"
-#include "vk/context.hpp"
 
 namespace shadelab {
 
@@ -26,8 +25,7 @@ Session::Session(const SceneOptions& options)
       splitRight_(options.splitRight),
       splitPosition_(std::clamp(options.splitPosition, 0.0f, 1.0f)),
       rig_(makeRig(scene_, options)),
-      activeLights_(
-          options.lightCount.value_or(options.lights.empty() ? 1 : options.lights.size())),
+      activeLights_(0),
       time_(options.animate ? options.time : 0.0),
       explicitLights_(!options.lights.empty()),
       animating_(options.animate),
@@ -37,13 +35,53 @@ Session::Session(const SceneOptions& options)
     for (const auto& warning : scene_.warnings) {
         std::fprintf(stderr, "shadelab: warning: %s\n", printableLine(warning).c_str());
     }
-    activeLights_ = std::min(activeLights_, rig_.size());
+    keepViewValid();
     camera_.frame(scene_.bounds, glm::radians(options.fovDegrees));
     if (options.cameraPosition || options.cameraTarget) {
         camera_.lookAt(options.cameraPosition.value_or(camera_.position),
                        options.cameraTarget.value_or(scene_.bounds.center()));
     }
-    updateLights();
+    setActiveLights(
+        options.lightCount.value_or(options.lights.empty() ? 1 : options.lights.size()));
+}
+
+void Session::setShading(const ShadingConfig& shading) {
+    shading_ = shading;
+    keepViewValid();
+}
+
+void Session::setSplitRight(const std::optional<ShadingConfig>& right) {
+    splitRight_ = right;
+    keepViewValid();
+}
+
+bool Session::viewFits(View view, const ShadingConfig& left,
+                       const std::optional<ShadingConfig>& right) {
+    return viewOffered(view, left.model) && (!right || viewOffered(view, right->model));
+}
+
+std::vector<View> Session::views() const {
+    std::vector<View> both = viewsFor(shading_.model);
+    std::erase_if(both, [&](View view) { return !viewFits(view, shading_, splitRight_); });
+    return both;
+}
+
+bool Session::setView(View view) {
+    if (!viewFits(view, shading_, splitRight_)) {
+        return false;
+    }
+    shading_.view = view;
+    keepViewValid();
+    return true;
+}
+
+void Session::keepViewValid() {
+    if (!viewFits(shading_.view, shading_, splitRight_)) {
+        shading_.view = View::Final;  // every model offers it
+    }
+    if (splitRight_) {
+        splitRight_->view = shading_.view;
+    }
 }
 
 void Session::setSplitPosition(float position) {
@@ -128,18 +166,6 @@ void Session::printSummary(std::FILE* out) const {
                  std::string(rowOf(shading_.view).name).c_str());
     std::fprintf(out, "ambient: %.3f,%.3f,%.3f\n", ambient_.r, ambient_.g, ambient_.b);
     printLights(out);
-}
-
-int reportValidation(bool validation, const vk::ValidationLog& log) {
-    if (!validation) {
-        return 0;
-    }
-    const std::uint32_t count = log.count();
-    if (count == 0) {
-        return 0;
-    }
-    std::fprintf(stderr, "shadelab: %u validation message%s\n", count, count == 1 ? "" : "s");
-    return 1;
 }
 
 }  // namespace shadelab

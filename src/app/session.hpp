@@ -11,10 +11,6 @@
 
 namespace shadelab {
 
-namespace vk {
-class ValidationLog;
-}
-
 // The state the app layer feeds the renderer: scene, camera, lights and shading choices.
 // The viewer changes it from input; a headless render uses it as the options set it up.
 class Session {
@@ -24,17 +20,27 @@ class Session {
     const Scene& scene() const { return scene_; }
     FlyCamera& camera() { return camera_; }
     const FlyCamera& camera() const { return camera_; }
-    ShadingConfig& shading() { return shading_; }
+    // The shading, and the right half of the A/B split view if on (shading() is then the left
+    // half). Every change goes through the setters below, which keep one rule: both halves
+    // show the same view, and it is a view both halves' models offer (else "final").
     const ShadingConfig& shading() const { return shading_; }
-    // The right half of the A/B split view, if on; shading() is then the left half.
-    std::optional<ShadingConfig>& splitRight() { return splitRight_; }
     const std::optional<ShadingConfig>& splitRight() const { return splitRight_; }
+    void setShading(const ShadingConfig& shading);
+    void setSplitRight(const std::optional<ShadingConfig>& right);
+    // The views both halves offer, in cycling order; setView() takes one of them and returns
+    // false, changing nothing, for any other.
+    std::vector<View> views() const;
+    bool setView(View view);
+    // The rule itself, for a configuration not yet in a session (the command line's --view).
+    static bool viewFits(View view, const ShadingConfig& left,
+                         const std::optional<ShadingConfig>& right);
     float splitPosition() const { return splitPosition_; }
     void setSplitPosition(float position);
 
     // The active lights at the current animation time, light 0 first.
     const std::vector<PointLight>& lights() const { return lights_; }
     std::size_t availableLights() const { return rig_.size(); }
+    // Clamped to the lights the rig has (at most kMaxLights).
     void setActiveLights(std::size_t count);
     bool animating() const { return animating_; }
     void setAnimating(bool animating) { animating_ = animating; }
@@ -64,6 +70,7 @@ class Session {
 
   private:
     void updateLights();
+    void keepViewValid();
 
     Scene scene_;
     FlyCamera camera_;
@@ -81,10 +88,5 @@ class Session {
     glm::vec3 ambient_;
     glm::vec3 background_;
 };
-
-// With validation on, prints how many validation messages there were and returns the exit
-// code: 1 if there were any, else 0. Call it after the context is destroyed, so that
-// messages about objects leaked at teardown count too.
-int reportValidation(bool validation, const vk::ValidationLog& log);
 
 }  // namespace shadelab

@@ -19,6 +19,7 @@
 #include "render/renderer.hpp"
 #include "render/swapchain.hpp"
 #include "shading/registry.hpp"
+#include "util/printable.hpp"
 #include "vk/context.hpp"
 
 namespace shadelab {
@@ -144,7 +145,8 @@ void view(const ViewCommand& command, const std::shared_ptr<vk::ValidationLog>& 
                     std::printf("shadelab: screenshot %s\n", path.c_str());
                 }
             } catch (const std::exception& error) {
-                std::fprintf(stderr, "shadelab: screenshot failed: %s\n", error.what());
+                std::fprintf(stderr, "shadelab: screenshot failed: %s\n",
+                             printableLine(error.what()).c_str());
             }
             std::fflush(stdout);
         }
@@ -156,7 +158,7 @@ void view(const ViewCommand& command, const std::shared_ptr<vk::ValidationLog>& 
         if (toLoad) {
             if (auto error = switchScene(session, renderer, *toLoad, command.scene.useCache)) {
                 panel.loadError = *error;
-                std::fprintf(stderr, "shadelab: cannot load %s\n", error->c_str());
+                std::fprintf(stderr, "shadelab: cannot load %s\n", printableLine(*error).c_str());
             } else {
                 panel.loadError.clear();
                 std::printf("shadelab: loaded %s\n", session.scene().name.c_str());
@@ -186,7 +188,7 @@ void view(const ViewCommand& command, const std::shared_ptr<vk::ValidationLog>& 
 int runViewer(const ViewCommand& command) {
     const auto log = std::make_shared<vk::ValidationLog>();
     view(command, log);
-    return reportValidation(command.device.validation, *log);
+    return validationExitCode(command.device, *log);
 }
 
 }  // namespace shadelab

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <utility>
 
+#include "app/key_bindings.hpp"
 #include "shading/registry.hpp"
 
 namespace shadelab {
@@ -65,15 +66,12 @@ void ViewerInput::onCursor(double x, double y) {
 
 void ViewerInput::toggleSplit() {
     if (session_.splitRight()) {
-        session_.splitRight().reset();
+        session_.setSplitRight(std::nullopt);
     } else {
         // The right half starts as the next model, so the split shows a difference at once.
         ShadingConfig right = session_.shading();
         right.model = cycled(models(), right.model, 1);
-        if (!viewOffered(right.view, right.model)) {
-            session_.shading().view = right.view = viewsFor(right.model).front();
-        }
-        session_.splitRight() = right;
+        session_.setSplitRight(right);
     }
     changed();
 }
@@ -142,62 +140,54 @@ void ViewerInput::onKey(int key, int action, int mods) {
         return;
     }
     const int step = (mods & GLFW_MOD_SHIFT) ? -1 : 1;
-    switch (key) {
-        case GLFW_KEY_ESCAPE:
+    switch (commandForKey(key)) {
+        case KeyCommand::Quit:
             window_.requestClose();
             break;
-        case GLFW_KEY_M:
+        case KeyCommand::CycleModel:
             cycleModel(step);
             break;
-        case GLFW_KEY_V:
+        case KeyCommand::CycleView:
             cycleView(step);
             break;
-        case GLFW_KEY_N:
-            cycleTerm(session_.shading().terms.ndf, ndfs(), step);
+        case KeyCommand::CycleNdf:
+            cycleTerm(&PbrTerms::ndf, ndfs(), step);
             break;
-        case GLFW_KEY_G:
-            cycleTerm(session_.shading().terms.masking, maskings(), step);
+        case KeyCommand::CycleMasking:
+            cycleTerm(&PbrTerms::masking, maskings(), step);
             break;
-        case GLFW_KEY_B:
-            cycleTerm(session_.shading().terms.diffuse, diffuses(), step);
+        case KeyCommand::CycleDiffuse:
+            cycleTerm(&PbrTerms::diffuse, diffuses(), step);
             break;
-        case GLFW_KEY_SPACE:
+        case KeyCommand::ToggleAnimation:
             session_.setAnimating(!session_.animating());
             changed();
             break;
-        case GLFW_KEY_L:
+        case KeyCommand::ToggleMarkers:
             session_.setLightMarkers(!session_.lightMarkers());
             changed();
             break;
-        case GLFW_KEY_1:
-        case GLFW_KEY_2:
-        case GLFW_KEY_3:
-        case GLFW_KEY_4:
-        case GLFW_KEY_5:
-        case GLFW_KEY_6:
-        case GLFW_KEY_7:
-        case GLFW_KEY_8:
-        case GLFW_KEY_9:
+        case KeyCommand::SetLightCount:
             session_.setActiveLights(std::size_t(key - GLFW_KEY_0));
             changed();
             session_.printLights(stdout);
             std::fflush(stdout);
             break;
-        case GLFW_KEY_X:
+        case KeyCommand::ToggleSplit:
             toggleSplit();
             break;
-        case GLFW_KEY_F1:
+        case KeyCommand::TogglePanel:
             panel_.visible = !panel_.visible;
             changed();
             break;
-        case GLFW_KEY_H:
+        case KeyCommand::ToggleHelp:
             panel_.help = !panel_.help;
             break;
-        case GLFW_KEY_F12:
+        case KeyCommand::Screenshot:
             screenshot_ =
                 ScreenshotRequest{(mods & GLFW_MOD_SHIFT) != 0, (mods & GLFW_MOD_CONTROL) != 0};
             break;
-        case GLFW_KEY_C: {
+        case KeyCommand::PrintCamera: {
             const FlyCamera& camera = session_.camera();
             const glm::vec3 target = camera.position + camera.forward();
             std::printf(
@@ -207,50 +197,37 @@ void ViewerInput::onKey(int key, int action, int mods) {
             std::fflush(stdout);
             break;
         }
-        default:
+        case KeyCommand::None:
             break;
     }
 }
 
 void ViewerInput::cycleModel(int step) {
-    ShadingConfig& shading = session_.shading();
+    ShadingConfig shading = session_.shading();
     shading.model = cycled(models(), shading.model, step);
-    if (!viewOffered(shading.view, shading.model) ||
-        (session_.splitRight() && !viewOffered(shading.view, session_.splitRight()->model))) {
-        shading.view = viewsFor(shading.model).front();  // "final"
-    }
-    if (session_.splitRight()) {
-        session_.splitRight()->view = shading.view;
-    }
+    session_.setShading(shading);
     changed();
 }
 
 template <typename Term, typename Row>
-void ViewerInput::cycleTerm(Term& term, std::span<const Row> rows, int step) {
-    ShadingConfig& shading = session_.shading();
+void ViewerInput::cycleTerm(Term PbrTerms::*term, std::span<const Row> rows, int step) {
+    ShadingConfig shading = session_.shading();
     if (!takesChosenTerms(shading.model)) {
         // Terms are pbr-custom's: switch to it first, keeping the current choice.
         shading.model = ShadingModel::PbrCustom;
     } else {
-        term = cycled(rows, term, step);
+        shading.terms.*term = cycled(rows, shading.terms.*term, step);
     }
+    session_.setShading(shading);
     changed();
 }
 
 void ViewerInput::cycleView(int step) {
-    ShadingConfig& shading = session_.shading();
-    std::vector<View> views = viewsFor(shading.model);
-    if (session_.splitRight()) {  // only views both halves have
-        const ShadingModel right = session_.splitRight()->model;
-        std::erase_if(views, [&](View id) { return !viewOffered(id, right); });
-    }
-    const auto found = std::find(views.begin(), views.end(), shading.view);
+    const std::vector<View> views = session_.views();
+    const auto found = std::find(views.begin(), views.end(), session_.shading().view);
     const int count = int(views.size());
     const int current = found == views.end() ? 0 : int(found - views.begin());
-    shading.view = views[std::size_t((current + step + count) % count)];
-    if (session_.splitRight()) {
-        session_.splitRight()->view = shading.view;
-    }
+    session_.setView(views[std::size_t((current + step + count) % count)]);
     changed();
 }
 

@@ -49,7 +49,7 @@ class ViewerInput {
     void toggleSplit();
     // N, G and B cycle pbr-custom's NDF, masking and diffuse term.
     template <typename Term, typename Row>
-    void cycleTerm(Term& term, std::span<const Row> rows, int step);
+    void cycleTerm(Term PbrTerms::*term, std::span<const Row> rows, int step);
     bool nearDivider(double x) const;
 
     Window& window_;

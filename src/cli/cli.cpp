@@ -7,7 +7,9 @@
 #include <vector>
 
 #include "app/commands.hpp"
+#include "app/session.hpp"
 #include "cli/value_parsers.hpp"
+#include "io/image_files.hpp"
 #include "shading/registry.hpp"
 #include "util/errors.hpp"
 
@@ -158,7 +160,8 @@ void addSceneOptions(CLI::App* command, SceneTexts& texts) {
                         "a point light X,Y,Z:R,G,B; repeat for more; replaces the generated "
                         "lights (light 0 at 0,9.3,-3 with colour 1,1,0.8, then a coloured ring)");
     command->add_option("--lights", texts.lightCount,
-                        "number of active lights, 0 to 1024 (default 1, or all --light lights)");
+                        "number of active lights, 0 to " + std::to_string(kMaxLights) +
+                            " (default 1, or all --light lights)");
     command->add_option("--time", texts.time, "animation time in seconds (0: start positions)");
     command->add_flag("--no-cache", texts.noCache,
                       "parse the OBJ even if the mesh cache ($XDG_CACHE_HOME/shadelab) has it");
@@ -203,7 +206,7 @@ ShadingConfig parseSplitPart(const std::string& whole, const std::string& part, 
     terms.masking = fields.size() > 2 ? fields[2] : "";
     terms.diffuse = fields.size() > 3 ? fields[3] : "";
     config.terms = toTerms(terms, config.model);
-    if (!viewOffered(view, config.model)) {
+    if (!Session::viewFits(view, config, std::nullopt)) {
         throw UsageError("--split " + whole + ": the view needs a PBR model on both sides");
     }
     config.view = view;
@@ -235,7 +238,7 @@ SceneOptions toSceneOptions(const SceneTexts& texts, bool markersByDefault) {
     options.shading.model = toModel(texts.shading);
     options.shading.terms = toTerms(texts.terms, options.shading.model);
     const View view = View(parseName("--view", texts.view, viewChoices()));
-    if (!viewOffered(view, options.shading.model)) {
+    if (!Session::viewFits(view, options.shading, std::nullopt)) {
         throw UsageError("--view " + texts.view +
                          " needs a PBR model (--shading pbr or pbr-custom)");
     }
@@ -245,7 +248,7 @@ SceneOptions toSceneOptions(const SceneTexts& texts, bool markersByDefault) {
         options.lights.push_back(parseLight("--light", light));
     }
     if (!texts.lightCount.empty()) {
-        const long long available = options.lights.empty() ? 1024 : options.lights.size();
+        const long long available = options.lights.empty() ? kMaxLights : options.lights.size();
         options.lightCount = std::size_t(parseInteger("--lights", texts.lightCount, 0, available));
     }
     options.time = parseNumber("--time", texts.time, 0.0, 1e9);
@@ -432,9 +435,7 @@ int runCli(int argc, char** argv) {
         command.scene = toSceneOptions(renderScene, false);
         command.size = parseSize("--size", renderSize);
         command.output = output;
-        const std::string extension = command.output.extension().string();
-        if (extension != ".png" && extension != ".pfm" && extension != ".PNG" &&
-            extension != ".PFM") {
+        if (!imageFileKind(command.output)) {
             throw UsageError("--output " + output + ": the file name must end in .png or .pfm");
         }
         command.verbose = verbose;

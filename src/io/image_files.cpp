@@ -1,5 +1,7 @@
 #include "io/image_files.hpp"
 
+#include <cctype>
+
 #include <bit>
 #include <cerrno>
 #include <cstdint>
@@ -13,6 +15,20 @@
 #include "util/errors.hpp"
 
 namespace shadelab {
+
+std::optional<ImageFileKind> imageFileKind(const std::filesystem::path& path) {
+    std::string extension = path.extension().string();
+    for (char& c : extension) {
+        c = char(std::tolower(static_cast<unsigned char>(c)));
+    }
+    if (extension == ".png") {
+        return ImageFileKind::Png;
+    }
+    if (extension == ".pfm") {
+        return ImageFileKind::Pfm;
+    }
+    return std::nullopt;
+}
 
 namespace {
 
@@ -63,42 +79,6 @@ void writePfm(const std::filesystem::path& path, std::uint32_t width, std::uint3
         out.write(row.data(), row.size() * sizeof(float));
     }
     out.commit();
-}
-
-PfmImage readPfm(const std::filesystem::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
-        throw UserError(label(path) + ": cannot be read: " + std::strerror(errno));
-    }
-    std::string magic;
-    long long width = 0;
-    long long height = 0;
-    double scale = 0;
-    in >> magic >> width >> height >> scale;
-    if (!in || magic != "PF" || width <= 0 || height <= 0 || width > 65536 || height > 65536 ||
-        scale == 0) {
-        throw UserError(label(path) + ": not a colour PFM file");
-    }
-    in.get();  // the single whitespace byte after the header
-    PfmImage image;
-    image.width = std::uint32_t(width);
-    image.height = std::uint32_t(height);
-    image.rgb.resize(std::size_t(width) * std::size_t(height) * 3);
-    const std::size_t rowFloats = std::size_t(width) * 3;
-    for (std::uint32_t y = image.height; y-- > 0;) {
-        in.read(reinterpret_cast<char*>(&image.rgb[y * rowFloats]),
-                std::streamsize(rowFloats * sizeof(float)));
-    }
-    if (!in) {
-        throw UserError(label(path) + ": truncated PFM file");
-    }
-    const bool fileLittleEndian = scale < 0;
-    if (fileLittleEndian != (std::endian::native == std::endian::little)) {
-        for (float& value : image.rgb) {
-            value = std::bit_cast<float>(byteSwapped(std::bit_cast<std::uint32_t>(value)));
-        }
-    }
-    return image;
 }
 
 }  // namespace shadelab

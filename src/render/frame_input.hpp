@@ -1,11 +1,13 @@
 #pragma once
 
+#include <cstddef>
 #include <optional>
 #include <span>
 
 #include <glm/glm.hpp>
 
 #include "shading/registry.hpp"
+#include "shared/gpu_types.h"
 
 namespace shadelab {
 
@@ -13,6 +15,9 @@ namespace shadelab {
 // per-pixel comparisons and PFM output; 16-bit halves the bytes every pixel writes and reads,
 // which is what bounds simple scenes on fill-rate-limited GPUs.
 enum class HdrPrecision { Float32, Float16 };
+
+// The most lights a frame can have: the light buffer's size. The light rig never has more.
+inline constexpr std::size_t kMaxLights = SL_MAX_LIGHTS;
 
 struct PointLight {
     glm::vec3 position{0.0f};

@@ -1,6 +1,8 @@
 // Compile-time proof that the C++ view of the shared GPU structs matches std140 (uniform
 // blocks) and std430 (storage buffers). Every member is a vec4, uvec4 or mat4, whose
-// std140/std430 alignment and size are 16 and 16/64 bytes; glm packs them the same way.
+// std140/std430 alignment and size are 16 and 16/64 bytes, or one of four 4-byte scalars that
+// fill such a slot; glm packs them the same way. tests/unit/test_gpu_layout.cpp compares the
+// offsets glslc gave the GLSL side.
 #include <cstddef>
 
 #include "shared/gpu_types.h"
@@ -12,7 +14,8 @@ static_assert(sizeof(vec4) == 16 && sizeof(uvec4) == 16 && sizeof(mat4) == 64);
 static_assert(offsetof(FrameUniforms, viewProjection) == 0);
 static_assert(offsetof(FrameUniforms, cameraPosition) == 64);
 static_assert(offsetof(FrameUniforms, ambient) == 80);
-static_assert(offsetof(FrameUniforms, lightInfo) == 96);
+static_assert(offsetof(FrameUniforms, lightCount) == 96);
+static_assert(offsetof(FrameUniforms, reserved2) == 108);
 static_assert(offsetof(FrameUniforms, viewport) == 112);
 static_assert(sizeof(FrameUniforms) == 128);
 

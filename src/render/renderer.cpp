@@ -15,6 +15,7 @@
 #include "vk/barriers.hpp"
 #include "vk/check.hpp"
 #include "vk/context.hpp"
+#include "vk/formats.hpp"
 #include "vk/pipeline.hpp"
 
 namespace shadelab {
@@ -23,11 +24,6 @@ namespace {
 
 std::uint32_t u32(auto value) {
     return static_cast<std::uint32_t>(value);
-}
-
-bool isSrgb(VkFormat format) {
-    return format == VK_FORMAT_B8G8R8A8_SRGB || format == VK_FORMAT_R8G8B8A8_SRGB ||
-           format == VK_FORMAT_A8B8G8R8_SRGB_PACK32;
 }
 
 }  // namespace
@@ -86,7 +82,7 @@ Renderer::Renderer(const vk::Context& context, const Scene& scene, VkFormat outp
     output.layout = outputPipelineLayout_;
     output.vertexShader = fullscreenVert_;
     output.fragmentShader = outputFrag_;
-    output.fragmentConstants = {isSrgb(outputFormat) ? 0u : 1u};
+    output.fragmentConstants = {vk::isSrgb(outputFormat) ? 0u : 1u};
     output.colorFormat = outputFormat;
     outputPipeline_ =
         vk::createGraphicsPipeline(context, pipelineCache_, output, "output pass pipeline");
@@ -190,7 +186,7 @@ void Renderer::createFrameSlots() {
         slot.uniforms = vk::createBuffer(context_, sizeof(gpu::FrameUniforms),
                                          VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
                                          vk::MemoryUse::HostUpload, "frame uniforms" + suffix);
-        slot.lights = vk::createBuffer(context_, SL_MAX_LIGHTS * sizeof(gpu::GpuLight),
+        slot.lights = vk::createBuffer(context_, kMaxLights * sizeof(gpu::GpuLight),
                                        VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
                                        vk::MemoryUse::HostUpload, "lights" + suffix);
         VkDescriptorSetLayout layout = sceneSetLayout_;
@@ -318,8 +314,13 @@ void Renderer::writeFrameData(FrameSlot& slot, const FrameInput& input) const {
     uniforms.viewProjection = input.viewProjection;
     uniforms.cameraPosition = glm::vec4(input.cameraPosition, 1.0f);
     uniforms.ambient = glm::vec4(input.ambient, 0.0f);
-    const std::size_t lightCount = std::min<std::size_t>(input.lights.size(), SL_MAX_LIGHTS);
-    uniforms.lightInfo = glm::uvec4(u32(lightCount), 0, 0, 0);
+    // The session never has more lights than kMaxLights (its rig's limit); more would overrun
+    // the light buffer, so they are a bug of the caller, not something to clamp.
+    if (input.lights.size() > kMaxLights) {
+        throw std::logic_error("FrameInput has more than kMaxLights lights");
+    }
+    const std::size_t lightCount = input.lights.size();
+    uniforms.lightCount = u32(lightCount);
     const glm::vec2 size(float(hdr_.extent.width), float(hdr_.extent.height));
     uniforms.viewport = glm::vec4(size, 1.0f / size);
     std::memcpy(slot.uniforms.mapped, &uniforms, sizeof(uniforms));
@@ -459,8 +460,7 @@ void Renderer::recordScenePass(VkCommandBuffer commands, const FrameSlot& slot,
     vkCmdSetScissor(commands, 0, 1, &fullScissor);
     if (input.lightMarkers && !input.lights.empty()) {
         vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, lightMarkerPipeline_);
-        vkCmdDraw(commands, 6, u32(std::min<std::size_t>(input.lights.size(), SL_MAX_LIGHTS)), 0,
-                  0);
+        vkCmdDraw(commands, 6, u32(input.lights.size()), 0, 0);
     }
     vkCmdEndRendering(commands);
 }

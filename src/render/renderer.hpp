@@ -55,7 +55,6 @@ class Renderer {
     std::optional<GpuFrameTimes> collectGpuTimes(std::uint32_t slot) {
         return timer_.collect(slot);
     }
-    bool gpuTimesAvailable() const { return timer_.available(); }
     double uploadMilliseconds() const { return uploadMs_; }
 
     // Copies the HDR image (after record()) into `buffer` as tightly packed RGBA32F rows.
@@ -64,8 +63,6 @@ class Renderer {
     VkExtent2D extent() const { return hdr_.extent; }
     HdrPrecision hdrPrecision() const { return precision_; }
     const GpuScene& gpuScene() const { return scene_; }
-    // Number of scene-pass pipelines created so far (they are created on first use).
-    std::size_t pipelineCount() const { return scenePipelines_.size(); }
 
   private:
     struct FrameSlot {

@@ -3,6 +3,8 @@
 #include <cstddef>
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 #include "scene/text_lines.hpp"
 #include "util/errors.hpp"
@@ -26,7 +28,23 @@ class LineChecker {
         }
     }
 
+    // Calls check(keyword, tokens) for every line that holds a statement, with line_ set:
+    // blank lines and comments (a first token starting with '#') hold none in either format.
+    template <typename Check>
+    void forEachStatement(std::string_view body, Check check) {
+        forEachLine(body, [&](std::string_view line) {
+            TokenReader tokens(line);
+            std::string_view keyword;
+            if (tokens.next(keyword) && keyword.front() != '#') {
+                check(keyword, tokens);
+            }
+        });
+    }
+
     [[noreturn]] void fail(const std::string& what) const { throw UserError(at(line_, what)); }
+    // Records "label:line: what"; takeWarnings() hands them over once the check is done.
+    void warn(std::size_t line, const std::string& what) { warnings_.push_back(at(line, what)); }
+    std::vector<std::string> takeWarnings() { return std::move(warnings_); }
 
     std::string at(std::size_t line, const std::string& what) const {
         return label_ + ":" + std::to_string(line) + ": " + what;
@@ -34,6 +52,9 @@ class LineChecker {
 
     const std::string& label_;  // outlives the checker: it is the caller's
     std::size_t line_ = 0;
+
+  private:
+    std::vector<std::string> warnings_;
 };
 
 }  // namespace shadelab

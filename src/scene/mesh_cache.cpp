@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "io/file_descriptor.hpp"
+#include "io/replacing_file.hpp"
 #include "scene/text_input.hpp"
 #include "util/errors.hpp"
 #include "util/hash.hpp"
@@ -340,27 +341,16 @@ void MeshCache::store(const std::filesystem::path& objPath, std::uint64_t objHas
     header.indexHash = hash64(scene.indices.data(), scene.indices.size() * sizeof(std::uint32_t));
 
     const std::filesystem::path path = entryPath(objPath, objHash);
-    const std::filesystem::path temporary =
-        path.string() + ".tmp" + std::to_string(currentProcessId());
-    {
-        std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-        out.write(reinterpret_cast<const char*>(&header), sizeof(header));
-        out.write(metadata.data(), std::streamsize(metadata.size()));
-        out.write(reinterpret_cast<const char*>(scene.vertices.data()),
-                  std::streamsize(scene.vertices.size() * sizeof(Vertex)));
-        out.write(reinterpret_cast<const char*>(scene.indices.data()),
-                  std::streamsize(scene.indices.size() * sizeof(std::uint32_t)));
-        if (!out.flush()) {
-            const std::string reason = std::strerror(errno);
-            out.close();
-            std::filesystem::remove(temporary, error);
-            throw UserError("mesh cache " + path.string() + " cannot be written: " + reason);
-        }
-    }
-    std::filesystem::rename(temporary, path, error);
-    if (error) {
-        std::filesystem::remove(temporary, error);
-        throw UserError("mesh cache " + path.string() + " cannot be written: " + error.message());
+    // Complete or not at all: a reader never sees a half-written entry.
+    try {
+        ReplacingFile out(path);
+        out.write(&header, sizeof(header));
+        out.write(metadata.data(), metadata.size());
+        out.write(scene.vertices.data(), scene.vertices.size() * sizeof(Vertex));
+        out.write(scene.indices.data(), scene.indices.size() * sizeof(std::uint32_t));
+        out.commit();
+    } catch (const UserError& error) {
+        throw UserError("mesh cache " + std::string(error.what()));
     }
 }
 

@@ -32,22 +32,16 @@ class MtlChecker : LineChecker {
 
     MtlTextCheck run(std::string_view text) {
         result_.body = checkTextEncoding(text, label_);
-        forEachLine(result_.body, [this](std::string_view line) { checkLine(line); });
+        forEachStatement(result_.body, [this](std::string_view key, TokenReader& tokens) {
+            checkStatement(key, tokens);
+        });
         addSummaryWarnings();
+        result_.warnings = takeWarnings();
         return std::move(result_);
     }
 
   private:
-    void warn(std::size_t line, const std::string& what) {
-        result_.warnings.push_back(at(line, what));
-    }
-
-    void checkLine(std::string_view line) {
-        TokenReader tokens(line);
-        std::string_view key;
-        if (!tokens.next(key) || key.front() == '#') {
-            return;
-        }
+    void checkStatement(std::string_view key, TokenReader& tokens) {
         if (key == "newmtl") {
             const std::string_view name = tokens.remainder();
             if (name.empty()) {

@@ -46,8 +46,11 @@ class ObjChecker : LineChecker {
         if (result_.body.empty()) {
             throw UserError(label_ + ": is empty, no faces to render");
         }
-        forEachLine(result_.body, [this](std::string_view line) { checkLine(line); });
+        forEachStatement(result_.body, [this](std::string_view keyword, TokenReader& tokens) {
+            checkStatement(keyword, tokens);
+        });
         addSummaryWarnings();
+        result_.warnings = takeWarnings();
         if (result_.faceCount == 0) {
             throw UserError(label_ + ": no faces to render");
         }
@@ -55,16 +58,7 @@ class ObjChecker : LineChecker {
     }
 
   private:
-    void warn(std::size_t line, const std::string& what) {
-        result_.warnings.push_back(at(line, what));
-    }
-
-    void checkLine(std::string_view line) {
-        TokenReader tokens(line);
-        std::string_view keyword;
-        if (!tokens.next(keyword) || keyword.front() == '#') {
-            return;
-        }
+    void checkStatement(std::string_view keyword, TokenReader& tokens) {
         if (keyword == "v") {
             checkVertex(tokens);
         } else if (keyword == "f") {

@@ -5,7 +5,7 @@
 // The unit vectors and dot products every shading model is written in.
 namespace shadelab::reference {
 
-// (x)+ = max(0, x), the clamped cosine of the spec's equations.
+// (x)+ = max(0, x), the clamped cosine of the README's equations.
 inline double positivePart(double x) {
     return x > 0.0 ? x : 0.0;
 }

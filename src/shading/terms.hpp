@@ -11,7 +11,9 @@ namespace shadelab::reference {
 
 // a = sqrt(2 / (alpha_p + 2)): the roughness whose Beckmann lobe matches the Blinn-Phong lobe
 // of exponent alpha_p (Walter, Marschner, Li, Torrance, "Microfacet Models for Refraction through
-// Rough Surfaces", EGSR 2007: alpha_p = 2 / a^2 - 2).
+// Rough Surfaces", EGSR 2007: alpha_p = 2 / a^2 - 2). Unclamped: double resolves every lobe the
+// terms below can be asked for; shaders/brdf.glsl clamps a at 1e-3 (alpha_p above 2e6) for
+// float, where a sharper lobe is below resolution.
 double roughnessFromShininess(double shininess);
 
 // ---- Normal distribution functions D(h); each satisfies integral D (n.h) dw_h = 1. ----

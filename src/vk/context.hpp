@@ -69,8 +69,6 @@ class Context {
     VkSurfaceKHR surface() const { return surface_; }
     const DeviceInfo& info() const { return info_; }
 
-    bool validationEnabled() const { return validation_; }
-    std::uint32_t validationMessageCount() const { return log_->count(); }
     const std::shared_ptr<ValidationLog>& validationLog() const { return log_; }
 
     // Memory type index with all `required` flags among `typeBits`; throws if none.

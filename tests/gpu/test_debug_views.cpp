@@ -1,4 +1,5 @@
-// The vector debug views (spec 2.1, Figure 2) checked against analytic values per pixel.
+// The vector debug views (the README's vectors n, v, l, h) checked against analytic values per
+// pixel.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -233,7 +233,7 @@ const ModelCase kModelCases[] = {
 INSTANTIATE_TEST_SUITE_P(Cases, ShadingModels, ::testing::ValuesIn(kModelCases),
                          [](const auto& testInfo) { return std::string(testInfo.param.name); });
 
-// ---- Component views (spec Figures 4 and 7) ----------------------------------------------
+// ---- Component views (README, term views) ----------------------------------------------------
 
 struct TermCase {
     const char* name;

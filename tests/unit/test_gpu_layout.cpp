@@ -127,8 +127,9 @@ class SpirvLayout {
 
 std::vector<std::uint32_t> cppFrameUniforms() {
     return {offsetof(FrameUniforms, viewProjection), offsetof(FrameUniforms, cameraPosition),
-            offsetof(FrameUniforms, ambient), offsetof(FrameUniforms, lightInfo),
-            offsetof(FrameUniforms, viewport)};
+            offsetof(FrameUniforms, ambient),        offsetof(FrameUniforms, lightCount),
+            offsetof(FrameUniforms, reserved0),      offsetof(FrameUniforms, reserved1),
+            offsetof(FrameUniforms, reserved2),      offsetof(FrameUniforms, viewport)};
 }
 
 TEST(GpuLayout, GlslFrameUniformsMatchTheCppStruct) {

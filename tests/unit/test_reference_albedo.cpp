@@ -214,7 +214,7 @@ TEST(ReferenceAlbedo, Gtr1WithGgxMaskingIsNotEnergyConserving) {
 }
 
 TEST(ReferenceAlbedo, SpecDielectricGainsEnergyAtGrazingViews) {
-    // The spec's "pbr" terms with M = 0, c_mat = 1: Lambert (1 - F) plus a Cook-Torrance
+    // The README's "pbr" terms with M = 0, c_mat = 1: Lambert (1 - F) plus a Cook-Torrance
     // lobe whose V-cavity G lets the grazing specular reflect more than the diffuse gives
     // up. Expected about 1.27 (shininess 32) and 1.49 (shininess 1000) at n.v = 0.1.
     const PbrTerms spec = termsOfModel(ShadingModel::Pbr, {});

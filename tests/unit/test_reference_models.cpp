@@ -187,7 +187,7 @@ TEST(ReferenceModels, BrdfsAreReciprocal) {
 
 TEST(ReferenceModels, SpecularIsZeroWhereItsFormulaIsZeroOverZero) {
     // Axis-aligned so that n.v and n.l are exactly 0 where intended. The lobe has a finite,
-    // non-zero limit as n.v -> 0+ (G falls like n.v); the spec sets it to 0 at 0 itself.
+    // non-zero limit as n.v -> 0+ (G falls like n.v); the README sets it to 0 at 0 itself.
     const glm::dvec3 n(0.0, 0.0, 1.0);
     const glm::dvec3 grazing(1.0, 0.0, 0.0);
     const glm::dvec3 below = glm::normalize(glm::dvec3(1.0, 0.0, -0.2));
@@ -352,7 +352,7 @@ TEST(ReferenceModels, HandComputedOffAxis) {
         maxAbsDifference(shade(ShadingModel::BlinnPhong, m, {}, s.point, s.lighting), blinnPhong),
         1e-14);
 
-    // Spec PBR: D = 18 / (2 pi) c^16; G = min(1, 2 c 1 / c, 2 c (1/2) / c) = 1;
+    // The README's pbr: D = 18 / (2 pi) c^16; G = min(1, 2 c 1 / c, 2 c (1/2) / c) = 1;
     // specular = D F G / (4 1 (1/2)) = D F / 2, times n.l = 1/2.
     const glm::dvec3 f0 = 0.75 * glm::dvec3(0.04) + 0.25 * m.diffuse;
     const glm::dvec3 f = f0 + (1.0 - f0) * std::pow(1.0 - c, 5.0);

@@ -99,7 +99,7 @@ TEST(ReferenceNdf, ZeroBelowTheSurfaceExceptTheConstantLobe) {
         EXPECT_EQ(ndfGgx(nDotH, 0.3), 0.0);
         EXPECT_EQ(ndfGtr1(nDotH, 0.3), 0.0);
         EXPECT_EQ(ndfBlinnPhong(nDotH, 32.0), 0.0);
-        // alpha_p = 0 with the spec's 0^0 = 1: the lobe is the constant 1 / pi.
+        // alpha_p = 0 with the README's 0^0 = 1: the lobe is the constant 1 / pi.
         EXPECT_DOUBLE_EQ(ndfBlinnPhong(nDotH, 0.0), 1.0 / kPi);
     }
 }

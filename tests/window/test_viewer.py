@@ -183,6 +183,8 @@ class ViewerWindow(common.TempDirTestCase):
             viewer.wait_for_line(r"state shading=pbr-custom \(ggx, cook-torrance, lambert\) "
                                  r"view=final")
             viewer.key(window, "n")
+            viewer.wait_for_line(r"shading=pbr-custom \(gtr1, cook-torrance, lambert\)")
+            viewer.key(window, "n")  # wraps around to the first NDF
             viewer.wait_for_line(r"shading=pbr-custom \(blinn-phong, cook-torrance, lambert\)")
             viewer.key(window, "g", "b")
             viewer.wait_for_line(r"shading=pbr-custom \(blinn-phong, smith-ggx, burley\)")

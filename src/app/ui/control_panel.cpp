@@ -32,14 +32,15 @@ bool nameCombo(const char* label, const std::vector<NamedValue>& table, std::uin
     return changed;
 }
 
-void shadingControls(const char* id, ShadingConfig& config) {
+// Edits a copy of one half's configuration; true when it changed (the session then takes it
+// and keeps the view valid).
+bool shadingControls(const char* id, ShadingConfig& config) {
     ImGui::PushID(id);
+    bool changed = false;
     std::uint32_t model = std::uint32_t(config.model);
     if (nameCombo("model", modelChoices(), model)) {
         config.model = ShadingModel(model);
-        if (!viewOffered(config.view, config.model)) {
-            config.view = viewsFor(config.model).front();
-        }
+        changed = true;
     }
     ImGui::BeginDisabled(!takesChosenTerms(config.model));
     const PbrTerms terms = effectiveTerms(config.model, config.terms);
@@ -48,12 +49,15 @@ void shadingControls(const char* id, ShadingConfig& config) {
     std::uint32_t diffuse = std::uint32_t(terms.diffuse);
     if (nameCombo("NDF (D)", ndfChoices(), ndf)) {
         config.terms.ndf = Ndf(ndf);
+        changed = true;
     }
     if (nameCombo("masking (G)", maskingChoices(), masking)) {
         config.terms.masking = Masking(masking);
+        changed = true;
     }
     if (nameCombo("diffuse", diffuseChoices(), diffuse)) {
         config.terms.diffuse = DiffuseTerm(diffuse);
+        changed = true;
     }
     ImGui::EndDisabled();
     if (const std::string note = maskingMismatchNote(effectiveTerms(config.model, config.terms));
@@ -63,29 +67,22 @@ void shadingControls(const char* id, ShadingConfig& config) {
         ImGui::PopStyleColor();
     }
     ImGui::PopID();
+    return changed;
 }
 
 void viewControls(Session& session) {
-    ShadingConfig& shading = session.shading();
-    const ViewRow& current = rowOf(shading.view);
-    if (ImGui::BeginCombo("view", std::string(current.name).c_str())) {
-        for (const View id : viewsFor(shading.model)) {
-            // With a split view, a view must exist for both halves' models.
-            if (session.splitRight() && !viewOffered(id, session.splitRight()->model)) {
-                continue;
-            }
+    const View shown = session.shading().view;
+    if (ImGui::BeginCombo("view", std::string(rowOf(shown).name).c_str())) {
+        for (const View id : session.views()) {  // with a split view: those both halves offer
             const ViewRow& view = rowOf(id);
-            if (ImGui::Selectable(std::string(view.name).c_str(), id == shading.view)) {
-                shading.view = id;
+            if (ImGui::Selectable(std::string(view.name).c_str(), id == shown)) {
+                session.setView(id);
             }
             if (ImGui::IsItemHovered()) {
                 ImGui::SetTooltip("%s", std::string(view.help).c_str());
             }
         }
         ImGui::EndCombo();
-    }
-    if (session.splitRight()) {
-        session.splitRight()->view = shading.view;
     }
 }
 
@@ -162,18 +159,20 @@ PanelRequests drawControlPanel(Session& session, const ViewerStats& stats, Panel
         }
     }
     if (ImGui::CollapsingHeader("Shading", ImGuiTreeNodeFlags_DefaultOpen)) {
-        shadingControls(session.splitRight() ? "left" : "main", session.shading());
+        ShadingConfig left = session.shading();
+        if (shadingControls(session.splitRight() ? "left" : "main", left)) {
+            session.setShading(left);
+        }
         bool split = session.splitRight().has_value();
         if (ImGui::Checkbox("A/B split view (X)", &split)) {
-            if (split) {
-                session.splitRight() = session.shading();
-            } else {
-                session.splitRight().reset();
-            }
+            session.setSplitRight(split ? std::optional(session.shading()) : std::nullopt);
         }
         if (session.splitRight()) {
             ImGui::TextDisabled("right half:");
-            shadingControls("right", *session.splitRight());
+            ShadingConfig right = *session.splitRight();
+            if (shadingControls("right", right)) {
+                session.setSplitRight(right);
+            }
             float position = session.splitPosition();
             if (ImGui::SliderFloat("divider", &position, 0.0f, 1.0f)) {
                 session.setSplitPosition(position);

@@ -11,6 +11,7 @@
 #include "vk/check.hpp"
 #include "vk/commands.hpp"
 #include "vk/context.hpp"
+#include "vk/formats.hpp"
 
 namespace shadelab {
 
@@ -20,10 +21,6 @@ void checkImguiResult(VkResult result) {
     if (result != VK_SUCCESS) {
         vk::throwVulkanError("ImGui Vulkan backend", result, __FILE__, __LINE__);
     }
-}
-
-bool isSrgb(VkFormat format) {
-    return format == VK_FORMAT_B8G8R8A8_SRGB || format == VK_FORMAT_R8G8B8A8_SRGB;
 }
 
 float srgbToLinear(float value) {
@@ -92,7 +89,7 @@ UiLayer::UiLayer(Window& window, const vk::Context& context, const Swapchain& sw
     ImGuiIO& io = ImGui::GetIO();
     io.IniFilename = nullptr;  // no imgui.ini left in the user's working directory
     ImGui::StyleColorsDark();
-    if (isSrgb(swapchain.format())) {
+    if (vk::isSrgb(swapchain.format())) {
         // ImGui's colours are sRGB-encoded values; an *_SRGB swapchain would encode them
         // again and wash the panel out. Decode them once so they display as designed.
         for (ImVec4& color : ImGui::GetStyle().Colors) {
