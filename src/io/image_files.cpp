@@ -6,11 +6,11 @@
 #include <cerrno>
 #include <cstdint>
 #include <cstring>
-#include <fstream>
 #include <sstream>
 
 #include <stb_image_write.h>
 
+#include "io/input_file.hpp"
 #include "io/replacing_file.hpp"
 #include "util/errors.hpp"
 
@@ -79,6 +79,41 @@ void writePfm(const std::filesystem::path& path, std::uint32_t width, std::uint3
         out.write(row.data(), row.size() * sizeof(float));
     }
     out.commit();
+}
+
+PfmImage readPfm(const std::filesystem::path& path) {
+    // Read whole through openInputFile, so a pipe or device named as an image is refused at
+    // once instead of blocking or never ending.
+    std::istringstream in(readInputFile(path, label(path)), std::ios::binary);
+    std::string magic;
+    long long width = 0;
+    long long height = 0;
+    double scale = 0;
+    in >> magic >> width >> height >> scale;
+    if (!in || magic != "PF" || width <= 0 || height <= 0 || width > 65536 || height > 65536 ||
+        scale == 0) {
+        throw UserError(label(path) + ": not a colour PFM file");
+    }
+    in.get();  // the single whitespace byte after the header
+    PfmImage image;
+    image.width = std::uint32_t(width);
+    image.height = std::uint32_t(height);
+    image.rgb.resize(std::size_t(width) * std::size_t(height) * 3);
+    const std::size_t rowFloats = std::size_t(width) * 3;
+    for (std::uint32_t y = image.height; y-- > 0;) {
+        in.read(reinterpret_cast<char*>(&image.rgb[y * rowFloats]),
+                std::streamsize(rowFloats * sizeof(float)));
+    }
+    if (!in) {
+        throw UserError(label(path) + ": truncated PFM file");
+    }
+    const bool fileLittleEndian = scale < 0;
+    if (fileLittleEndian != (std::endian::native == std::endian::little)) {
+        for (float& value : image.rgb) {
+            value = std::bit_cast<float>(byteSwapped(std::bit_cast<std::uint32_t>(value)));
+        }
+    }
+    return image;
 }
 
 }  // namespace shadelab

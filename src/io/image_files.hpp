@@ -21,4 +21,17 @@ void writePng(const std::filesystem::path& path, std::uint32_t width, std::uint3
 void writePfm(const std::filesystem::path& path, std::uint32_t width, std::uint32_t height,
               const std::vector<float>& rgba);
 
+struct PfmImage {
+    std::uint32_t width = 0;
+    std::uint32_t height = 0;
+    std::vector<float> rgb;  // top row first
+
+    const float* pixel(std::uint32_t x, std::uint32_t y) const {
+        return &rgb[(std::size_t(y) * width + x) * 3];
+    }
+};
+
+// Reads a colour PFM of either endianness. Throws UserError on malformed files.
+PfmImage readPfm(const std::filesystem::path& path);
+
 }  // namespace shadelab

@@ -6,7 +6,7 @@
 #include <utility>
 #include <vector>
 
-#include "scene/text_lines.hpp"
+#include "scene/obj/text_lines.hpp"
 #include "util/errors.hpp"
 
 namespace shadelab {
