@@ -66,7 +66,6 @@ class Renderer {
     std::optional<GpuFrameTimes> collectGpuTimes(std::uint32_t slot) {
         return timer_.collect(slot);
     }
-    bool gpuTimesAvailable() const { return timer_.available(); }
     double uploadMilliseconds() const { return uploadMs_; }
 
     // The HDR image as a readback source (see frame_capture.hpp), after record(): the
@@ -76,8 +75,6 @@ class Renderer {
     VkExtent2D extent() const { return hdr_.extent; }
     HdrPrecision hdrPrecision() const { return precision_; }
     const GpuScene& gpuScene() const { return scene_; }
-    // Number of scene-pass pipelines created so far (they are created on first use).
-    std::size_t pipelineCount() const { return scenePipelines_.size(); }
 
   private:
     struct FrameSlot {

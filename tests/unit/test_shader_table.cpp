@@ -136,7 +136,9 @@ TEST(ShaderCompiler, ReportsAMissingIncludeAndAMissingSource) {
     std::filesystem::remove(folder / "brdf.glsl");
     const ShaderCompilation include = compileShader(folder, shaderId("PBR.frag"));
     ASSERT_FALSE(include.ok());
-    EXPECT_EQ(include.errors.front().file, (folder / "PBR.frag").lexically_normal().string());
+    // PBR.frag reads brdf.glsl through the registry's generated/pbr_terms.glsl.
+    EXPECT_EQ(include.errors.front().file,
+              (folder / "generated" / "pbr_terms.glsl").lexically_normal().string());
     EXPECT_GT(include.errors.front().line, 0);
     std::filesystem::remove(folder / "output.frag");
     const ShaderCompilation source = compileShader(folder, shaderId("output.frag"));
