@@ -4,10 +4,13 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <cstddef>
 #include <cstring>
+#include <stdexcept>
 #include <string>
 
 #include "render/frame_capture.hpp"
+#include "scene/scene.hpp"
 #include "shared/gpu_types.h"
 #include "vk/barriers.hpp"
 #include "vk/check.hpp"
@@ -27,12 +30,21 @@ bool isSrgb(VkFormat format) {
            format == VK_FORMAT_A8B8G8R8_SRGB_PACK32;
 }
 
-// The scene pass's shader modules: Blinn-Phong's, or PBR's (pbr and pbr-custom).
-shaders::ShaderId sceneVertexShader(bool blinnPhong) {
-    return blinnPhong ? shaders::shaderId("BlinnPhong.vert") : shaders::shaderId("PBR.vert");
-}
-shaders::ShaderId sceneFragmentShader(bool blinnPhong) {
-    return blinnPhong ? shaders::shaderId("BlinnPhong.frag") : shaders::shaderId("PBR.frag");
+// The scene pass's shader modules of a model: its row names them, NAME.vert and NAME.frag
+// of the shader table.
+struct SceneShaders {
+    shaders::ShaderId vertex;
+    shaders::ShaderId fragment;
+    std::uint32_t pipelines() const { return vertex.info().pipelines | fragment.info().pipelines; }
+};
+SceneShaders sceneShaders(const ModelRow& model) {
+    const std::string name(model.shader);
+    const auto vertex = shaders::findShader(name + ".vert");
+    const auto fragment = shaders::findShader(name + ".frag");
+    if (!vertex || !fragment) {
+        throw std::logic_error("no shader module for " + name);
+    }
+    return {*vertex, *fragment};
 }
 
 }  // namespace
@@ -285,19 +297,27 @@ VkPipeline Renderer::scenePipeline(const ShadingConfig& config) {
     if (const auto found = scenePipelines_.find(key); found != scenePipelines_.end()) {
         return found->second;
     }
-    const bool blinnPhong = config.model == ShadingModel::BlinnPhong;
+    const ModelRow& model = rowOf(config.model);
     vk::GraphicsPipelineDesc desc;
     desc.layout = scenePipelineLayout_;
-    desc.vertexShader = modules_[sceneVertexShader(blinnPhong).index];
-    desc.fragmentShader = modules_[sceneFragmentShader(blinnPhong).index];
-    // Term choices are specialization constants: the compiler removes the unused
-    // variants, so no fragment branches on them.
-    desc.fragmentConstants = {config.view, u32(terms.ndf), u32(terms.masking), u32(terms.diffuse)};
-    desc.vertexInput = vk::VertexInput::Mesh;
+    const SceneShaders shaders = sceneShaders(model);
+    desc.vertexShader = modules_[shaders.vertex.index];
+    desc.fragmentShader = modules_[shaders.fragment.index];
+    // Term choices are specialization constants (SL_SPEC_VIEW, SL_SPEC_NDF, SL_SPEC_MASKING,
+    // SL_SPEC_DIFFUSE) whose values are the registry's enumerators (shading_vocabulary.glsl is
+    // generated from them): the compiler removes the unused variants, so no fragment branches
+    // on them.
+    desc.fragmentConstants = {u32(config.view), u32(terms.ndf), u32(terms.masking),
+                              u32(terms.diffuse)};
+    desc.vertexBindings = {{0, sizeof(Vertex), VK_VERTEX_INPUT_RATE_VERTEX}};
+    desc.vertexAttributes = {
+        {SL_ATTRIBUTE_POSITION, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, position)},
+        {SL_ATTRIBUTE_NORMAL, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, normal)},
+    };
     desc.colorFormat = hdrFormat_;
     desc.depthFormat = kDepthFormat;
-    const std::string name = std::string(nameOf(shadingModelNames(), u32(config.model))) +
-                             " view " + std::to_string(config.view) + " pipeline";
+    const std::string name = describeModel(config.model, terms) + " view " +
+                             std::string(rowOf(config.view).name) + " pipeline";
     auto pipeline = vk::createGraphicsPipeline(context_, pipelineCache_, desc, name);
     const VkPipeline handle = pipeline;
     scenePipelines_.emplace(key, std::move(pipeline));
@@ -324,10 +344,7 @@ void Renderer::replaceShaders(
     // Scene pipelines are created on first use, as at start-up: the next record() builds
     // the ones it needs from the new modules.
     for (auto entry = scenePipelines_.begin(); entry != scenePipelines_.end();) {
-        const bool blinnPhong = std::get<0>(entry->first) == ShadingModel::BlinnPhong;
-        const std::uint32_t uses = sceneVertexShader(blinnPhong).info().pipelines |
-                                   sceneFragmentShader(blinnPhong).info().pipelines;
-        if (uses & affected) {
+        if (sceneShaders(rowOf(std::get<0>(entry->first))).pipelines() & affected) {
             retire(std::move(entry->second));
             entry = scenePipelines_.erase(entry);
         } else {
