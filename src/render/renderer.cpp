@@ -30,21 +30,16 @@ bool isSrgb(VkFormat format) {
            format == VK_FORMAT_A8B8G8R8_SRGB_PACK32;
 }
 
-// The scene pass's shader modules of a model: its row names them, NAME.vert and NAME.frag
-// of the shader table.
-struct SceneShaders {
-    shaders::ShaderId vertex;
-    shaders::ShaderId fragment;
-    std::uint32_t pipelines() const { return vertex.info().pipelines | fragment.info().pipelines; }
-};
-SceneShaders sceneShaders(const ModelRow& model) {
-    const std::string name(model.shader);
-    const auto vertex = shaders::findShader(name + ".vert");
-    const auto fragment = shaders::findShader(name + ".frag");
-    if (!vertex || !fragment) {
-        throw std::logic_error("no shader module for " + name);
+// The scene pass's shader modules of a model: the files its registry row names, with the
+// stage's extension (".vert" or ".frag").
+shaders::ShaderId sceneShader(ShadingModel model, std::string_view extension) {
+    const std::string file = std::string(rowOf(model).shader) + std::string(extension);
+    for (std::uint32_t i = 0; i < shaders::kShaderModuleCount; ++i) {
+        if (shaders::kShaderModules[i].file == file) {
+            return {i};
+        }
     }
-    return {*vertex, *fragment};
+    throw std::logic_error("no shader module " + file + " in the shader table");
 }
 
 }  // namespace
@@ -297,12 +292,10 @@ VkPipeline Renderer::scenePipeline(const ShadingConfig& config) {
     if (const auto found = scenePipelines_.find(key); found != scenePipelines_.end()) {
         return found->second;
     }
-    const ModelRow& model = rowOf(config.model);
     vk::GraphicsPipelineDesc desc;
     desc.layout = scenePipelineLayout_;
-    const SceneShaders shaders = sceneShaders(model);
-    desc.vertexShader = modules_[shaders.vertex.index];
-    desc.fragmentShader = modules_[shaders.fragment.index];
+    desc.vertexShader = modules_[sceneShader(config.model, ".vert").index];
+    desc.fragmentShader = modules_[sceneShader(config.model, ".frag").index];
     // Term choices are specialization constants (SL_SPEC_VIEW, SL_SPEC_NDF, SL_SPEC_MASKING,
     // SL_SPEC_DIFFUSE) whose values are the registry's enumerators (shading_vocabulary.glsl is
     // generated from them): the compiler removes the unused variants, so no fragment branches
@@ -344,7 +337,10 @@ void Renderer::replaceShaders(
     // Scene pipelines are created on first use, as at start-up: the next record() builds
     // the ones it needs from the new modules.
     for (auto entry = scenePipelines_.begin(); entry != scenePipelines_.end();) {
-        if (sceneShaders(rowOf(std::get<0>(entry->first))).pipelines() & affected) {
+        const ShadingModel model = std::get<0>(entry->first);
+        const std::uint32_t uses = sceneShader(model, ".vert").info().pipelines |
+                                   sceneShader(model, ".frag").info().pipelines;
+        if (uses & affected) {
             retire(std::move(entry->second));
             entry = scenePipelines_.erase(entry);
         } else {
