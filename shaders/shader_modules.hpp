@@ -3,7 +3,6 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
-#include <optional>
 #include <stdexcept>
 #include <string_view>
 
@@ -52,16 +51,6 @@ struct ShaderId {
     const ShaderModuleInfo& info() const { return kShaderModules[index]; }
     friend bool operator==(ShaderId, ShaderId) = default;
 };
-
-// The row of `file`, if the table has one.
-constexpr std::optional<ShaderId> findShader(std::string_view file) {
-    for (std::uint32_t i = 0; i < kShaderModuleCount; ++i) {
-        if (kShaderModules[i].file == file) {
-            return ShaderId{i};
-        }
-    }
-    return std::nullopt;
-}
 
 // The row of `file`; a name missing from the table does not compile.
 consteval ShaderId shaderId(std::string_view file) {
