@@ -68,6 +68,12 @@ using mat4 = glm::mat4;
 #define SL_VIEW_G 16
 #define SL_VIEW_F0 17
 
+// ---- Output pass tone mappers (OutputConstants::toneMapper) ------------------------------
+#define SL_TONEMAP_CLAMP 0
+#define SL_TONEMAP_REINHARD 1
+#define SL_TONEMAP_ACES 2
+#define SL_TONEMAP_PBR_NEUTRAL 3
+
 // ---- Limits ------------------------------------------------------------------------------
 #define SL_MAX_LIGHTS 1024
 
@@ -95,9 +101,13 @@ struct DrawConstants {
     uint materialIndex;
 };
 
-// Output pass push constants.
+// Output pass push constants. Exposure and tone mapper are push constants, not
+// specialization constants: changing them (a panel slider) then needs no pipeline variant
+// and no pipeline creation, and the branch on a uniform value costs nothing measurable.
 struct OutputConstants {
-    int dividerX;  // pixel column of the split-view divider line; -1: none
+    int dividerX;         // pixel column of the split-view divider line; -1: none
+    uint toneMapper;      // SL_TONEMAP_*
+    float exposureScale;  // 2^EV, applied before tone mapping
 };
 
 #ifdef __cplusplus

@@ -11,6 +11,7 @@
 #include "app/session.hpp"
 #include "io/replacing_file.hpp"
 #include "render/headless.hpp"
+#include "render/msaa.hpp"
 #include "render/views.hpp"
 #include "util/build_info.hpp"
 #include "util/errors.hpp"
@@ -76,6 +77,8 @@ void writeJson(ReplacingFile& file, const BenchCommand& command, const vk::Conte
         << jsonString(describeModel(session.shading().model, session.shading().terms))
         << ",\n  \"view\": " << jsonString(std::string(viewInfo(session.shading().view).name))
         << ",\n  \"lights\": " << session.lights().size() << ",\n";
+    out << "  \"msaa\": " << renderer.sampleCount()
+        << ",\n  \"hdr_format\": " << jsonString(hdrFormatName(renderer.hdrPrecision())) << ",\n";
     out << "  \"scene\": {\"name\": " << jsonString(scene.name)
         << ", \"vertices\": " << scene.vertices.size()
         << ", \"triangles\": " << scene.triangleCount()
@@ -113,7 +116,8 @@ void bench(const BenchCommand& command, const std::shared_ptr<vk::ValidationLog>
     const vk::Context context(contextOptionsFor(command.device, log));
     Session session(command.scene);
     const VkExtent2D extent{command.size.width, command.size.height};
-    HeadlessRenderer headless(context, session.scene(), extent, command.scene.hdrPrecision);
+    HeadlessRenderer headless(context, session.scene(), extent, command.scene.hdrPrecision,
+                              command.scene.msaa);
     const float aspect = float(extent.width) / float(extent.height);
 
     using Clock = std::chrono::steady_clock;
@@ -172,6 +176,8 @@ void bench(const BenchCommand& command, const std::shared_ptr<vk::ValidationLog>
     std::printf("scene: %zu vertices, %zu triangles, %zu materials, %zu draw calls\n",
                 scene.vertices.size(), scene.triangleCount(), scene.materials.size(),
                 scene.draws.size());
+    std::printf("targets: MSAA %ux, HDR %s\n", headless.renderer().sampleCount(),
+                hdrFormatName(headless.renderer().hdrPrecision()));
     std::printf("  %-20s %10s %10s\n", "", "median", "p95");
     if (results.gpuTimes) {
         printRow("GPU scene pass ms", results.gpuScene);

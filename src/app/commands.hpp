@@ -39,6 +39,10 @@ struct SceneOptions {
     bool lightMarkers = false;              // draw a dot at each active light
     HdrPrecision hdrPrecision = HdrPrecision::Float32;  // --hdr-format
     glm::vec3 background{0.015f, 0.015f, 0.02f};
+    // --msaa: samples per pixel; 0 (the viewer's default): 4, or the most the device
+    // supports below 4.
+    std::uint32_t msaa = 1;
+    DisplaySettings display;  // --exposure, --tonemap
 };
 
 struct ViewCommand {

@@ -29,7 +29,8 @@ void render(const RenderCommand& command, const std::shared_ptr<vk::ValidationLo
 
     Session session(command.scene);
     const VkExtent2D extent{command.size.width, command.size.height};
-    HeadlessRenderer renderer(context, session.scene(), extent, command.scene.hdrPrecision);
+    HeadlessRenderer renderer(context, session.scene(), extent, command.scene.hdrPrecision,
+                              command.scene.msaa);
     // Frame i shows animation time T (i + 1) / N; the last frame is exactly T, so the image
     // does not depend on how many frames led up to it.
     const SceneOptions& options = command.scene;

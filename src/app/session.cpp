@@ -33,7 +33,9 @@ Session::Session(const SceneOptions& options)
       animating_(options.animate),
       lightMarkers_(options.lightMarkers),
       ambient_(options.ambient),
-      background_(options.background) {
+      background_(options.background),
+      display_(options.display),
+      msaa_(options.msaa) {
     for (const auto& warning : scene_.warnings) {
         std::fprintf(stderr, "shadelab: warning: %s\n", printableLine(warning).c_str());
     }
@@ -99,6 +101,7 @@ FrameInput Session::frameInput(float aspect) const {
     input.splitPosition = splitPosition_;
     input.background = background_;
     input.lightMarkers = lightMarkers_;
+    input.display = display_;
     return input;
 }
 
@@ -127,6 +130,9 @@ void Session::printSummary(std::FILE* out) const {
                  std::string(nameOf(diffuseNames(), std::uint32_t(terms.diffuse))).c_str(),
                  std::string(viewInfo(shading_.view).name).c_str());
     std::fprintf(out, "ambient: %.3f,%.3f,%.3f\n", ambient_.r, ambient_.g, ambient_.b);
+    std::fprintf(out, "display: msaa %ux, tonemap %s, exposure %+.2f EV\n", msaa_,
+                 std::string(nameOf(toneMapperNames(), std::uint32_t(display_.toneMapper))).c_str(),
+                 double(display_.exposure));
     printLights(out);
 }
 

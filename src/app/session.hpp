@@ -56,6 +56,14 @@ class Session {
     bool lightMarkers() const { return lightMarkers_; }
     void setLightMarkers(bool on) { lightMarkers_ = on; }
 
+    // The output pass's exposure and tone mapper.
+    DisplaySettings& display() { return display_; }
+    const DisplaySettings& display() const { return display_; }
+    // MSAA samples per pixel the scene pass should use; the viewer applies a change to its
+    // renderer before the next frame.
+    std::uint32_t msaa() const { return msaa_; }
+    void setMsaa(std::uint32_t samples) { msaa_ = samples; }
+
     // The renderer input for a target of the given aspect ratio (width / height).
     FrameInput frameInput(float aspect) const;
 
@@ -80,6 +88,8 @@ class Session {
     std::vector<PointLight> lights_;
     glm::vec3 ambient_;
     glm::vec3 background_;
+    DisplaySettings display_;
+    std::uint32_t msaa_;
 };
 
 // With validation on, prints how many validation messages there were and returns the exit

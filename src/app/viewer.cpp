@@ -16,14 +16,26 @@
 #include "app/viewer_input.hpp"
 #include "app/window.hpp"
 #include "render/frame_loop.hpp"
+#include "render/msaa.hpp"
 #include "render/renderer.hpp"
 #include "render/swapchain.hpp"
 #include "render/views.hpp"
+#include "util/errors.hpp"
 #include "vk/context.hpp"
 
 namespace shadelab {
 
 namespace {
+
+// The viewer anti-aliases by default: 4 samples are what every desktop GPU supports (and
+// lavapipe), and cost far less than 8.
+constexpr std::uint32_t kViewerMsaa = 4;
+
+// " - MSAA 4x - aces, +1.00 EV": the anti-aliasing and output settings of the title.
+std::string displayTitle(const Session& session) {
+    return " - MSAA " + std::to_string(session.msaa()) + "x - " +
+           describeDisplay(session.display());
+}
 
 std::string titleFor(const Session& session, double fps) {
     const std::size_t lights = session.lights().size();
@@ -32,11 +44,26 @@ std::string titleFor(const Session& session, double fps) {
         model += " | " + describeModel(session.splitRight()->model, session.splitRight()->terms);
     }
     char buffer[384];
-    std::snprintf(buffer, sizeof(buffer), "shadelab - %s - %s - view %s - %zu light%s%s - %.0f fps",
-                  session.scene().name.c_str(), model.c_str(),
-                  std::string(viewInfo(session.shading().view).name).c_str(), lights,
-                  lights == 1 ? "" : "s", session.animating() ? "" : " (paused)", fps);
+    std::snprintf(
+        buffer, sizeof(buffer), "shadelab - %s - %s - view %s - %zu light%s%s%s - %.0f fps",
+        session.scene().name.c_str(), model.c_str(),
+        std::string(viewInfo(session.shading().view).name).c_str(), lights, lights == 1 ? "" : "s",
+        session.animating() ? "" : " (paused)", displayTitle(session).c_str(), fps);
     return buffer;
+}
+
+// Applies a sample count the panel chose. An unsupported one cannot be chosen there, but if
+// the device refuses anyway, the session goes back to what the renderer has.
+void applyMsaa(Session& session, Renderer& renderer) {
+    if (session.msaa() == renderer.sampleCount()) {
+        return;
+    }
+    try {
+        renderer.setSampleCount(session.msaa());
+    } catch (const UserError& error) {
+        std::fprintf(stderr, "shadelab: %s\n", error.what());
+        session.setMsaa(renderer.sampleCount());
+    }
 }
 
 // Smoothed frame timings for the panel and the title.
@@ -66,11 +93,21 @@ void view(const ViewCommand& command, const std::shared_ptr<vk::ValidationLog>& 
     const vk::Context context(contextOptions);
 
     Session session(command.scene);
+    const std::vector<std::uint32_t> msaaChoices =
+        supportedSampleCounts(context, command.scene.hdrPrecision, Renderer::kDepthFormat);
+    if (session.msaa() == 0) {
+        session.setMsaa(1);
+        for (const std::uint32_t samples : msaaChoices) {
+            session.setMsaa(samples <= kViewerMsaa ? samples : session.msaa());
+        }
+    }
     Swapchain swapchain(
         context, [&] { return window.framebufferSize(); }, command.vsync);
-    Renderer renderer(context, session.scene(), swapchain.format(), command.scene.hdrPrecision);
+    Renderer renderer(context, session.scene(), swapchain.format(), command.scene.hdrPrecision,
+                      session.msaa());
     FrameLoop frames(context);
     PanelState panel;
+    panel.msaaChoices = msaaChoices;
     ViewerInput input(window, session, panel);
     // The window's callbacks first: the UI's GLFW backend chains to them.
     window.setCallbacks(input.callbacks([&] { swapchain.invalidate(); }));
@@ -114,8 +151,16 @@ void view(const ViewCommand& command, const std::shared_ptr<vk::ValidationLog>& 
         }
 
         ui.beginFrame();
+        const std::uint32_t msaaBefore = session.msaa();
+        const DisplaySettings displayBefore = session.display();
         const PanelRequests requests = drawControlPanel(session, stats.stats(), panel);
         drawHelpOverlay(panel);
+        // The frame is already acquired: a new sample count waits for the device inside
+        // applyMsaa, which is fine for a rare panel change.
+        applyMsaa(session, renderer);
+        if (session.msaa() != msaaBefore || !(session.display() == displayBefore)) {
+            input.changed();
+        }
         const std::optional<ScreenshotRequest> screenshot = input.consumeScreenshot();
 
         const VkExtent2D extent = image->target.extent;

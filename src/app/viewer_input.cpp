@@ -130,11 +130,14 @@ void ViewerInput::printState() const {
                                                     : "off";
     std::printf(
         "shadelab: state shading=%s view=%s lights=%zu animation=%s markers=%s "
-        "panel=%s split=%s\n",
+        "panel=%s split=%s msaa=%u tonemap=%s exposure=%+.2f\n",
         describeModel(shading.model, shading.terms).c_str(),
         std::string(viewInfo(shading.view).name).c_str(), session_.lights().size(),
         session_.animating() ? "on" : "off", session_.lightMarkers() ? "on" : "off",
-        panel_.visible ? "on" : "off", split.c_str());
+        panel_.visible ? "on" : "off", split.c_str(), session_.msaa(),
+        std::string(nameOf(toneMapperNames(), std::uint32_t(session_.display().toneMapper)))
+            .c_str(),
+        double(session_.display().exposure));
     std::fflush(stdout);
 }
 

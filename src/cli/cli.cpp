@@ -8,7 +8,9 @@
 
 #include "app/commands.hpp"
 #include "cli/value_parsers.hpp"
+#include "render/msaa.hpp"
 #include "render/views.hpp"
+#include "shading/tone_mapping.hpp"
 #include "util/errors.hpp"
 
 namespace shadelab {
@@ -55,6 +57,9 @@ struct SceneTexts {
     std::string split;
     std::string splitAt = "0.5";
     std::string hdrFormat = "rgba32f";
+    std::string msaa;  // empty: the command's default
+    std::string exposure = "0";
+    std::string tonemap = "clamp";
     TermTexts terms;
 };
 
@@ -125,6 +130,32 @@ ShadingModel toModel(const std::string& text) {
     return ShadingModel(parseName("--shading", text, shadingModelNames()));
 }
 
+// Anti-aliasing and the output pass's exposure and tone mapping.
+void addDisplayOptions(CLI::App* command, SceneTexts& texts) {
+    command->add_option("--msaa", texts.msaa,
+                        "MSAA samples per pixel: 1, 2, 4 or 8, as the device supports "
+                        "(default: 4 in the viewer, 1 headless, where the tests need exact "
+                        "per-pixel shading); PFM pixels are the average of their samples");
+    command->add_option("--exposure", texts.exposure,
+                        "exposure in EV, -20 to 20: the image is scaled by 2^EV before tone "
+                        "mapping (PNG and window; the PFM stays the unscaled radiance)");
+    command->add_option("--tonemap", texts.tonemap,
+                        "tone mapper of the displayed image: " + joinNames(toneMapperNames()));
+}
+
+std::uint32_t parseMsaa(const std::string& text, std::uint32_t byDefault) {
+    if (text.empty()) {
+        return byDefault;
+    }
+    const auto samples = std::uint32_t(parseInteger("--msaa", text, 1, 8));
+    for (const std::uint32_t choice : kMsaaChoices) {
+        if (choice == samples) {
+            return samples;
+        }
+    }
+    throw UsageError("--msaa " + text + ": expected 1, 2, 4 or 8");
+}
+
 void addSceneOptions(CLI::App* command, SceneTexts& texts) {
     command->add_option("scene", texts.scene,
                         "OBJ file to load (default: the built-in material-test scene)");
@@ -162,6 +193,7 @@ void addSceneOptions(CLI::App* command, SceneTexts& texts) {
     command->add_option("--hdr-format", texts.hdrFormat,
                         "the scene pass's target: rgba32f (exact), or rgba16f (half the bytes "
                         "per pixel; PFM values rounded to half precision)");
+    addDisplayOptions(command, texts);
 }
 
 // "MODEL[:NDF[:MASKING[:DIFFUSE]]]" of --split.
@@ -201,8 +233,10 @@ DeviceOptions toDeviceOptions(const DeviceTexts& texts) {
     return options;
 }
 
-// The viewer draws light markers unless told not to; headless renders only when asked.
-SceneOptions toSceneOptions(const SceneTexts& texts, bool markersByDefault) {
+// The viewer draws light markers unless told not to, and anti-aliases by default; headless
+// renders do either only when asked.
+SceneOptions toSceneOptions(const SceneTexts& texts, bool markersByDefault,
+                            std::uint32_t msaaByDefault) {
     SceneOptions options;
     options.scene = texts.scene;
     if (!texts.cameraPosition.empty()) {
@@ -261,6 +295,10 @@ SceneOptions toSceneOptions(const SceneTexts& texts, bool markersByDefault) {
     } else if (texts.hdrFormat != "rgba32f") {
         throw UsageError("--hdr-format " + texts.hdrFormat + ": expected rgba32f or rgba16f");
     }
+    options.msaa = parseMsaa(texts.msaa, msaaByDefault);
+    options.display.exposure = float(parseNumber("--exposure", texts.exposure, -20.0, 20.0));
+    options.display.toneMapper =
+        ToneMapper(parseName("--tonemap", texts.tonemap, toneMapperNames()));
     return options;
 }
 
@@ -392,7 +430,7 @@ int runCli(int argc, char** argv) {
     if (*benchApp) {
         BenchCommand command;
         command.device = toDeviceOptions(benchDevice);
-        command.scene = toSceneOptions(benchScene, false);
+        command.scene = toSceneOptions(benchScene, false, 1);
         command.size = parseSize("--size", benchSize);
         command.frames = int(parseInteger("--frames", benchFrames, 1, 1000000));
         command.warmup = int(parseInteger("--warmup", benchWarmup, 0, 1000000));
@@ -421,7 +459,7 @@ int runCli(int argc, char** argv) {
     if (*render) {
         RenderCommand command;
         command.device = toDeviceOptions(renderDevice);
-        command.scene = toSceneOptions(renderScene, false);
+        command.scene = toSceneOptions(renderScene, false, 1);
         command.size = parseSize("--size", renderSize);
         command.output = output;
         const std::string extension = command.output.extension().string();
@@ -434,7 +472,7 @@ int runCli(int argc, char** argv) {
     }
     ViewCommand command;
     command.device = toDeviceOptions(viewDevice);
-    command.scene = toSceneOptions(viewScene, true);
+    command.scene = toSceneOptions(viewScene, true, 0);
     command.size = parseSize("--size", viewSize);
     command.vsync = !noVsync;
     return runViewer(command);

@@ -6,6 +6,7 @@
 #include <glm/glm.hpp>
 
 #include "render/shading_config.hpp"
+#include "shading/tone_mapping.hpp"
 
 namespace shadelab {
 
@@ -32,6 +33,7 @@ struct FrameInput {
     float splitPosition = 0.5f;
     glm::vec3 background{0.0f};  // linear colour where no geometry is drawn
     bool lightMarkers = false;   // draw a dot in each active light's colour at its position
+    DisplaySettings display;     // the output pass's exposure and tone mapper
 };
 
 }  // namespace shadelab

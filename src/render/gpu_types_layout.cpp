@@ -3,6 +3,7 @@
 // std140/std430 alignment and size are 16 and 16/64 bytes; glm packs them the same way.
 #include <cstddef>
 
+#include "shading/tone_mapping.hpp"
 #include "shared/gpu_types.h"
 
 namespace shadelab::gpu {
@@ -27,6 +28,13 @@ static_assert(offsetof(GpuMaterial, params) == 48);
 static_assert(sizeof(GpuMaterial) == 64);
 
 static_assert(sizeof(DrawConstants) == 4);
-static_assert(sizeof(OutputConstants) == 4);
+static_assert(offsetof(OutputConstants, dividerX) == 0);
+static_assert(offsetof(OutputConstants, toneMapper) == 4);
+static_assert(offsetof(OutputConstants, exposureScale) == 8);
+static_assert(sizeof(OutputConstants) == 12);
+static_assert(std::uint32_t(ToneMapper::Clamp) == SL_TONEMAP_CLAMP);
+static_assert(std::uint32_t(ToneMapper::Reinhard) == SL_TONEMAP_REINHARD);
+static_assert(std::uint32_t(ToneMapper::Aces) == SL_TONEMAP_ACES);
+static_assert(std::uint32_t(ToneMapper::PbrNeutral) == SL_TONEMAP_PBR_NEUTRAL);
 
 }  // namespace shadelab::gpu

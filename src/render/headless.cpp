@@ -7,9 +7,9 @@
 namespace shadelab {
 
 HeadlessRenderer::HeadlessRenderer(const vk::Context& context, const Scene& scene,
-                                   VkExtent2D extent, HdrPrecision precision)
+                                   VkExtent2D extent, HdrPrecision precision, std::uint32_t samples)
     : context_(context),
-      renderer_(context, scene, OffscreenTarget::kFormat, precision),
+      renderer_(context, scene, OffscreenTarget::kFormat, precision, samples),
       target_(context, extent, precision),
       frames_(context) {}
 

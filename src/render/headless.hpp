@@ -13,8 +13,9 @@ namespace shadelab {
 // OffscreenTarget in place of the swapchain.
 class HeadlessRenderer {
   public:
+    // `samples`: MSAA samples per pixel (1: none, as the reference tests need).
     HeadlessRenderer(const vk::Context& context, const Scene& scene, VkExtent2D extent,
-                     HdrPrecision precision = HdrPrecision::Float32);
+                     HdrPrecision precision = HdrPrecision::Float32, std::uint32_t samples = 1);
 
     // What happened in one frame, for benchmarks.
     struct FrameReport {

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "embedded_shaders.hpp"
+#include "render/msaa.hpp"
 #include "shared/gpu_types.h"
 #include "vk/barriers.hpp"
 #include "vk/check.hpp"
@@ -40,14 +41,15 @@ GpuScene timedUpload(const vk::Context& context, const Scene& scene, double& mil
 }  // namespace
 
 Renderer::Renderer(const vk::Context& context, const Scene& scene, VkFormat outputFormat,
-                   HdrPrecision precision)
+                   HdrPrecision precision, std::uint32_t samples)
     : context_(context),
       outputFormat_(outputFormat),
       precision_(precision),
-      hdrFormat_(precision == HdrPrecision::Float16 ? VK_FORMAT_R16G16B16A16_SFLOAT
-                                                    : VK_FORMAT_R32G32B32A32_SFLOAT),
+      hdrFormat_(hdrFormatOf(precision)),
       scene_(timedUpload(context, scene, uploadMs_)),
       timer_(context, kFramesInFlight) {
+    requireSampleCount(context, precision, kDepthFormat, samples);
+    samples_ = VkSampleCountFlagBits(samples);
     const VkDevice device = context.device();
     VkPipelineCacheCreateInfo cacheInfo{VK_STRUCTURE_TYPE_PIPELINE_CACHE_CREATE_INFO};
     VkPipelineCache cache = VK_NULL_HANDLE;
@@ -88,14 +90,33 @@ Renderer::Renderer(const vk::Context& context, const Scene& scene, VkFormat outp
     outputPipeline_ =
         vk::createGraphicsPipeline(context, pipelineCache_, output, "output pass pipeline");
 
+    createLightMarkerPipeline();
+}
+
+void Renderer::createLightMarkerPipeline() {
     vk::GraphicsPipelineDesc markers;
     markers.layout = scenePipelineLayout_;
     markers.vertexShader = lightMarkerVert_;
     markers.fragmentShader = lightMarkerFrag_;
     markers.colorFormat = hdrFormat_;
     markers.depthFormat = kDepthFormat;
+    markers.samples = samples_;
     lightMarkerPipeline_ =
-        vk::createGraphicsPipeline(context, pipelineCache_, markers, "light marker pipeline");
+        vk::createGraphicsPipeline(context_, pipelineCache_, markers, "light marker pipeline");
+}
+
+void Renderer::setSampleCount(std::uint32_t samples) {
+    if (samples == std::uint32_t(samples_)) {
+        return;
+    }
+    requireSampleCount(context_, precision_, kDepthFormat, samples);
+    // Frames in flight still use the pipelines and targets of the old count.
+    context_.waitIdle();
+    samples_ = VkSampleCountFlagBits(samples);
+    scenePipelines_.clear();  // recreated on first use, for the new count
+    createLightMarkerPipeline();
+    // The targets follow in ensureTargets() at the next record(), whose check sees that
+    // their sample count differs.
 }
 
 Renderer::~Renderer() {
@@ -246,7 +267,8 @@ void Renderer::setScene(const Scene& scene) {
 }
 
 void Renderer::ensureTargets(VkExtent2D extent) {
-    if (hdr_.image && hdr_.extent.width == extent.width && hdr_.extent.height == extent.height) {
+    if (hdr_.image && hdr_.extent.width == extent.width && hdr_.extent.height == extent.height &&
+        targetSamples_ == samples_) {
         return;
     }
     // The old images may still be read by the frame in flight, and the output set is about
@@ -256,9 +278,19 @@ void Renderer::ensureTargets(VkExtent2D extent) {
                            VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT |
                                VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
                            VK_IMAGE_ASPECT_COLOR_BIT, "HDR scene image");
+    // With MSAA the samples live only during the scene pass: rendered, resolved into hdr_,
+    // then discarded (transient: tiled GPUs need not even back them with memory).
+    msaaColor_ =
+        samples_ == VK_SAMPLE_COUNT_1_BIT
+            ? vk::Image{}
+            : vk::createImage(
+                  context_, extent, hdrFormat_,
+                  VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT,
+                  VK_IMAGE_ASPECT_COLOR_BIT, "multisampled HDR scene image", samples_);
     depth_ =
         vk::createImage(context_, extent, kDepthFormat, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
-                        VK_IMAGE_ASPECT_DEPTH_BIT, "depth buffer");
+                        VK_IMAGE_ASPECT_DEPTH_BIT, "depth buffer", samples_);
+    targetSamples_ = samples_;
     const VkDescriptorImageInfo imageInfo{hdrSampler_, hdr_.view,
                                           VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
     VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
@@ -287,6 +319,7 @@ VkPipeline Renderer::scenePipeline(const ShadingConfig& config) {
     desc.vertexInput = vk::VertexInput::Mesh;
     desc.colorFormat = hdrFormat_;
     desc.depthFormat = kDepthFormat;
+    desc.samples = samples_;
     const std::string name = std::string(nameOf(shadingModelNames(), u32(config.model))) +
                              " view " + std::to_string(config.view) + " pipeline";
     auto pipeline = vk::createGraphicsPipeline(context_, pipelineCache_, desc, name);
@@ -323,7 +356,7 @@ void Renderer::record(VkCommandBuffer commands, std::uint32_t slotIndex, const F
     timer_.begin(commands, slotIndex);
     recordScenePass(commands, slot, input);
     timer_.mark(commands, slotIndex, GpuTimer::kScenePassEnd);
-    recordOutputPass(commands, target, input.splitRight ? splitColumn(input) : -1);
+    recordOutputPass(commands, target, input.splitRight ? splitColumn(input) : -1, input.display);
     timer_.mark(commands, slotIndex, GpuTimer::kOutputPassEnd);
 }
 
@@ -376,10 +409,23 @@ void Renderer::recordScenePass(VkCommandBuffer commands, const FrameSlot& slot,
     } else {
         parts[partCount++] = {scenePipeline(input.shading), {{0, 0}, hdr_.extent}};
     }
+    if (msaaColor_.image) {
+        // The previous frame's scene pass wrote (and resolved) these samples: its writes
+        // finish before this frame's clear. Old contents are discarded.
+        vk::barrier(
+            commands,
+            {{msaaColor_.get(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+              VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+              VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+              VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+              VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT}});
+    }
     vk::barrier(
         commands,
         {// The previous frame's output pass (and any readback copy) read this image:
-         // wait for those reads before overwriting it. Old contents are discarded.
+         // wait for those reads before overwriting it (by the draws, or by the MSAA
+         // resolve, which also writes in the colour-attachment-output stage). Old contents
+         // are discarded.
          {hdr_.get(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
           VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_NONE,
           VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT},
@@ -398,6 +444,14 @@ void Renderer::recordScenePass(VkCommandBuffer commands, const FrameSlot& slot,
     color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
     color.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
     color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    if (msaaColor_.image) {
+        // Render the samples, average them into hdr_ at the end of the pass, keep only that.
+        color.imageView = msaaColor_.view;
+        color.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+        color.resolveMode = VK_RESOLVE_MODE_AVERAGE_BIT;
+        color.resolveImageView = hdr_.view;
+        color.resolveImageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    }
     // Alpha 0 marks pixels without geometry (tests use it as a coverage mask).
     color.clearValue.color = {{input.background.r, input.background.g, input.background.b, 0.0f}};
     VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
@@ -448,7 +502,7 @@ void Renderer::recordScenePass(VkCommandBuffer commands, const FrameSlot& slot,
 }
 
 void Renderer::recordOutputPass(VkCommandBuffer commands, const OutputTarget& target,
-                                int dividerColumn) {
+                                int dividerColumn, const DisplaySettings& display) {
     vk::barrier(
         commands,
         {// The scene pass's colour writes must be visible to the output pass's reads.
@@ -482,7 +536,8 @@ void Renderer::recordOutputPass(VkCommandBuffer commands, const OutputTarget& ta
     vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, outputPipeline_);
     vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, outputPipelineLayout_, 0, 1,
                             &outputSet_, 0, nullptr);
-    const gpu::OutputConstants constants{dividerColumn};
+    const gpu::OutputConstants constants{dividerColumn, std::uint32_t(display.toneMapper),
+                                         std::exp2(display.exposure)};
     vkCmdPushConstants(commands, outputPipelineLayout_, VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                        sizeof(constants), &constants);
     vkCmdDraw(commands, 3, 1, 0, 0);

@@ -29,14 +29,17 @@ struct OutputTarget {
 };
 
 // Records a frame: the scene pass renders linear radiance (or a debug view) into an HDR
-// float image, then the output pass encodes it into the target. Shared by the window and
+// float image (with MSAA: into a multisampled target resolved into it), then the output pass
+// exposes, tone maps and encodes it into the target. Shared by the window and
 // headless paths, which differ only in what the target image is and what happens after.
 class Renderer {
   public:
     static constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
 
+    // `samples`: MSAA samples per pixel of the scene pass; throws UserError if the device
+    // does not support the count (render/msaa.hpp).
     Renderer(const vk::Context& context, const Scene& scene, VkFormat outputFormat,
-             HdrPrecision precision = HdrPrecision::Float32);
+             HdrPrecision precision = HdrPrecision::Float32, std::uint32_t samples = 1);
     ~Renderer();
     Renderer(const Renderer&) = delete;
     Renderer& operator=(const Renderer&) = delete;
@@ -57,6 +60,11 @@ class Renderer {
     }
     bool gpuTimesAvailable() const { return timer_.available(); }
     double uploadMilliseconds() const { return uploadMs_; }
+
+    // Changes the MSAA sample count (throws UserError if unsupported, keeping the current
+    // one). Waits for the device, then the scene-pass pipelines and targets are recreated.
+    void setSampleCount(std::uint32_t samples);
+    std::uint32_t sampleCount() const { return std::uint32_t(samples_); }
 
     // Copies the HDR image (after record()) into `buffer` as tightly packed RGBA32F rows.
     void recordHdrReadback(VkCommandBuffer commands, VkBuffer buffer) const;
@@ -79,16 +87,19 @@ class Renderer {
     void createLayouts();
     void createFrameSlots();
     void ensureTargets(VkExtent2D extent);
+    void createLightMarkerPipeline();
     VkPipeline scenePipeline(const ShadingConfig& config);
     void writeFrameData(FrameSlot& slot, const FrameInput& input) const;
     void recordScenePass(VkCommandBuffer commands, const FrameSlot& slot, const FrameInput& input);
-    void recordOutputPass(VkCommandBuffer commands, const OutputTarget& target, int dividerColumn);
+    void recordOutputPass(VkCommandBuffer commands, const OutputTarget& target, int dividerColumn,
+                          const DisplaySettings& display);
     int splitColumn(const FrameInput& input) const;
 
     const vk::Context& context_;
     VkFormat outputFormat_;
     HdrPrecision precision_;
     VkFormat hdrFormat_;
+    VkSampleCountFlagBits samples_ = VK_SAMPLE_COUNT_1_BIT;
     double uploadMs_ = 0.0;
     GpuScene scene_;
     GpuTimer timer_;
@@ -114,8 +125,10 @@ class Renderer {
     std::vector<float> drawDistance_;
     std::array<FrameSlot, kFramesInFlight> slots_;
     VkDescriptorSet outputSet_ = VK_NULL_HANDLE;
-    vk::Image hdr_;
-    vk::Image depth_;
+    vk::Image hdr_;        // single-sample: what the output pass and the readback read
+    vk::Image msaaColor_;  // with MSAA: the multisampled colour target resolved into hdr_
+    vk::Image depth_;      // as many samples as the colour target
+    VkSampleCountFlagBits targetSamples_ = VK_SAMPLE_COUNT_1_BIT;  // of msaaColor_, depth_
 };
 
 }  // namespace shadelab

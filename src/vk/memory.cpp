@@ -73,7 +73,8 @@ Buffer createBuffer(const Context& context, VkDeviceSize size, VkBufferUsageFlag
 }
 
 Image createImage(const Context& context, VkExtent2D extent, VkFormat format,
-                  VkImageUsageFlags usage, VkImageAspectFlags aspect, const std::string& name) {
+                  VkImageUsageFlags usage, VkImageAspectFlags aspect, const std::string& name,
+                  VkSampleCountFlagBits samples) {
     Image result;
     result.format = format;
     result.extent = extent;
@@ -83,7 +84,7 @@ Image createImage(const Context& context, VkExtent2D extent, VkFormat format,
     info.extent = {extent.width, extent.height, 1};
     info.mipLevels = 1;
     info.arrayLayers = 1;
-    info.samples = VK_SAMPLE_COUNT_1_BIT;
+    info.samples = samples;
     info.tiling = VK_IMAGE_TILING_OPTIMAL;
     info.usage = usage;
     info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;

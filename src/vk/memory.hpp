@@ -42,7 +42,8 @@ Buffer createBuffer(const Context& context, VkDeviceSize size, VkBufferUsageFlag
                     MemoryUse use, const std::string& name);
 
 Image createImage(const Context& context, VkExtent2D extent, VkFormat format,
-                  VkImageUsageFlags usage, VkImageAspectFlags aspect, const std::string& name);
+                  VkImageUsageFlags usage, VkImageAspectFlags aspect, const std::string& name,
+                  VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT);
 
 // Makes CPU writes to a non-coherent mapped range visible, or GPU writes readable
 // (both are no-ops on coherent memory, which is what HostUpload picks).

@@ -31,6 +31,9 @@ struct GraphicsPipelineDesc {
     VertexInput vertexInput = VertexInput::None;
     VkFormat colorFormat = VK_FORMAT_UNDEFINED;
     VkFormat depthFormat = VK_FORMAT_UNDEFINED;  // UNDEFINED: no depth attachment
+    // Samples per pixel of the attachments (MSAA). Shading stays once per pixel and
+    // primitive: no sample shading, so fully covered pixels shade exactly as without MSAA.
+    VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
 };
 
 // A pipeline for dynamic rendering with dynamic viewport and scissor.

@@ -8,6 +8,7 @@
 // allocations. The same frames run under validation in every other GPU test.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cstdlib>
 #include <new>
@@ -15,6 +16,7 @@
 #include "app/session.hpp"
 #include "gpu_fixture.hpp"
 #include "render/headless.hpp"
+#include "render/msaa.hpp"
 #include "shared/gpu_types.h"
 
 namespace {
@@ -114,12 +116,14 @@ class SteadyState : public ::testing::Test {
     std::unique_ptr<vk::Context> context_;
 };
 
-TEST_F(SteadyState, FramesAllocateNothingWriteNoDescriptorsCreateNoPipelines) {
+// `samples`: MSAA samples per pixel; `cycleDisplay`: change tone mapper and exposure every
+// frame, as the panel's slider does, which must not create pipelines either.
+void expectSteadyFrames(const vk::Context& context, std::uint32_t samples, bool cycleDisplay) {
     SceneOptions options;
     options.lightCount = 9;
     options.lightMarkers = true;
     Session session(options);  // the built-in scene, animated lights
-    HeadlessRenderer renderer(context(), session.scene(), {96, 64});
+    HeadlessRenderer renderer(context, session.scene(), {96, 64}, HdrPrecision::Float32, samples);
     constexpr int kWarmup = 10;
     constexpr int kMeasured = 100;
     int countedAllocations = -1;
@@ -140,6 +144,10 @@ TEST_F(SteadyState, FramesAllocateNothingWriteNoDescriptorsCreateNoPipelines) {
                 countedPipelines = pipelinesCreated;
             }
             session.advance(1.0 / 60.0);  // the animation runs, as in the viewer
+            if (cycleDisplay) {
+                session.display().toneMapper = ToneMapper(std::uint32_t(frame) % 4);
+                session.display().exposure = 0.25f * float(frame % 9) - 1.0f;
+            }
             return session.frameInput(1.5f);
         },
         kWarmup + kMeasured + 1);
@@ -164,6 +172,19 @@ TEST_F(SteadyState, FramesAllocateNothingWriteNoDescriptorsCreateNoPipelines) {
         },
         1);
     EXPECT_EQ(pipelinesCreated, 1);
+}
+
+TEST_F(SteadyState, FramesAllocateNothingWriteNoDescriptorsCreateNoPipelines) {
+    expectSteadyFrames(context(), 1, false);
+}
+
+TEST_F(SteadyState, HoldsWithMsaaAndChangingToneMapping) {
+    const auto counts =
+        supportedSampleCounts(context(), HdrPrecision::Float32, Renderer::kDepthFormat);
+    if (std::find(counts.begin(), counts.end(), 4u) == counts.end()) {
+        GTEST_SKIP() << "the device has no 4x MSAA for the HDR target";
+    }
+    expectSteadyFrames(context(), 4, true);
 }
 
 }  // namespace

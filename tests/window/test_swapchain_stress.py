@@ -22,7 +22,9 @@ FAULTS = ",".join([
 class SwapchainStress(common.TempDirTestCase):
     def test_resizes_faults_and_keys(self):
         display = VirtualDisplay()
-        viewer = Viewer(display.display, "--size", "320x240", cwd=self.temp,
+        # One sample per pixel: the test counts frames, and 4x MSAA costs lavapipe about 3.5x
+        # per frame (the viewer test resizes with MSAA).
+        viewer = Viewer(display.display, "--size", "320x240", "--msaa", "1", cwd=self.temp,
                         env_extra={"SHADELAB_FAULTS": FAULTS})
         try:
             viewer.wait_for_line(r"^shadelab: state ")

@@ -171,7 +171,9 @@ class ViewerWindow(common.TempDirTestCase):
         self.assertNotEqual(window_shot, with_panel, "Ctrl+F12 must capture the panel too")
 
     def test_frames_resizes_keys_and_escape(self):
-        with Viewer(self.display.display, "--size", "480x320") as viewer:
+        # One sample per pixel: this test counts frames, and 4x MSAA costs lavapipe about
+        # 3.5x per frame (test_msaa_tone_mapping_and_exposure_are_shown resizes with MSAA).
+        with Viewer(self.display.display, "--size", "480x320", "--msaa", "1") as viewer:
             viewer.wait_for_line(r"^shadelab: state shading=pbr view=final lights=1 animation=on "
                                  r"markers=on")
             window = viewer.window()
@@ -205,7 +207,7 @@ class ViewerWindow(common.TempDirTestCase):
             viewer.wait_for_line(r"lights=1 animation=off markers=off")
             viewer.wait_for_title(window,
                                   r"^shadelab - materialtest - blinn-phong - view final - 1 light "
-                                  r"\(paused\) - \d+ fps")
+                                  r"\(paused\) - MSAA 1x - clamp - \d+ fps")
             viewer.key(window, "Escape")
             code = viewer.finish()
         self.assertEqual(code, 0, viewer.stderr)
@@ -214,6 +216,24 @@ class ViewerWindow(common.TempDirTestCase):
         frames, recreations = map(int, re.findall(r"\d+", summary))
         self.assertGreater(frames, 20)
         self.assertGreaterEqual(recreations, 3)  # the resizes recreated the swapchain
+
+    def test_msaa_tone_mapping_and_exposure_are_shown(self):
+        with Viewer(self.display.display, "--size", "320x240", "--tonemap", "aces",
+                    "--exposure", "1", cwd=self.temp) as viewer:
+            # 4 samples by default (lavapipe and every desktop GPU support them).
+            viewer.wait_for_line(r"^shadelab: state .* msaa=4 tonemap=aces exposure=\+1\.00$")
+            window = viewer.window()
+            viewer.wait_for_title(window, r" - MSAA 4x - aces, \+1\.00 EV - \d+ fps$")
+            for width, height in ((400, 300), (97, 61), (320, 240)):  # MSAA targets follow
+                viewer.xdotool("windowsize", "--sync", window, str(width), str(height))
+                time.sleep(0.4)
+            viewer.key(window, "shift+F12")  # the scene and its linear image, with MSAA
+            linear = viewer.wait_for_line(r"^shadelab: screenshot .*\.pfm$").split(" ", 2)[2]
+            viewer.key(window, "Escape")
+            code = viewer.finish()
+        self.assertEqual(code, 0, viewer.stderr)
+        self.assertEqual([line for line in viewer.stderr if "validation" in line], [])
+        self.assertEqual(common.read_pfm(linear)[:2], (320, 240))
 
 
 if __name__ == "__main__":

@@ -125,6 +125,31 @@ void lightControls(Session& session) {
     }
 }
 
+// MSAA samples (only the counts the device supports), tone mapper and exposure.
+void displayControls(Session& session, const PanelState& state) {
+    const std::string current = std::to_string(session.msaa()) + "x";
+    if (ImGui::BeginCombo("MSAA", current.c_str())) {
+        for (const std::uint32_t samples : state.msaaChoices) {
+            const std::string label = samples == 1 ? "1x (off)" : std::to_string(samples) + "x";
+            if (ImGui::Selectable(label.c_str(), samples == session.msaa())) {
+                session.setMsaa(samples);
+            }
+        }
+        ImGui::EndCombo();
+    }
+    DisplaySettings& display = session.display();
+    std::uint32_t toneMapper = std::uint32_t(display.toneMapper);
+    if (nameCombo("tone mapper", toneMapperNames(), toneMapper)) {
+        display.toneMapper = ToneMapper(toneMapper);
+    }
+    ImGui::SliderFloat("exposure", &display.exposure, -10.0f, 10.0f, "%+.2f EV");
+    ImGui::SameLine();
+    if (ImGui::SmallButton("0 EV")) {
+        display.exposure = 0.0f;
+    }
+    ImGui::TextDisabled("PFM screenshots stay linear, before exposure");
+}
+
 }  // namespace
 
 PanelRequests drawControlPanel(Session& session, const ViewerStats& stats, PanelState& state) {
@@ -178,6 +203,9 @@ PanelRequests drawControlPanel(Session& session, const ViewerStats& stats, Panel
     if (ImGui::CollapsingHeader("Lights", ImGuiTreeNodeFlags_DefaultOpen)) {
         lightControls(session);
         ImGui::ColorEdit3("ambient", &session.ambient().x, ImGuiColorEditFlags_Float);
+    }
+    if (ImGui::CollapsingHeader("Display", ImGuiTreeNodeFlags_DefaultOpen)) {
+        displayControls(session, state);
     }
     if (ImGui::CollapsingHeader("Camera")) {
         FlyCamera& camera = session.camera();

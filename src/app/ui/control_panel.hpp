@@ -3,6 +3,7 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "render/gpu_timer.hpp"
 
@@ -27,10 +28,13 @@ struct PanelState {
     bool help = false;
     char loadPath[1024] = {};
     std::string loadError;  // shown in red until the next successful load
+    // The MSAA sample counts the device supports (the viewer fills it in).
+    std::vector<std::uint32_t> msaaChoices{1};
 };
 
 // The control panel: shading model, each PBR term, view, split view, lights (count, colours,
-// animation), ambient light, camera, scene statistics and timings.
+// animation), ambient light, anti-aliasing, exposure and tone mapping, camera, scene
+// statistics and timings.
 PanelRequests drawControlPanel(Session& session, const ViewerStats& stats, PanelState& state);
 
 // The help overlay: every key binding.
