@@ -2,8 +2,10 @@
 
 #include <functional>
 #include <optional>
+#include <span>
 #include <string>
 
+#include "app/frame_clock.hpp"
 #include "app/session.hpp"
 #include "app/ui/control_panel.hpp"
 #include "app/window.hpp"
@@ -28,8 +30,9 @@ class ViewerInput {
     Window::Callbacks callbacks(std::function<void()> onResize);
     // Predicates that tell whether the UI currently owns the keyboard / the mouse.
     void setUiCapture(std::function<bool()> keyboard, std::function<bool()> mouse);
-    // Applies held keys and mouse motion for a frame lasting `seconds`.
-    void update(float seconds);
+    // Applies held keys and mouse motion to the camera, and advances the animation, for one
+    // frame's step.
+    void update(const FrameStep& step);
     // True once after any change the window title shows.
     bool consumeStateChanged();
     std::optional<ScreenshotRequest> consumeScreenshot();
@@ -47,8 +50,8 @@ class ViewerInput {
     void cycleView(int step);
     void toggleSplit();
     // N, G and B cycle pbr-custom's NDF, masking and diffuse term.
-    template <typename Term>
-    void cycleTerm(Term& term, std::size_t count, int step);
+    template <typename Term, typename Row>
+    void cycleTerm(Term& term, std::span<const Row> rows, int step);
     bool nearDivider(double x) const;
 
     Window& window_;

@@ -68,8 +68,7 @@ TEST_F(Msaa, InteriorPixelsEqualTheSingleSampleRenderAndEdgesBlendBothSides) {
     HeadlessRenderer single(context(), scene, {kWidth, kHeight});
     HeadlessRenderer multi(context(), scene, {kWidth, kHeight}, HdrPrecision::Float32, 4);
     const FlyCamera camera = makeCamera({0.0f, 0.0f, 4.0f}, {0.0f, 0.0f, 0.0f});
-    FrameInput input =
-        makeInput(camera, kAspect, {}, {ShadingModel::BlinnPhong, SL_VIEW_FINAL, {}});
+    FrameInput input = makeInput(camera, kAspect, {}, {ShadingModel::BlinnPhong, View::Final, {}});
     input.background = background;
     const FrameImages one = single.render(input);
     const FrameImages four = multi.render(input);
@@ -146,21 +145,21 @@ TEST_F(Msaa, DebugViewsSplitViewAndMarkersMatchTheSingleSampleRenderInside) {
         bool markers;
     };
     const ShadingConfig pbrCustom{ShadingModel::PbrCustom,
-                                  SL_VIEW_FINAL,
+                                  View::Final,
                                   {Ndf::Beckmann, Masking::SmithGgx, DiffuseTerm::Burley}};
     const Case cases[] = {
-        {"final", {ShadingModel::Pbr, SL_VIEW_FINAL, {}}, std::nullopt, false},
-        {"normal view", {ShadingModel::Pbr, SL_VIEW_NORMAL, {}}, std::nullopt, false},
-        {"position view", {ShadingModel::BlinnPhong, SL_VIEW_POSITION, {}}, std::nullopt, false},
-        {"D view", {ShadingModel::Pbr, SL_VIEW_D, {}}, std::nullopt, false},
-        {"split", {ShadingModel::BlinnPhong, SL_VIEW_FINAL, {}}, pbrCustom, false},
-        {"markers", {ShadingModel::Pbr, SL_VIEW_FINAL, {}}, std::nullopt, true},
+        {"final", {ShadingModel::Pbr, View::Final, {}}, std::nullopt, false},
+        {"normal view", {ShadingModel::Pbr, View::Normal, {}}, std::nullopt, false},
+        {"position view", {ShadingModel::BlinnPhong, View::Position, {}}, std::nullopt, false},
+        {"D view", {ShadingModel::Pbr, View::D, {}}, std::nullopt, false},
+        {"split", {ShadingModel::BlinnPhong, View::Final, {}}, pbrCustom, false},
+        {"markers", {ShadingModel::Pbr, View::Final, {}}, std::nullopt, true},
     };
     // Which surface each pixel shows at 1x (0: none, 1: sphere, 2: plane), from the position
     // view: silhouettes are where it changes, and there MSAA rightly blends.
     const SphereAndPlane shape;
     const FrameImages positions = single.render(
-        makeInput(camera, kAspect, lights, {ShadingModel::BlinnPhong, SL_VIEW_POSITION, {}}));
+        makeInput(camera, kAspect, lights, {ShadingModel::BlinnPhong, View::Position, {}}));
     const auto surfaceAt = [&](std::uint32_t x, std::uint32_t y) {
         if (!covered(positions, x, y)) {
             return 0;
@@ -224,8 +223,7 @@ TEST_F(Msaa, DebugViewsSplitViewAndMarkersMatchTheSingleSampleRenderInside) {
 TEST_F(Msaa, SampleCountChangesAtRunTimeGiveTheSameImagesAsFreshRenderers) {
     const Scene scene = makeFlatSquare({0.3f, 0.8f, 0.4f});
     const FlyCamera camera = makeCamera({0.0f, 0.0f, 4.0f}, {0.0f, 0.0f, 0.0f});
-    FrameInput input =
-        makeInput(camera, kAspect, {}, {ShadingModel::BlinnPhong, SL_VIEW_FINAL, {}});
+    FrameInput input = makeInput(camera, kAspect, {}, {ShadingModel::BlinnPhong, View::Final, {}});
     input.background = {0.5f, 0.1f, 0.1f};
     HeadlessRenderer fresh1(context(), scene, {kWidth, kHeight});
     HeadlessRenderer fresh4(context(), scene, {kWidth, kHeight}, HdrPrecision::Float32, 4);
@@ -269,7 +267,7 @@ TEST_F(MsaaSupport, UnsupportedCountsAreRefusedWithAUserError) {
     }
     // The renderer still works after the refusals.
     const FlyCamera camera = makeCamera({0.0f, 0.0f, 4.0f}, {0.0f, 0.0f, 0.0f});
-    renderer.render(makeInput(camera, 1.0f, {}, {ShadingModel::BlinnPhong, SL_VIEW_FINAL, {}}));
+    renderer.render(makeInput(camera, 1.0f, {}, {ShadingModel::BlinnPhong, View::Final, {}}));
 }
 
 }  // namespace

@@ -167,7 +167,7 @@ void expectSteadyFrames(const vk::Context& context, std::uint32_t samples, bool 
     renderer.render(
         [&](int) {
             FrameInput input = session.frameInput(1.5f);
-            input.shading.view = SL_VIEW_NORMAL;
+            input.shading.view = View::Normal;
             return input;
         },
         1);

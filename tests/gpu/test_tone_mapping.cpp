@@ -72,7 +72,7 @@ class ToneMapping : public GpuTest {
     FrameImages render(const DisplaySettings& display) {
         FrameInput input;
         input.viewProjection = glm::mat4(1.0f);  // the strips are in clip space
-        input.shading = {ShadingModel::BlinnPhong, SL_VIEW_FINAL, {}};
+        input.shading = {ShadingModel::BlinnPhong, View::Final, {}};
         input.display = display;
         return renderer_->render(input);
     }
