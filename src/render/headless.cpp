@@ -7,9 +7,10 @@
 namespace shadelab {
 
 HeadlessRenderer::HeadlessRenderer(const vk::Context& context, const Scene& scene,
-                                   VkExtent2D extent, HdrPrecision precision, std::uint32_t samples)
+                                   VkExtent2D extent, HdrPrecision precision,
+                                   const ShaderCode& code, std::uint32_t samples)
     : context_(context),
-      renderer_(context, scene, OffscreenTarget::kFormat, precision, samples),
+      renderer_(context, scene, OffscreenTarget::kFormat, precision, code, samples),
       target_(context, extent, precision),
       frames_(context) {}
 

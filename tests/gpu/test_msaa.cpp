@@ -66,7 +66,8 @@ TEST_F(Msaa, InteriorPixelsEqualTheSingleSampleRenderAndEdgesBlendBothSides) {
     const glm::vec3 background(0.05f, 0.1f, 0.6f);
     const Scene scene = makeFlatSquare(square);
     HeadlessRenderer single(context(), scene, {kWidth, kHeight});
-    HeadlessRenderer multi(context(), scene, {kWidth, kHeight}, HdrPrecision::Float32, 4);
+    HeadlessRenderer multi(context(), scene, {kWidth, kHeight}, HdrPrecision::Float32,
+                           embeddedShaderCode(), 4);
     const FlyCamera camera = makeCamera({0.0f, 0.0f, 4.0f}, {0.0f, 0.0f, 0.0f});
     FrameInput input = makeInput(camera, kAspect, {}, {ShadingModel::BlinnPhong, View::Final, {}});
     input.background = background;
@@ -133,7 +134,8 @@ TEST_F(Msaa, DebugViewsSplitViewAndMarkersMatchTheSingleSampleRenderInside) {
     material.metalness = 0.5f;
     const Scene scene = makeSphereAndPlane({}, material, material);
     HeadlessRenderer single(context(), scene, {kWidth, kHeight});
-    HeadlessRenderer multi(context(), scene, {kWidth, kHeight}, HdrPrecision::Float32, 4);
+    HeadlessRenderer multi(context(), scene, {kWidth, kHeight}, HdrPrecision::Float32,
+                           embeddedShaderCode(), 4);
     const FlyCamera camera = makeCamera({0.3f, 2.4f, 4.6f}, {0.0f, 0.8f, 0.0f});
     const std::vector<PointLight> lights = {{{2.5f, 4.0f, 3.5f}, {1.0f, 1.0f, 1.0f}},
                                             {{-1.5f, 2.0f, 1.0f}, {0.2f, 0.9f, 0.3f}}};
@@ -226,7 +228,8 @@ TEST_F(Msaa, SampleCountChangesAtRunTimeGiveTheSameImagesAsFreshRenderers) {
     FrameInput input = makeInput(camera, kAspect, {}, {ShadingModel::BlinnPhong, View::Final, {}});
     input.background = {0.5f, 0.1f, 0.1f};
     HeadlessRenderer fresh1(context(), scene, {kWidth, kHeight});
-    HeadlessRenderer fresh4(context(), scene, {kWidth, kHeight}, HdrPrecision::Float32, 4);
+    HeadlessRenderer fresh4(context(), scene, {kWidth, kHeight}, HdrPrecision::Float32,
+                            embeddedShaderCode(), 4);
     const FrameImages expected1 = fresh1.render(input);
     const FrameImages expected4 = fresh4.render(input);
     ASSERT_NE(expected1.linear, expected4.linear);
@@ -257,7 +260,8 @@ TEST_F(MsaaSupport, UnsupportedCountsAreRefusedWithAUserError) {
             continue;
         }
         ++refused;
-        EXPECT_THROW(HeadlessRenderer(context(), scene, {16, 16}, HdrPrecision::Float32, samples),
+        EXPECT_THROW(HeadlessRenderer(context(), scene, {16, 16}, HdrPrecision::Float32,
+                                      embeddedShaderCode(), samples),
                      UserError);
         EXPECT_THROW(renderer.renderer().setSampleCount(samples), UserError);
         EXPECT_EQ(renderer.renderer().sampleCount(), 1u);

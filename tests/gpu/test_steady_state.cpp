@@ -123,7 +123,8 @@ void expectSteadyFrames(const vk::Context& context, std::uint32_t samples, bool 
     options.lightCount = 9;
     options.lightMarkers = true;
     Session session(options);  // the built-in scene, animated lights
-    HeadlessRenderer renderer(context, session.scene(), {96, 64}, HdrPrecision::Float32, samples);
+    HeadlessRenderer renderer(context, session.scene(), {96, 64}, HdrPrecision::Float32,
+                              embeddedShaderCode(), samples);
     constexpr int kWarmup = 10;
     constexpr int kMeasured = 100;
     int countedAllocations = -1;

@@ -27,7 +27,9 @@ struct PanelState {
     bool visible = true;
     bool help = false;
     char loadPath[1024] = {};
-    std::string loadError;  // shown in red until the next successful load
+    std::string loadError;                  // shown in red until the next successful load
+    std::string shaderDir;                  // --shader-dir, empty without it
+    std::vector<std::string> shaderErrors;  // of the last shader compile that failed
     // The MSAA sample counts the device supports (the viewer fills it in).
     std::vector<std::uint32_t> msaaChoices{1};
 };
