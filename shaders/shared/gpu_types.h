@@ -38,6 +38,12 @@ using mat4 = glm::mat4;
 // Their values (SL_VIEW_*, SL_NDF_*, SL_MASKING_*, SL_DIFFUSE_*) are generated from the
 // shading registry (src/shading/registry.cpp) into shaders/generated/shading_vocabulary.glsl.
 
+// ---- Output pass tone mappers (OutputConstants::toneMapper) ------------------------------
+#define SL_TONEMAP_CLAMP 0
+#define SL_TONEMAP_REINHARD 1
+#define SL_TONEMAP_ACES 2
+#define SL_TONEMAP_PBR_NEUTRAL 3
+
 // ---- Limits ------------------------------------------------------------------------------
 #define SL_MAX_LIGHTS 1024
 
@@ -68,9 +74,13 @@ struct DrawConstants {
     uint materialIndex;
 };
 
-// Output pass push constants.
+// Output pass push constants. Exposure and tone mapper are push constants, not
+// specialization constants: changing them (a panel slider) then needs no pipeline variant
+// and no pipeline creation, and the branch on a uniform value costs nothing measurable.
 struct OutputConstants {
-    int dividerX;  // pixel column of the split-view divider line; -1: none
+    int dividerX;         // pixel column of the split-view divider line; -1: none
+    uint toneMapper;      // SL_TONEMAP_*
+    float exposureScale;  // 2^EV, applied before tone mapping
 };
 
 #ifdef __cplusplus
