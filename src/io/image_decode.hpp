@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "scene/scene.hpp"
+#include "io/texture_image.hpp"
 
 namespace shadelab {
 

@@ -6,6 +6,8 @@
 
 #include <glm/glm.hpp>
 
+#include "io/texture_image.hpp"
+
 namespace shadelab {
 
 // How a material's texture is sampled and addressed (glTF samplers; OBJ -clamp).
@@ -19,18 +21,6 @@ struct SamplerSettings {
     TextureFilter mipFilter = TextureFilter::Linear;
     bool mipmaps = true;  // false: sample level 0 only (glTF NEAREST / LINEAR minFilter)
     bool operator==(const SamplerSettings&) const = default;
-};
-
-// A decoded image, as the file held it, before any colour-space conversion: 4 channels
-// (grey, grey+alpha and RGB are expanded: grey -> (g, g, g, 1), grey+alpha -> (g, g, g, a),
-// RGB -> (r, g, b, 1)), rows tightly packed, top row first, 8 or 16 bits a channel (16-bit
-// values in native byte order).
-struct TextureImage {
-    std::string source;  // the file, or "model.glb: image 3", for messages
-    std::uint32_t width = 0;
-    std::uint32_t height = 0;
-    bool sixteenBit = false;
-    std::vector<std::uint8_t> pixels;  // width * height * 4 * (sixteenBit ? 2 : 1) bytes
 };
 
 // One image as a material samples it. The same image may be read as colour (sRGB-encoded,
