@@ -72,6 +72,10 @@ if generating then
                 error(("shadelab: lib%s not found; apt-get install %s"):format(table.unpack(dependency)), 0)
             end
         end
+        -- glslang ships static libraries only; its header stands for the package
+        if not os.findheader("glslang/Public/ShaderLang.h") then
+            error("shadelab: glslang not found; apt-get install glslang-dev", 0)
+        end
         if not os.pathsearch("glslc", os.getenv("PATH")) then
             error("shadelab: glslc not found; apt-get install glslc", 0)
         end
@@ -141,22 +145,66 @@ local function link_shadelab_core()
     shadelab_core_defines()
     links { "shadelab_core", "shadelab_shaders", "imgui_backends", "volk" }
     filter "system:not windows"
-        links { "imgui", "glfw", "tinyobjloader", "meshoptimizer", "stb", "dl", "pthread" }
+        links { "imgui", "glfw", "tinyobjloader", "meshoptimizer", "stb",
+              -- the run-time GLSL compiler (cmake/Dependencies.cmake), in link order
+              "SPIRV", "glslang-default-resource-limits", "glslang", "MachineIndependent",
+              "OSDependent", "HLSL", "OGLCompiler", "GenericCodeGen", "SPVRemapper",
+              "SPIRV-Tools-opt", "SPIRV-Tools", "dl", "pthread" }
     filter "system:windows"
-        links { "imgui", "glfw3", "tinyobjloader", "meshoptimizer" }
+        links { "imgui", "glfw3", "tinyobjloader", "meshoptimizer", "SPIRV",
+                "glslang-default-resource-limits", "glslang", "MachineIndependent", "OSDependent",
+                "GenericCodeGen", "SPIRV-Tools-opt", "SPIRV-Tools" }
+        libdirs { vulkan_sdk .. "/Lib" } -- the Vulkan SDK's glslang and SPIRV-Tools libraries
     filter {}
+end
+
+-- The shader table (shaders/shader_modules.hpp) is the one list of shaders: its rows, one per
+-- line, as cmake/Shaders.cmake reads them (a file, and the macro of a variant row, if any); and
+-- the C++ that embeds their SPIR-V in table order, as shadelab_write_embedded_shader_list writes
+-- it. A variant row's SPIR-V is FILE.DEFINE.spv.inc.
+local shader_files = {}
+local shader_variants = {}  -- { file = "shaders/FILE", define = "NAME" } per variant row
+local embedded_names = {}
+for row in io.lines(root .. "/shaders/shader_modules.hpp") do
+    local file = row:match('^%s*ShaderModuleInfo{"([^"]+)", ShaderStage::')
+    if file then
+        local define = row:match(', "([%a_][%w_]*)"},')
+        if define then
+            table.insert(shader_variants, { file = "shaders/" .. file, define = define })
+            table.insert(embedded_names, file .. "." .. define)
+        else
+            table.insert(shader_files, "shaders/" .. file)
+            table.insert(embedded_names, file)
+        end
+    end
+end
+if #shader_files == 0 then
+    error("shadelab: no shader rows found in shaders/shader_modules.hpp", 0)
+end
+if generating then
+    local text = "// Generated from shaders/shader_modules.hpp by premake5.lua.\n"
+    local names = {}
+    for index, name in ipairs(embedded_names) do
+        local array = "kSpirv" .. (index - 1)
+        text = text .. "const std::uint32_t " .. array .. "[] =\n#include \"" .. name
+            .. ".spv.inc\"\n    ;\n"
+        table.insert(names, array)
+    end
+    text = text .. "const std::span<const std::uint32_t> kEmbeddedSpirv[] = {" .. table.concat(names, ", ") .. "};\n"
+    os.mkdir(generated)
+    os.writefile_ifnotequal(text, generated .. "/embedded_shader_list.inc")
 end
 
 -- The sources shadelab_core includes or compiles that the build generates, in a project of its
 -- own that is finished before shadelab_core starts (make -j included): git_commit.cpp, and every
--- shaders/*.vert and *.frag compiled to a C initializer list with CMake's glslc flags
+-- shader of the table compiled to a C initializer list with CMake's glslc flags
 -- (cmake/Shaders.cmake). The depfile is written as CMake's is, but premake's generators do not
 -- read depfiles: every shader lists every included file as an input instead.
 project "generated"
     kind "Utility"
     location "build/premake"
     prebuildcommands { '"' .. _PREMAKE_COMMAND .. '" --file="' .. _MAIN_SCRIPT .. '" shadelab-git-commit' }
-    files { "shaders/*.vert", "shaders/*.frag" }
+    files(shader_files)
 
     filter "files:**.vert or **.frag"
         buildmessage "glslc %{file.name}"
@@ -167,14 +215,16 @@ project "generated"
                 .. ' -o "' .. generated .. '/%{file.name}.spv.inc" "%{!file.abspath}"',
         }
         buildoutputs { generated .. "/%{file.name}.spv.inc" }
-    filter "files:**.frag"
-        -- The variant with constant texture-array indices (cmake/Shaders.cmake says why).
-        buildcommands {
-            'glslc --target-env=vulkan1.3 -Werror -O -mfmt=c -DSL_CONSTANT_TEXTURE_INDICES -I "'
-                .. root .. '/shaders"'
-                .. ' -o "' .. generated .. '/%{file.name}.constant-indices.spv.inc" "%{!file.abspath}"',
-        }
-        buildoutputs { generated .. "/%{file.name}.constant-indices.spv.inc" }
+    -- Each variant row: the same file compiled again with its macro defined.
+    for _, variant in ipairs(shader_variants) do
+        filter("files:" .. variant.file)
+            buildcommands {
+                'glslc --target-env=vulkan1.3 -Werror -O -mfmt=c -D' .. variant.define .. ' -I "'
+                    .. root .. '/shaders"'
+                    .. ' -o "' .. generated .. '/%{file.name}.' .. variant.define .. '.spv.inc" "%{!file.abspath}"',
+            }
+            buildoutputs { generated .. "/%{file.name}." .. variant.define .. ".spv.inc" }
+    end
     filter "files:**.vert or **.frag"
         buildinputs(table.join(os.matchfiles(root .. "/shaders/**.glsl"),
                                os.matchfiles(root .. "/shaders/shared/*.h")))
@@ -225,6 +275,14 @@ project "shadelab"
     kind "ConsoleApp"
     location "build/premake"
     files { "src/main.cpp" }
+    link_shadelab_core()
+
+-- The developer tool of tools/CMakeLists.txt that rewrites shaders/generated/ from the shading
+-- registry (run it by hand: write_shading_glsl shaders).
+project "write_shading_glsl"
+    kind "ConsoleApp"
+    location "build/premake"
+    files { "tools/write_shading_glsl.cpp" }
     link_shadelab_core()
 
 -- The unit, GPU and robustness test programs of tests/CMakeLists.txt and

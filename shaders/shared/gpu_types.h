@@ -1,6 +1,6 @@
 // GPU-visible structs, binding indices and constants: the single definition, included by
-// both the C++ host code and the GLSL shaders. Uniform blocks use only vec4/mat4/uvec4
-// members, so std140 and the C++ layout agree without padding rules; src/render/
+// both the C++ host code and the GLSL shaders. Uniform blocks use only vec4/mat4 members and
+// scalars in groups of four, so std140 and the C++ layout agree without padding rules; src/render/
 // gpu_types_layout.cpp static_asserts every offset.
 #ifndef SHADELAB_GPU_TYPES_H
 #define SHADELAB_GPU_TYPES_H
@@ -48,6 +48,12 @@ using mat4 = glm::mat4;
 // Their values (SL_VIEW_*, SL_NDF_*, SL_MASKING_*, SL_DIFFUSE_*) are generated from the
 // shading registry (src/shading/registry.cpp) into shaders/generated/shading_vocabulary.glsl.
 
+// ---- Output pass tone mappers (OutputConstants::toneMapper) ------------------------------
+#define SL_TONEMAP_CLAMP 0
+#define SL_TONEMAP_REINHARD 1
+#define SL_TONEMAP_ACES 2
+#define SL_TONEMAP_PBR_NEUTRAL 3
+
 // ---- Limits ------------------------------------------------------------------------------
 #define SL_MAX_LIGHTS 1024
 
@@ -71,8 +77,11 @@ struct FrameUniforms {
     mat4 viewProjection;  // world -> clip; shading happens in world space
     vec4 cameraPosition;  // xyz: camera position in world space
     vec4 ambient;         // rgb: scene ambient light c_ambient
-    uvec4 lightInfo;      // x: number of active lights (<= SL_MAX_LIGHTS)
-    vec4 viewport;        // xy: target size in pixels, zw: its reciprocal
+    uint lightCount;      // number of active lights, <= SL_MAX_LIGHTS
+    uint reserved0;       // lightCount's 16-byte slot, so that std140 and C++ agree
+    uint reserved1;
+    uint reserved2;
+    vec4 viewport;  // xy: target size in pixels, zw: its reciprocal
 };
 
 struct GpuLight {
@@ -102,9 +111,13 @@ struct DrawConstants {
     uint materialIndex;
 };
 
-// Output pass push constants.
+// Output pass push constants. Exposure and tone mapper are push constants, not
+// specialization constants: changing them (a panel slider) then needs no pipeline variant
+// and no pipeline creation, and the branch on a uniform value costs nothing measurable.
 struct OutputConstants {
-    int dividerX;  // pixel column of the split-view divider line; -1: none
+    int dividerX;         // pixel column of the split-view divider line; -1: none
+    uint toneMapper;      // SL_TONEMAP_*
+    float exposureScale;  // 2^EV, applied before tone mapping
 };
 
 #ifdef __cplusplus

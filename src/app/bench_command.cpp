@@ -11,6 +11,7 @@
 #include "app/session.hpp"
 #include "io/replacing_file.hpp"
 #include "render/headless.hpp"
+#include "render/msaa.hpp"
 #include "shading/registry.hpp"
 #include "util/build_info.hpp"
 #include "util/errors.hpp"
@@ -76,6 +77,8 @@ void writeJson(ReplacingFile& file, const BenchCommand& command, const vk::Conte
         << jsonString(describeModel(session.shading().model, session.shading().terms))
         << ",\n  \"view\": " << jsonString(std::string(rowOf(session.shading().view).name))
         << ",\n  \"lights\": " << session.lights().size() << ",\n";
+    out << "  \"msaa\": " << renderer.sampleCount()
+        << ",\n  \"hdr_format\": " << jsonString(hdrFormatName(renderer.hdrPrecision())) << ",\n";
     out << "  \"scene\": {\"name\": " << jsonString(scene.name)
         << ", \"vertices\": " << scene.vertices.size()
         << ", \"triangles\": " << scene.triangleCount()
@@ -84,6 +87,7 @@ void writeJson(ReplacingFile& file, const BenchCommand& command, const vk::Conte
     out << "  \"frames\": " << command.frames << ",\n  \"warmup\": " << command.warmup << ",\n";
     out << "  \"load\": {\"cache_hit\": " << (scene.load.cacheHit ? "true" : "false")
         << ", \"read_ms\": " << scene.load.readMs << ", \"process_ms\": " << scene.load.processMs
+        << ", \"texture_decode_ms\": " << scene.load.textureMs
         << ", \"upload_ms\": " << renderer.uploadMilliseconds() << "},\n";
     out << "  \"gpu_ms\": ";
     if (results.gpuTimes) {
@@ -110,10 +114,12 @@ void bench(const BenchCommand& command, const std::shared_ptr<vk::ValidationLog>
     if (!command.json.empty()) {
         jsonFile.emplace(command.json);
     }
+    const ShaderCode shaders = shaderCodeFor(command.scene.shaderDir);  // errors before the device
     const vk::Context context(contextOptionsFor(command.device, log));
     Session session(command.scene);
     const VkExtent2D extent{command.size.width, command.size.height};
-    HeadlessRenderer headless(context, session.scene(), extent, command.scene.hdrPrecision);
+    HeadlessRenderer headless(context, session.scene(), extent, command.scene.hdrPrecision, shaders,
+                              command.scene.msaa);
     const float aspect = float(extent.width) / float(extent.height);
 
     using Clock = std::chrono::steady_clock;
@@ -172,6 +178,8 @@ void bench(const BenchCommand& command, const std::shared_ptr<vk::ValidationLog>
     std::printf("scene: %zu vertices, %zu triangles, %zu materials, %zu draw calls\n",
                 scene.vertices.size(), scene.triangleCount(), scene.materials.size(),
                 scene.draws.size());
+    std::printf("targets: MSAA %ux, HDR %s\n", headless.renderer().sampleCount(),
+                hdrFormatName(headless.renderer().hdrPrecision()));
     std::printf("  %-20s %10s %10s\n", "", "median", "p95");
     if (results.gpuTimes) {
         printRow("GPU scene pass ms", results.gpuScene);
@@ -183,9 +191,10 @@ void bench(const BenchCommand& command, const std::shared_ptr<vk::ValidationLog>
     printRow("CPU record ms", results.cpuRecord);
     printRow("frame interval ms", results.frameInterval);
     std::printf("  %-20s %10.1f\n", "frames per second", results.fps);
-    std::printf("load: %s %.1f ms, process %.1f ms, upload %.1f ms\n",
+    std::printf("load: %s %.1f ms, process %.1f ms, texture decode %.1f ms, upload %.1f ms\n",
                 scene.load.cacheHit ? "cache read" : "parse", scene.load.readMs,
-                scene.load.processMs, headless.renderer().uploadMilliseconds());
+                scene.load.processMs, scene.load.textureMs,
+                headless.renderer().uploadMilliseconds());
     if (!command.json.empty()) {
         writeJson(*jsonFile, command, context, session, headless.renderer(), results);
         std::printf("wrote %s\n", command.json.string().c_str());
@@ -197,7 +206,7 @@ void bench(const BenchCommand& command, const std::shared_ptr<vk::ValidationLog>
 int runBench(const BenchCommand& command) {
     const auto log = std::make_shared<vk::ValidationLog>();
     bench(command, log);
-    return reportValidation(command.device.validation, *log);
+    return validationExitCode(command.device, *log);
 }
 
 }  // namespace shadelab

@@ -45,7 +45,12 @@ struct SceneOptions {
     bool animate = true;                    // false: lights stay at their start positions
     bool lightMarkers = false;              // draw a dot at each active light
     HdrPrecision hdrPrecision = HdrPrecision::Float32;  // --hdr-format
+    std::filesystem::path shaderDir;  // --shader-dir: GLSL compiled at run time; empty: built in
     glm::vec3 background{0.015f, 0.015f, 0.02f};
+    // --msaa: samples per pixel; 0 (the viewer's default): 4, or the most the device
+    // supports below 4.
+    std::uint32_t msaa = 1;
+    DisplaySettings display;  // --exposure, --tonemap
 };
 
 struct ViewCommand {
@@ -53,6 +58,7 @@ struct ViewCommand {
     SceneOptions scene;
     ImageSize size{1280, 720};
     bool vsync = true;
+    bool stdinCommands = false;  // --stdin-commands: read viewer commands (viewer_commands.hpp)
 };
 
 struct RenderCommand {
@@ -91,6 +97,9 @@ struct AlbedoCommand {
 int runViewer(const ViewCommand& command);
 int runRender(const RenderCommand& command);
 int runGenerateMaterialTest(const std::filesystem::path& directory);
+
+// Writes texturetest.obj, texturetest.mtl and its PNG textures into `directory`.
+int runGenerateTextureTest(const std::filesystem::path& directory);
 int runAlbedo(const AlbedoCommand& command);
 int runBench(const BenchCommand& command);
 int runGenerateCity(const GenerateCityCommand& command);

@@ -14,22 +14,16 @@ namespace shadelab {
 
 namespace {
 
-bool hasExtension(const std::filesystem::path& path, const char* extension) {
-    std::string actual = path.extension().string();
-    for (char& c : actual) {
-        c = char(std::tolower(static_cast<unsigned char>(c)));
-    }
-    return actual == extension;
-}
-
 void render(const RenderCommand& command, const std::shared_ptr<vk::ValidationLog>& log) {
     using Clock = std::chrono::steady_clock;
     const auto start = Clock::now();
+    const ShaderCode shaders = shaderCodeFor(command.scene.shaderDir);  // errors before the device
     const vk::Context context(contextOptionsFor(command.device, log));
 
     Session session(command.scene);
     const VkExtent2D extent{command.size.width, command.size.height};
-    HeadlessRenderer renderer(context, session.scene(), extent, command.scene.hdrPrecision);
+    HeadlessRenderer renderer(context, session.scene(), extent, command.scene.hdrPrecision, shaders,
+                              command.scene.msaa);
     // Frame i shows animation time T (i + 1) / N; the last frame is exactly T, so the image
     // does not depend on how many frames led up to it.
     const SceneOptions& options = command.scene;
@@ -45,7 +39,7 @@ void render(const RenderCommand& command, const std::shared_ptr<vk::ValidationLo
         },
         options.frames);
 
-    if (hasExtension(command.output, ".pfm")) {
+    if (imageFileKind(command.output) == ImageFileKind::Pfm) {
         writePfm(command.output, images.width, images.height, images.linear);
     } else {
         writePng(command.output, images.width, images.height, images.display);
@@ -65,7 +59,7 @@ void render(const RenderCommand& command, const std::shared_ptr<vk::ValidationLo
 int runRender(const RenderCommand& command) {
     const auto log = std::make_shared<vk::ValidationLog>();
     render(command, log);  // the context is gone when this returns
-    return reportValidation(command.device.validation, *log);
+    return validationExitCode(command.device, *log);
 }
 
 }  // namespace shadelab

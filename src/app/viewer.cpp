@@ -12,19 +12,35 @@
 #include "app/scene_switch.hpp"
 #include "app/screenshot.hpp"
 #include "app/session.hpp"
+#include "app/shader_reloader.hpp"
 #include "app/ui/control_panel.hpp"
 #include "app/ui/ui_layer.hpp"
+#include "app/viewer_commands.hpp"
 #include "app/viewer_input.hpp"
 #include "app/window.hpp"
 #include "render/frame_loop.hpp"
+#include "render/msaa.hpp"
 #include "render/renderer.hpp"
 #include "render/swapchain.hpp"
 #include "shading/registry.hpp"
+#include "util/errors.hpp"
+#include "util/printable.hpp"
 #include "vk/context.hpp"
+#include "vk/handles.hpp"
 
 namespace shadelab {
 
 namespace {
+
+// The viewer anti-aliases by default: 4 samples are what every desktop GPU supports (and
+// lavapipe), and cost far less than 8.
+constexpr std::uint32_t kViewerMsaa = 4;
+
+// " - MSAA 4x - aces, +1.00 EV": the anti-aliasing and output settings of the title.
+std::string displayTitle(const Session& session) {
+    return " - MSAA " + std::to_string(session.msaa()) + "x - " +
+           describeDisplay(session.display());
+}
 
 std::string titleFor(const Session& session, double fps) {
     const std::size_t lights = session.lights().size();
@@ -33,11 +49,26 @@ std::string titleFor(const Session& session, double fps) {
         model += " | " + describeModel(session.splitRight()->model, session.splitRight()->terms);
     }
     char buffer[384];
-    std::snprintf(buffer, sizeof(buffer), "shadelab - %s - %s - view %s - %zu light%s%s - %.0f fps",
-                  session.scene().name.c_str(), model.c_str(),
-                  std::string(rowOf(session.shading().view).name).c_str(), lights,
-                  lights == 1 ? "" : "s", session.animating() ? "" : " (paused)", fps);
+    std::snprintf(
+        buffer, sizeof(buffer), "shadelab - %s - %s - view %s - %zu light%s%s%s - %.0f fps",
+        session.scene().name.c_str(), model.c_str(),
+        std::string(rowOf(session.shading().view).name).c_str(), lights, lights == 1 ? "" : "s",
+        session.animating() ? "" : " (paused)", displayTitle(session).c_str(), fps);
     return buffer;
+}
+
+// Applies a sample count the panel chose. An unsupported one cannot be chosen there, but if
+// the device refuses anyway, the session goes back to what the renderer has.
+void applyMsaa(Session& session, Renderer& renderer) {
+    if (session.msaa() == renderer.sampleCount()) {
+        return;
+    }
+    try {
+        renderer.setSampleCount(session.msaa());
+    } catch (const UserError& error) {
+        std::fprintf(stderr, "shadelab: %s\n", error.what());
+        session.setMsaa(renderer.sampleCount());
+    }
 }
 
 // Smoothed frame timings for the panel and the title.
@@ -57,7 +88,31 @@ class FrameStats {
     ViewerStats stats_;
 };
 
+// Swaps in the shaders of a live edit, or reports why it failed (the last good ones stay).
+void applyShaderUpdate(ShaderReloader::Update& update, Renderer& renderer, PanelState& panel) {
+    panel.shaderErrors = update.errors;
+    if (!update.errors.empty()) {
+        for (const std::string& error : update.errors) {
+            std::fprintf(stderr, "shadelab: %s\n", printableLine(error).c_str());
+        }
+        std::fflush(stderr);
+        return;
+    }
+    renderer.replaceShaders(update.replacements);
+    std::string files;
+    for (const std::string& file : update.files) {
+        files += (files.empty() ? "" : ", ") + file;
+    }
+    std::printf("shadelab: shaders reloaded: %s\n", printableLine(files).c_str());
+    std::fflush(stdout);
+}
+
 void view(const ViewCommand& command, const std::shared_ptr<vk::ValidationLog>& log) {
+    // Shader errors at start end the program before a window opens, as in a headless render.
+    std::optional<ShaderReloader> reloader;
+    if (!command.scene.shaderDir.empty()) {
+        reloader.emplace(command.scene.shaderDir);
+    }
     Window window(int(command.size.width), int(command.size.height), "shadelab");
     vk::ContextOptions contextOptions = contextOptionsFor(command.device, log);
     contextOptions.instanceExtensions = Window::requiredInstanceExtensions();
@@ -67,17 +122,29 @@ void view(const ViewCommand& command, const std::shared_ptr<vk::ValidationLog>& 
     const vk::Context context(contextOptions);
 
     Session session(command.scene);
+    const std::vector<std::uint32_t> msaaChoices =
+        supportedSampleCounts(context, command.scene.hdrPrecision, Renderer::kDepthFormat);
+    if (session.msaa() == 0) {
+        session.setMsaa(1);
+        for (const std::uint32_t samples : msaaChoices) {
+            session.setMsaa(samples <= kViewerMsaa ? samples : session.msaa());
+        }
+    }
     Swapchain swapchain(
         context, [&] { return window.framebufferSize(); }, command.vsync);
-    Renderer renderer(context, session.scene(), swapchain.format(), command.scene.hdrPrecision);
+    Renderer renderer(context, session.scene(), swapchain.format(), command.scene.hdrPrecision,
+                      reloader ? reloader->initialCode() : embeddedShaderCode(), session.msaa());
     FrameLoop frames(context);
     PanelState panel;
+    panel.shaderDir = command.scene.shaderDir.string();
+    panel.msaaChoices = msaaChoices;
     ViewerInput input(window, session, panel);
     // The window's callbacks first: the UI's GLFW backend chains to them.
     window.setCallbacks(input.callbacks([&] { swapchain.invalidate(); }));
     UiLayer ui(window, context, swapchain);
     input.setUiCapture([&] { return ui.wantsKeyboard(); }, [&] { return ui.wantsMouse(); });
     ScreenshotCapture screenshots(context);
+    ViewerCommands commands(command.stdinCommands);
     std::printf("shadelab: viewing %s on %s\n", session.scene().name.c_str(),
                 context.info().name.c_str());
     input.printState();
@@ -103,6 +170,12 @@ void view(const ViewCommand& command, const std::shared_ptr<vk::ValidationLog>& 
             Window::waitEvents(0.1);  // minimized: nothing to draw into
             continue;
         }
+        // A frame boundary: shaders saved since the last frame are swapped in here.
+        if (reloader) {
+            if (auto update = reloader->poll(now)) {
+                applyShaderUpdate(*update, renderer, panel);
+            }
+        }
         const FrameLoop::Frame frame = frames.begin();
         if (const auto gpu = renderer.collectGpuTimes(frame.slot)) {
             stats.addGpu(*gpu);
@@ -114,8 +187,16 @@ void view(const ViewCommand& command, const std::shared_ptr<vk::ValidationLog>& 
         }
 
         ui.beginFrame();
+        const std::uint32_t msaaBefore = session.msaa();
+        const DisplaySettings displayBefore = session.display();
         const PanelRequests requests = drawControlPanel(session, stats.stats(), panel);
         drawHelpOverlay(panel);
+        // The frame is already acquired: a new sample count waits for the device inside
+        // applyMsaa, which is fine for a rare panel change.
+        applyMsaa(session, renderer);
+        if (session.msaa() != msaaBefore || !(session.display() == displayBefore)) {
+            input.changed();
+        }
         const std::optional<ScreenshotRequest> screenshot = input.consumeScreenshot();
 
         const VkExtent2D extent = image->target.extent;
@@ -123,12 +204,12 @@ void view(const ViewCommand& command, const std::shared_ptr<vk::ValidationLog>& 
                         session.frameInput(float(extent.width) / float(extent.height)),
                         image->target);
         if (screenshot && !screenshot->withUi) {
-            screenshots.record(frame.commands, image->target.image, swapchain.format(), extent,
+            screenshots.record(frame.commands, image->target, swapchain.format(),
                                screenshot->linear ? &renderer : nullptr);
         }
         ui.record(frame.commands, swapchain, *image);
         if (screenshot && screenshot->withUi) {
-            screenshots.record(frame.commands, image->target.image, swapchain.format(), extent,
+            screenshots.record(frame.commands, image->target, swapchain.format(),
                                screenshot->linear ? &renderer : nullptr);
         }
         swapchain.recordPresentTransition(frame.commands, *image);
@@ -144,7 +225,8 @@ void view(const ViewCommand& command, const std::shared_ptr<vk::ValidationLog>& 
                     std::printf("shadelab: screenshot %s\n", path.c_str());
                 }
             } catch (const std::exception& error) {
-                std::fprintf(stderr, "shadelab: screenshot failed: %s\n", error.what());
+                std::fprintf(stderr, "shadelab: screenshot failed: %s\n",
+                             printableLine(error.what()).c_str());
             }
             std::fflush(stdout);
         }
@@ -153,10 +235,24 @@ void view(const ViewCommand& command, const std::shared_ptr<vk::ValidationLog>& 
             std::snprintf(panel.loadPath, sizeof(panel.loadPath), "%s", dropped->c_str());
             toLoad = std::move(dropped);
         }
+        for (const std::string& line : commands.poll()) {
+            if (line.rfind("load ", 0) == 0) {
+                toLoad = line.substr(5);
+                std::snprintf(panel.loadPath, sizeof(panel.loadPath), "%s", toLoad->c_str());
+            } else if (line == "stats") {
+                std::printf("shadelab: stats frames=%llu vulkan-objects=%lld\n",
+                            static_cast<unsigned long long>(frames.framesSubmitted()),
+                            static_cast<long long>(vk::liveObjectCount().load()));
+                std::fflush(stdout);
+            } else {
+                std::fprintf(stderr, "shadelab: unknown viewer command '%s' (load PATH, stats)\n",
+                             printableLine(line).c_str());
+            }
+        }
         if (toLoad) {
             if (auto error = switchScene(session, renderer, *toLoad, command.scene.useCache)) {
                 panel.loadError = *error;
-                std::fprintf(stderr, "shadelab: cannot load %s\n", error->c_str());
+                std::fprintf(stderr, "shadelab: cannot load %s\n", printableLine(*error).c_str());
             } else {
                 panel.loadError.clear();
                 std::printf("shadelab: loaded %s\n", session.scene().name.c_str());
@@ -186,7 +282,7 @@ void view(const ViewCommand& command, const std::shared_ptr<vk::ValidationLog>& 
 int runViewer(const ViewCommand& command) {
     const auto log = std::make_shared<vk::ValidationLog>();
     view(command, log);
-    return reportValidation(command.device.validation, *log);
+    return validationExitCode(command.device, *log);
 }
 
 }  // namespace shadelab

@@ -1,5 +1,7 @@
 #include "io/image_files.hpp"
 
+#include <cctype>
+
 #include <bit>
 #include <cerrno>
 #include <cstdint>
@@ -13,6 +15,20 @@
 #include "util/errors.hpp"
 
 namespace shadelab {
+
+std::optional<ImageFileKind> imageFileKind(const std::filesystem::path& path) {
+    std::string extension = path.extension().string();
+    for (char& c : extension) {
+        c = char(std::tolower(static_cast<unsigned char>(c)));
+    }
+    if (extension == ".png") {
+        return ImageFileKind::Png;
+    }
+    if (extension == ".pfm") {
+        return ImageFileKind::Pfm;
+    }
+    return std::nullopt;
+}
 
 namespace {
 
@@ -46,6 +62,22 @@ void writePng(const std::filesystem::path& path, std::uint32_t width, std::uint3
     ReplacingFile out(path);
     out.write(encoded.data(), encoded.size());
     out.commit();
+}
+
+std::vector<std::uint8_t> encodePng(std::uint32_t width, std::uint32_t height, int channels,
+                                    const std::vector<std::uint8_t>& pixels) {
+    std::vector<std::uint8_t> encoded;
+    const auto append = [](void* context, void* data, int size) {
+        auto* bytes = static_cast<std::vector<std::uint8_t>*>(context);
+        bytes->insert(bytes->end(), static_cast<std::uint8_t*>(data),
+                      static_cast<std::uint8_t*>(data) + size);
+    };
+    if (pixels.size() != std::size_t(width) * height * std::size_t(channels) ||
+        !stbi_write_png_to_func(append, &encoded, int(width), int(height), channels, pixels.data(),
+                                int(width) * channels)) {
+        throw UserError("PNG encoding failed");
+    }
+    return encoded;
 }
 
 void writePfm(const std::filesystem::path& path, std::uint32_t width, std::uint32_t height,

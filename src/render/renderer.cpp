@@ -9,13 +9,15 @@
 #include <stdexcept>
 #include <string>
 
-#include "embedded_shaders.hpp"
+#include "render/frame_capture.hpp"
+#include "render/msaa.hpp"
 #include "render/vertex_layout.hpp"
 #include "scene/scene.hpp"
 #include "shared/gpu_types.h"
 #include "vk/barriers.hpp"
 #include "vk/check.hpp"
 #include "vk/context.hpp"
+#include "vk/formats.hpp"
 #include "vk/pipeline.hpp"
 
 namespace shadelab {
@@ -26,9 +28,20 @@ std::uint32_t u32(auto value) {
     return static_cast<std::uint32_t>(value);
 }
 
-bool isSrgb(VkFormat format) {
-    return format == VK_FORMAT_B8G8R8A8_SRGB || format == VK_FORMAT_R8G8B8A8_SRGB ||
-           format == VK_FORMAT_A8B8G8R8_SRGB_PACK32;
+// The scene pass's shader modules of a model: the files its registry row names, with the
+// stage's extension (".vert" or ".frag").
+// The row of the model's shader FILE.`extension`, its variant compiled with `define`.
+shaders::ShaderId sceneShader(ShadingModel model, std::string_view extension,
+                              std::string_view define = {}) {
+    const std::string file = std::string(rowOf(model).shader) + std::string(extension);
+    for (std::uint32_t i = 0; i < shaders::kShaderModuleCount; ++i) {
+        if (shaders::kShaderModules[i].file == file &&
+            shaders::kShaderModules[i].define == define) {
+            return {i};
+        }
+    }
+    throw std::logic_error("no shader module " + file + " " + std::string(define) +
+                           " in the shader table");
 }
 
 }  // namespace
@@ -45,37 +58,27 @@ GpuScene timedUpload(const vk::Context& context, const Scene& scene,
 }  // namespace
 
 Renderer::Renderer(const vk::Context& context, const Scene& scene, VkFormat outputFormat,
-                   HdrPrecision precision)
+                   HdrPrecision precision, const ShaderCode& code, std::uint32_t samples)
     : context_(context),
       outputFormat_(outputFormat),
       precision_(precision),
-      hdrFormat_(precision == HdrPrecision::Float16 ? VK_FORMAT_R16G16B16A16_SFLOAT
-                                                    : VK_FORMAT_R32G32B32A32_SFLOAT),
+      hdrFormat_(hdrFormatOf(precision)),
       textureCapacity_(textureCapacity(context)),
       sceneBindings_(sceneBindings(textureCapacity_)),
       scene_(timedUpload(context, scene, textureCapacity_, uploadMs_)),
       timer_(context, kFramesInFlight) {
+    requireSampleCount(context, precision, kDepthFormat, samples);
+    samples_ = VkSampleCountFlagBits(samples);
     const VkDevice device = context.device();
     VkPipelineCacheCreateInfo cacheInfo{VK_STRUCTURE_TYPE_PIPELINE_CACHE_CREATE_INFO};
     VkPipelineCache cache = VK_NULL_HANDLE;
     VK_CHECK(vkCreatePipelineCache(device, &cacheInfo, nullptr, &cache));
     pipelineCache_ = {device, cache};
 
-    blinnPhongVert_ = vk::createShaderModule(context, shaders::blinnPhongVert(), "BlinnPhong.vert");
-    // Devices that cannot index sampler arrays dynamically get the constant-index variant.
-    const shaders::TextureIndexing indexing = textureCapacity_.dynamicIndexing
-                                                  ? shaders::TextureIndexing::Dynamic
-                                                  : shaders::TextureIndexing::Constant;
-    blinnPhongFrag_ =
-        vk::createShaderModule(context, shaders::blinnPhongFrag(indexing), "BlinnPhong.frag");
-    pbrVert_ = vk::createShaderModule(context, shaders::pbrVert(), "PBR.vert");
-    pbrFrag_ = vk::createShaderModule(context, shaders::pbrFrag(indexing), "PBR.frag");
-    fullscreenVert_ = vk::createShaderModule(context, shaders::fullscreenVert(), "fullscreen.vert");
-    outputFrag_ = vk::createShaderModule(context, shaders::outputFrag(), "output.frag");
-    lightMarkerVert_ =
-        vk::createShaderModule(context, shaders::lightMarkerVert(), "light_marker.vert");
-    lightMarkerFrag_ =
-        vk::createShaderModule(context, shaders::lightMarkerFrag(), "light_marker.frag");
+    for (std::uint32_t i = 0; i < shaders::kShaderModuleCount; ++i) {
+        modules_[i] =
+            vk::createShaderModule(context, code[i], std::string(shaders::kShaderModules[i].file));
+    }
 
     VkSamplerCreateInfo samplerInfo{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
     samplerInfo.magFilter = VK_FILTER_NEAREST;
@@ -91,23 +94,45 @@ Renderer::Renderer(const vk::Context& context, const Scene& scene, VkFormat outp
     createLayouts();
     createFrameSlots();
 
+    createOutputPipeline();
+    createLightMarkerPipeline();
+}
+
+void Renderer::createOutputPipeline() {
     vk::GraphicsPipelineDesc output;
     output.layout = outputPipelineLayout_;
-    output.vertexShader = fullscreenVert_;
-    output.fragmentShader = outputFrag_;
-    output.fragmentConstants = {isSrgb(outputFormat) ? 0u : 1u};
-    output.colorFormat = outputFormat;
+    output.vertexShader = modules_[shaders::shaderId("fullscreen.vert").index];
+    output.fragmentShader = modules_[shaders::shaderId("output.frag").index];
+    output.fragmentConstants = {vk::isSrgb(outputFormat_) ? 0u : 1u};
+    output.colorFormat = outputFormat_;
     outputPipeline_ =
-        vk::createGraphicsPipeline(context, pipelineCache_, output, "output pass pipeline");
+        vk::createGraphicsPipeline(context_, pipelineCache_, output, "output pass pipeline");
+}
 
+void Renderer::createLightMarkerPipeline() {
     vk::GraphicsPipelineDesc markers;
     markers.layout = scenePipelineLayout_;
-    markers.vertexShader = lightMarkerVert_;
-    markers.fragmentShader = lightMarkerFrag_;
+    markers.vertexShader = modules_[shaders::shaderId("light_marker.vert").index];
+    markers.fragmentShader = modules_[shaders::shaderId("light_marker.frag").index];
     markers.colorFormat = hdrFormat_;
     markers.depthFormat = kDepthFormat;
+    markers.samples = samples_;
     lightMarkerPipeline_ =
-        vk::createGraphicsPipeline(context, pipelineCache_, markers, "light marker pipeline");
+        vk::createGraphicsPipeline(context_, pipelineCache_, markers, "light marker pipeline");
+}
+
+void Renderer::setSampleCount(std::uint32_t samples) {
+    if (samples == std::uint32_t(samples_)) {
+        return;
+    }
+    requireSampleCount(context_, precision_, kDepthFormat, samples);
+    // Frames in flight still use the pipelines and targets of the old count.
+    context_.waitIdle();
+    samples_ = VkSampleCountFlagBits(samples);
+    scenePipelines_.clear();  // recreated on first use, for the new count
+    createLightMarkerPipeline();
+    // The targets follow in ensureTargets() at the next record(), whose check sees that
+    // their sample count differs.
 }
 
 Renderer::~Renderer() {
@@ -178,7 +203,7 @@ void Renderer::createFrameSlots() {
         slot.uniforms = vk::createBuffer(context_, sizeof(gpu::FrameUniforms),
                                          VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
                                          vk::MemoryUse::HostUpload, "frame uniforms" + suffix);
-        slot.lights = vk::createBuffer(context_, SL_MAX_LIGHTS * sizeof(gpu::GpuLight),
+        slot.lights = vk::createBuffer(context_, kMaxLights * sizeof(gpu::GpuLight),
                                        VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
                                        vk::MemoryUse::HostUpload, "lights" + suffix);
         VkDescriptorSetLayout layout = sceneSetLayout_;
@@ -217,7 +242,8 @@ SceneSetResources Renderer::sceneResources(const FrameSlot& slot) const {
 }
 
 void Renderer::ensureTargets(VkExtent2D extent) {
-    if (hdr_.image && hdr_.extent.width == extent.width && hdr_.extent.height == extent.height) {
+    if (hdr_.image && hdr_.extent.width == extent.width && hdr_.extent.height == extent.height &&
+        targetSamples_ == samples_) {
         return;
     }
     // The old images may still be read by the frame in flight, and the output set is about
@@ -227,9 +253,19 @@ void Renderer::ensureTargets(VkExtent2D extent) {
                            VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT |
                                VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
                            VK_IMAGE_ASPECT_COLOR_BIT, "HDR scene image");
+    // With MSAA the samples live only during the scene pass: rendered, resolved into hdr_,
+    // then discarded (transient: tiled GPUs need not even back them with memory).
+    msaaColor_ =
+        samples_ == VK_SAMPLE_COUNT_1_BIT
+            ? vk::Image{}
+            : vk::createImage(
+                  context_, extent, hdrFormat_,
+                  VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT,
+                  VK_IMAGE_ASPECT_COLOR_BIT, "multisampled HDR scene image", samples_);
     depth_ =
         vk::createImage(context_, extent, kDepthFormat, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
-                        VK_IMAGE_ASPECT_DEPTH_BIT, "depth buffer");
+                        VK_IMAGE_ASPECT_DEPTH_BIT, "depth buffer", samples_);
+    targetSamples_ = samples_;
     const VkDescriptorImageInfo imageInfo{hdrSampler_, hdr_.view,
                                           VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
     VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
@@ -243,24 +279,15 @@ void Renderer::ensureTargets(VkExtent2D extent) {
 
 VkPipeline Renderer::scenePipeline(const ShadingConfig& config, bool blended) {
     const PbrTerms terms = effectiveTerms(config.model, config.terms);
-    const PipelineKey key{config.model,  config.view,   terms.ndf,
-                          terms.masking, terms.diffuse, blended};
+    const PipelineKey key{config.model,  config.view, terms.ndf, terms.masking,
+                          terms.diffuse, samples_,    blended};
     if (const auto found = scenePipelines_.find(key); found != scenePipelines_.end()) {
         return found->second;
     }
-    const ModelRow& model = rowOf(config.model);
     vk::GraphicsPipelineDesc desc;
     desc.layout = scenePipelineLayout_;
-    // The model's row names its shaders.
-    if (model.shader == "BlinnPhong") {
-        desc.vertexShader = blinnPhongVert_;
-        desc.fragmentShader = blinnPhongFrag_;
-    } else if (model.shader == "PBR") {
-        desc.vertexShader = pbrVert_;
-        desc.fragmentShader = pbrFrag_;
-    } else {
-        throw std::logic_error("no shader module for " + std::string(model.shader));
-    }
+    desc.vertexShader = modules_[sceneShader(config.model, ".vert").index];
+    desc.fragmentShader = modules_[sceneFragmentShader(config.model).index];
     // Term choices are specialization constants (SL_SPEC_VIEW, SL_SPEC_NDF, SL_SPEC_MASKING,
     // SL_SPEC_DIFFUSE) whose values are the registry's enumerators (shading_vocabulary.glsl is
     // generated from them): the compiler removes the unused variants, so no fragment branches
@@ -273,6 +300,7 @@ VkPipeline Renderer::scenePipeline(const ShadingConfig& config, bool blended) {
     desc.alphaBlend = blended;
     desc.colorFormat = hdrFormat_;
     desc.depthFormat = kDepthFormat;
+    desc.samples = samples_;
     const std::string name = describeModel(config.model, terms) + " view " +
                              std::string(rowOf(config.view).name) + (blended ? " blended" : "") +
                              " pipeline";
@@ -282,13 +310,72 @@ VkPipeline Renderer::scenePipeline(const ShadingConfig& config, bool blended) {
     return handle;
 }
 
+shaders::ShaderId Renderer::sceneFragmentShader(ShadingModel model) const {
+    // Devices that cannot index sampler arrays dynamically get the constant-index variant.
+    return sceneShader(
+        model, ".frag",
+        textureCapacity_.dynamicIndexing ? std::string_view{} : shaders::kConstantTextureIndices);
+}
+
+void Renderer::replaceShaders(
+    const std::vector<std::pair<shaders::ShaderId, std::vector<std::uint32_t>>>& replacements) {
+    // Modules first: creating them cannot disturb a frame in flight, and a pipeline keeps
+    // no reference to the module it was created from, so the old modules can go at once.
+    std::uint32_t affected = 0;
+    for (const auto& [id, spirv] : replacements) {
+        modules_[id.index] = vk::createShaderModule(context_, spirv, std::string(id.info().file));
+        affected |= id.info().pipelines;
+    }
+    if (affected & shaders::kOutputPipeline) {
+        retire(std::move(outputPipeline_));
+        createOutputPipeline();
+    }
+    if (affected & shaders::kLightMarkerPipeline) {
+        retire(std::move(lightMarkerPipeline_));
+        createLightMarkerPipeline();
+    }
+    // Scene pipelines are created on first use, as at start-up: the next record() builds
+    // the ones it needs from the new modules.
+    for (auto entry = scenePipelines_.begin(); entry != scenePipelines_.end();) {
+        const ShadingModel model = std::get<0>(entry->first);
+        const std::uint32_t uses = sceneShader(model, ".vert").info().pipelines |
+                                   sceneFragmentShader(model).info().pipelines;
+        if (uses & affected) {
+            retire(std::move(entry->second));
+            entry = scenePipelines_.erase(entry);
+        } else {
+            ++entry;
+        }
+    }
+}
+
+void Renderer::retire(vk::Unique<VkPipeline> pipeline) {
+    // Any slot may have a frame in flight that binds it.
+    retired_.push_back({std::move(pipeline), (1u << kFramesInFlight) - 1});
+}
+
+void Renderer::releaseRetired(std::uint32_t slot) {
+    // The caller of record() has waited for this slot's previous frame, so every frame this
+    // slot ran before the pipeline retired is over; once that holds for every slot, no
+    // frame that could bind the pipeline is left.
+    for (RetiredPipeline& retired : retired_) {
+        retired.slotsInFlight &= ~(1u << slot);
+    }
+    std::erase_if(retired_, [](const RetiredPipeline& r) { return r.slotsInFlight == 0; });
+}
+
 void Renderer::writeFrameData(FrameSlot& slot, const FrameInput& input) const {
     gpu::FrameUniforms uniforms{};
     uniforms.viewProjection = input.viewProjection;
     uniforms.cameraPosition = glm::vec4(input.cameraPosition, 1.0f);
     uniforms.ambient = glm::vec4(input.ambient, 0.0f);
-    const std::size_t lightCount = std::min<std::size_t>(input.lights.size(), SL_MAX_LIGHTS);
-    uniforms.lightInfo = glm::uvec4(u32(lightCount), 0, 0, 0);
+    // The session never has more lights than kMaxLights (its rig's limit); more would overrun
+    // the light buffer, so they are a bug of the caller, not something to clamp.
+    if (input.lights.size() > kMaxLights) {
+        throw std::logic_error("FrameInput has more than kMaxLights lights");
+    }
+    const std::size_t lightCount = input.lights.size();
+    uniforms.lightCount = u32(lightCount);
     const glm::vec2 size(float(hdr_.extent.width), float(hdr_.extent.height));
     uniforms.viewport = glm::vec4(size, 1.0f / size);
     std::memcpy(slot.uniforms.mapped, &uniforms, sizeof(uniforms));
@@ -302,6 +389,7 @@ void Renderer::writeFrameData(FrameSlot& slot, const FrameInput& input) const {
 
 void Renderer::record(VkCommandBuffer commands, std::uint32_t slotIndex, const FrameInput& input,
                       const OutputTarget& target) {
+    releaseRetired(slotIndex);
     ensureTargets(target.extent);
     FrameSlot& slot = slots_[slotIndex];
     // Safe to overwrite: the caller waited for this slot's fence, so the GPU is done with it.
@@ -310,7 +398,7 @@ void Renderer::record(VkCommandBuffer commands, std::uint32_t slotIndex, const F
     timer_.begin(commands, slotIndex);
     recordScenePass(commands, slot, input);
     timer_.mark(commands, slotIndex, GpuTimer::kScenePassEnd);
-    recordOutputPass(commands, target, input.splitRight ? splitColumn(input) : -1);
+    recordOutputPass(commands, target, input.splitRight ? splitColumn(input) : -1, input.display);
     timer_.mark(commands, slotIndex, GpuTimer::kOutputPassEnd);
 }
 
@@ -387,10 +475,23 @@ void Renderer::recordScenePass(VkCommandBuffer commands, const FrameSlot& slot,
     } else {
         parts[partCount++] = {&input.shading, {{0, 0}, hdr_.extent}};
     }
+    if (msaaColor_.image) {
+        // The previous frame's scene pass wrote (and resolved) these samples: its writes
+        // finish before this frame's clear. Old contents are discarded.
+        vk::barrier(
+            commands,
+            {{msaaColor_.get(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+              VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+              VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+              VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+              VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT}});
+    }
     vk::barrier(
         commands,
         {// The previous frame's output pass (and any readback copy) read this image:
-         // wait for those reads before overwriting it. Old contents are discarded.
+         // wait for those reads before overwriting it (by the draws, or by the MSAA
+         // resolve, which also writes in the colour-attachment-output stage). Old contents
+         // are discarded.
          {hdr_.get(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
           VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_NONE,
           VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT},
@@ -409,6 +510,14 @@ void Renderer::recordScenePass(VkCommandBuffer commands, const FrameSlot& slot,
     color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
     color.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
     color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    if (msaaColor_.image) {
+        // Render the samples, average them into hdr_ at the end of the pass, keep only that.
+        color.imageView = msaaColor_.view;
+        color.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+        color.resolveMode = VK_RESOLVE_MODE_AVERAGE_BIT;
+        color.resolveImageView = hdr_.view;
+        color.resolveImageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    }
     // Alpha 0 marks pixels without geometry (tests use it as a coverage mask).
     color.clearValue.color = {{input.background.r, input.background.g, input.background.b, 0.0f}};
     VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
@@ -452,14 +561,13 @@ void Renderer::recordScenePass(VkCommandBuffer commands, const FrameSlot& slot,
     vkCmdSetScissor(commands, 0, 1, &fullScissor);
     if (input.lightMarkers && !input.lights.empty()) {
         vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, lightMarkerPipeline_);
-        vkCmdDraw(commands, 6, u32(std::min<std::size_t>(input.lights.size(), SL_MAX_LIGHTS)), 0,
-                  0);
+        vkCmdDraw(commands, 6, u32(input.lights.size()), 0, 0);
     }
     vkCmdEndRendering(commands);
 }
 
 void Renderer::recordOutputPass(VkCommandBuffer commands, const OutputTarget& target,
-                                int dividerColumn) {
+                                int dividerColumn, const DisplaySettings& display) {
     vk::barrier(
         commands,
         {// The scene pass's colour writes must be visible to the output pass's reads.
@@ -493,26 +601,23 @@ void Renderer::recordOutputPass(VkCommandBuffer commands, const OutputTarget& ta
     vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, outputPipeline_);
     vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, outputPipelineLayout_, 0, 1,
                             &outputSet_, 0, nullptr);
-    const gpu::OutputConstants constants{dividerColumn};
+    const gpu::OutputConstants constants{dividerColumn, std::uint32_t(display.toneMapper),
+                                         std::exp2(display.exposure)};
     vkCmdPushConstants(commands, outputPipelineLayout_, VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                        sizeof(constants), &constants);
     vkCmdDraw(commands, 3, 1, 0, 0);
     vkCmdEndRendering(commands);
 }
 
-void Renderer::recordHdrReadback(VkCommandBuffer commands, VkBuffer buffer) const {
-    // Tightly packed texels of the HDR format: 16 bytes (RGBA32F) or 8 (RGBA16F) each.
-    vk::barrier(commands,
-                {// The output pass has sampled the image; the copy only reads too, but the
-                 // layout changes, which must wait for those reads.
-                 {hdr_.get(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-                  VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
-                  VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT}});
-    VkBufferImageCopy region{};
-    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-    region.imageExtent = {hdr_.extent.width, hdr_.extent.height, 1};
-    vkCmdCopyImageToBuffer(commands, hdr_.get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, buffer, 1,
-                           &region);
+ReadbackSource Renderer::hdrReadbackSource() const {
+    // The output pass has sampled the image; the copy only reads too, but the layout
+    // changes, which must wait for those reads.
+    return {hdr_.get(),
+            hdr_.extent,
+            VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+            VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+            VK_ACCESS_2_NONE,
+            false};
 }
 
 }  // namespace shadelab

@@ -8,6 +8,7 @@
 #include "render/gpu_scene.hpp"
 #include "render/gpu_timer.hpp"
 #include "render/scene_descriptors.hpp"
+#include "render/shader_compiler.hpp"
 #include "vk/handles.hpp"
 #include "vk/memory.hpp"
 
@@ -16,6 +17,7 @@ namespace shadelab {
 namespace vk {
 class Context;
 }
+struct ReadbackSource;
 
 inline constexpr std::uint32_t kFramesInFlight = 2;
 
@@ -30,14 +32,19 @@ struct OutputTarget {
 };
 
 // Records a frame: the scene pass renders linear radiance (or a debug view) into an HDR
-// float image, then the output pass encodes it into the target. Shared by the window and
+// float image (with MSAA: into a multisampled target resolved into it), then the output pass
+// exposes, tone maps and encodes it into the target. Shared by the window and
 // headless paths, which differ only in what the target image is and what happens after.
 class Renderer {
   public:
     static constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
 
+    // `code`: the SPIR-V of every shader module (embedded, or compiled from --shader-dir).
+    // `samples`: MSAA samples per pixel of the scene pass; throws UserError if the device
+    // does not support the count (render/msaa.hpp).
     Renderer(const vk::Context& context, const Scene& scene, VkFormat outputFormat,
-             HdrPrecision precision = HdrPrecision::Float32);
+             HdrPrecision precision = HdrPrecision::Float32,
+             const ShaderCode& code = embeddedShaderCode(), std::uint32_t samples = 1);
     ~Renderer();
     Renderer(const Renderer&) = delete;
     Renderer& operator=(const Renderer&) = delete;
@@ -48,6 +55,13 @@ class Renderer {
     void record(VkCommandBuffer commands, std::uint32_t slot, const FrameInput& input,
                 const OutputTarget& target);
 
+    // Replaces the given shader modules (edited sources, compiled again) between frames and
+    // rebuilds the pipelines built from them (kShaderModules says which). Frames in flight
+    // keep their old pipelines, which are destroyed once record() has been called for every
+    // frame slot, that is, once the caller has waited for every frame that could use them.
+    void replaceShaders(
+        const std::vector<std::pair<shaders::ShaderId, std::vector<std::uint32_t>>>& replacements);
+
     // Replaces the scene's buffers (a model loaded at runtime). Waits for the device: frames
     // in flight still read the old buffers.
     void setScene(const Scene& scene);
@@ -56,17 +70,20 @@ class Renderer {
     std::optional<GpuFrameTimes> collectGpuTimes(std::uint32_t slot) {
         return timer_.collect(slot);
     }
-    bool gpuTimesAvailable() const { return timer_.available(); }
     double uploadMilliseconds() const { return uploadMs_; }
 
-    // Copies the HDR image (after record()) into `buffer` as tightly packed RGBA32F rows.
-    void recordHdrReadback(VkCommandBuffer commands, VkBuffer buffer) const;
+    // Changes the MSAA sample count (throws UserError if unsupported, keeping the current
+    // one). Waits for the device, then the scene-pass pipelines and targets are recreated.
+    void setSampleCount(std::uint32_t samples);
+    std::uint32_t sampleCount() const { return std::uint32_t(samples_); }
+
+    // The HDR image as a readback source (see frame_capture.hpp), after record(): the
+    // output pass has sampled it.
+    ReadbackSource hdrReadbackSource() const;
 
     VkExtent2D extent() const { return hdr_.extent; }
     HdrPrecision hdrPrecision() const { return precision_; }
     const GpuScene& gpuScene() const { return scene_; }
-    // Number of scene-pass pipelines created so far (they are created on first use).
-    std::size_t pipelineCount() const { return scenePipelines_.size(); }
 
   private:
     struct FrameSlot {
@@ -74,8 +91,10 @@ class Renderer {
         vk::Buffer lights;    // GpuLight[SL_MAX_LIGHTS]
         VkDescriptorSet set = VK_NULL_HANDLE;
     };
-    // The last member: blended (alpha BLEND materials) or not.
-    using PipelineKey = std::tuple<ShadingModel, View, Ndf, Masking, DiffuseTerm, bool>;
+    // The last members: the sample count, and blended (alpha BLEND materials) or not. The
+    // cull mode is dynamic state (double-sided materials), so it needs no key.
+    using PipelineKey =
+        std::tuple<ShadingModel, View, Ndf, Masking, DiffuseTerm, VkSampleCountFlagBits, bool>;
 
     void sortDraws(const glm::vec3& camera);
     void recordDraws(VkCommandBuffer commands, std::size_t begin, std::size_t end) const;
@@ -83,16 +102,23 @@ class Renderer {
     void createLayouts();
     void createFrameSlots();
     void ensureTargets(VkExtent2D extent);
+    void createLightMarkerPipeline();
     VkPipeline scenePipeline(const ShadingConfig& config, bool blended);
+    shaders::ShaderId sceneFragmentShader(ShadingModel model) const;
+    void createOutputPipeline();
+    void retire(vk::Unique<VkPipeline> pipeline);
+    void releaseRetired(std::uint32_t slot);
     void writeFrameData(FrameSlot& slot, const FrameInput& input) const;
     void recordScenePass(VkCommandBuffer commands, const FrameSlot& slot, const FrameInput& input);
-    void recordOutputPass(VkCommandBuffer commands, const OutputTarget& target, int dividerColumn);
+    void recordOutputPass(VkCommandBuffer commands, const OutputTarget& target, int dividerColumn,
+                          const DisplaySettings& display);
     int splitColumn(const FrameInput& input) const;
 
     const vk::Context& context_;
     VkFormat outputFormat_;
     HdrPrecision precision_;
     VkFormat hdrFormat_;
+    VkSampleCountFlagBits samples_ = VK_SAMPLE_COUNT_1_BIT;
     double uploadMs_ = 0.0;
     TextureCapacity textureCapacity_;
     std::vector<SceneBinding> sceneBindings_;
@@ -105,24 +131,25 @@ class Renderer {
     vk::Unique<VkPipelineLayout> outputPipelineLayout_;
     vk::Unique<VkDescriptorPool> descriptorPool_;
     vk::Unique<VkSampler> hdrSampler_;
-    vk::Unique<VkShaderModule> blinnPhongVert_;
-    vk::Unique<VkShaderModule> blinnPhongFrag_;
-    vk::Unique<VkShaderModule> pbrVert_;
-    vk::Unique<VkShaderModule> pbrFrag_;
-    vk::Unique<VkShaderModule> fullscreenVert_;
-    vk::Unique<VkShaderModule> outputFrag_;
-    vk::Unique<VkShaderModule> lightMarkerVert_;
-    vk::Unique<VkShaderModule> lightMarkerFrag_;
+    std::array<vk::Unique<VkShaderModule>, shaders::kShaderModuleCount> modules_;
     vk::Unique<VkPipeline> outputPipeline_;
     vk::Unique<VkPipeline> lightMarkerPipeline_;
     std::map<PipelineKey, vk::Unique<VkPipeline>> scenePipelines_;
+    // Pipelines replaced by replaceShaders(), kept while a frame in flight may use them.
+    struct RetiredPipeline {
+        vk::Unique<VkPipeline> pipeline;
+        std::uint32_t slotsInFlight;  // bit s: slot s may still run a frame that uses it
+    };
+    std::vector<RetiredPipeline> retired_;
     std::vector<std::uint32_t> drawOrder_;  // this frame's order of scene_.draws
     std::vector<float> drawDistance_;
     std::size_t opaqueDrawCount_ = 0;  // drawOrder_'s opaque and masked draws come first
     std::array<FrameSlot, kFramesInFlight> slots_;
     VkDescriptorSet outputSet_ = VK_NULL_HANDLE;
-    vk::Image hdr_;
-    vk::Image depth_;
+    vk::Image hdr_;        // single-sample: what the output pass and the readback read
+    vk::Image msaaColor_;  // with MSAA: the multisampled colour target resolved into hdr_
+    vk::Image depth_;      // as many samples as the colour target
+    VkSampleCountFlagBits targetSamples_ = VK_SAMPLE_COUNT_1_BIT;  // of msaaColor_, depth_
 };
 
 }  // namespace shadelab

@@ -6,6 +6,8 @@
 
 #include <glm/glm.hpp>
 
+#include "io/texture_image.hpp"
+
 namespace shadelab {
 
 // How a material's texture is sampled and addressed (glTF samplers; OBJ -clamp).
@@ -19,18 +21,6 @@ struct SamplerSettings {
     TextureFilter mipFilter = TextureFilter::Linear;
     bool mipmaps = true;  // false: sample level 0 only (glTF NEAREST / LINEAR minFilter)
     bool operator==(const SamplerSettings&) const = default;
-};
-
-// A decoded image, as the file held it, before any colour-space conversion: 4 channels
-// (grey, grey+alpha and RGB are expanded: grey -> (g, g, g, 1), grey+alpha -> (g, g, g, a),
-// RGB -> (r, g, b, 1)), rows tightly packed, top row first, 8 or 16 bits a channel (16-bit
-// values in native byte order).
-struct TextureImage {
-    std::string source;  // the file, or "model.glb: image 3", for messages
-    std::uint32_t width = 0;
-    std::uint32_t height = 0;
-    bool sixteenBit = false;
-    std::vector<std::uint8_t> pixels;  // width * height * 4 * (sixteenBit ? 2 : 1) bytes
 };
 
 // One image as a material samples it. The same image may be read as colour (sRGB-encoded,
@@ -123,6 +113,22 @@ struct LoadStats {
     bool cacheHit = false;
     double readMs = 0.0;     // reading and parsing the OBJ/MTL text, or reading the cache
     double processMs = 0.0;  // building the indexed mesh and optimising it (0 on a cache hit)
+    double textureMs = 0.0;  // reading and decoding texture images (on every load, hit or not)
+};
+
+// Where an image's encoded bytes (PNG, JPEG) are: `length` bytes at `offset` of `file`
+// (length 0: the whole file), or, for glTF data URIs, `bytes` themselves (file empty). The mesh
+// cache stores these references, so a cache hit decodes the same images again.
+struct ImageSource {
+    std::string file;
+    std::uint64_t offset = 0;
+    std::uint64_t length = 0;
+    std::vector<std::uint8_t> bytes;
+    // OBJ map_Bump / bump: a normal map if it looks like one, else a height map converted to a
+    // normal map after decoding, with `bumpScale` (-bm) scaling the slopes (README, "Models and
+    // textures").
+    bool bumpMap = false;
+    float bumpScale = 1.0f;
 };
 
 // A file a scene was built from, as the mesh cache checks it: its content hash, or absent.
@@ -142,9 +148,12 @@ struct Scene {
     std::vector<Material> materials;
     std::vector<Texture> textures;
     std::vector<TextureImage> images;
+    std::vector<ImageSource> imageSources;  // one per image; kept after decoding
     Bounds bounds;
-    std::vector<std::string> warnings;      // non-fatal problems found while loading
-    std::vector<SourceFile> materialFiles;  // the MTL files the OBJ named, read or not
+    std::vector<std::string> warnings;  // non-fatal problems found while loading
+    // The files besides the model itself that the scene was built from, read or not: the MTL
+    // files an OBJ names, a glTF file's external buffers and images, texture files.
+    std::vector<SourceFile> materialFiles;
     LoadStats load;
 
     std::size_t triangleCount() const { return indices.size() / 3; }

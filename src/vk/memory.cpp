@@ -74,7 +74,7 @@ Buffer createBuffer(const Context& context, VkDeviceSize size, VkBufferUsageFlag
 
 Image createImage(const Context& context, VkExtent2D extent, VkFormat format,
                   VkImageUsageFlags usage, VkImageAspectFlags aspect, const std::string& name,
-                  std::uint32_t mipLevels) {
+                  std::uint32_t mipLevels, VkSampleCountFlagBits samples) {
     Image result;
     result.format = format;
     result.extent = extent;
@@ -85,7 +85,7 @@ Image createImage(const Context& context, VkExtent2D extent, VkFormat format,
     info.extent = {extent.width, extent.height, 1};
     info.mipLevels = mipLevels;
     info.arrayLayers = 1;
-    info.samples = VK_SAMPLE_COUNT_1_BIT;
+    info.samples = samples;
     info.tiling = VK_IMAGE_TILING_OPTIMAL;
     info.usage = usage;
     info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;

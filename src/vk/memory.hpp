@@ -46,7 +46,8 @@ Buffer createBuffer(const Context& context, VkDeviceSize size, VkBufferUsageFlag
 // `mipLevels` levels, all covered by the view.
 Image createImage(const Context& context, VkExtent2D extent, VkFormat format,
                   VkImageUsageFlags usage, VkImageAspectFlags aspect, const std::string& name,
-                  std::uint32_t mipLevels = 1);
+                  std::uint32_t mipLevels = 1,
+                  VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT);
 
 // Makes CPU writes to a non-coherent mapped range visible, or GPU writes readable
 // (both are no-ops on coherent memory, which is what HostUpload picks).

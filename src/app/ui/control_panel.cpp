@@ -32,14 +32,15 @@ bool nameCombo(const char* label, const std::vector<NamedValue>& table, std::uin
     return changed;
 }
 
-void shadingControls(const char* id, ShadingConfig& config) {
+// Edits a copy of one half's configuration; true when it changed (the session then takes it
+// and keeps the view valid).
+bool shadingControls(const char* id, ShadingConfig& config) {
     ImGui::PushID(id);
+    bool changed = false;
     std::uint32_t model = std::uint32_t(config.model);
     if (nameCombo("model", modelChoices(), model)) {
         config.model = ShadingModel(model);
-        if (!viewOffered(config.view, config.model)) {
-            config.view = viewsFor(config.model).front();
-        }
+        changed = true;
     }
     ImGui::BeginDisabled(!takesChosenTerms(config.model));
     const PbrTerms terms = effectiveTerms(config.model, config.terms);
@@ -48,12 +49,15 @@ void shadingControls(const char* id, ShadingConfig& config) {
     std::uint32_t diffuse = std::uint32_t(terms.diffuse);
     if (nameCombo("NDF (D)", ndfChoices(), ndf)) {
         config.terms.ndf = Ndf(ndf);
+        changed = true;
     }
     if (nameCombo("masking (G)", maskingChoices(), masking)) {
         config.terms.masking = Masking(masking);
+        changed = true;
     }
     if (nameCombo("diffuse", diffuseChoices(), diffuse)) {
         config.terms.diffuse = DiffuseTerm(diffuse);
+        changed = true;
     }
     ImGui::EndDisabled();
     if (const std::string note = maskingMismatchNote(effectiveTerms(config.model, config.terms));
@@ -63,29 +67,41 @@ void shadingControls(const char* id, ShadingConfig& config) {
         ImGui::PopStyleColor();
     }
     ImGui::PopID();
+    return changed;
+}
+
+// --shader-dir: where the shaders come from, and the errors of the last compile, if any
+// (the last good shaders keep rendering meanwhile).
+void shaderStatus(const PanelState& state) {
+    if (state.shaderDir.empty() ||
+        !ImGui::CollapsingHeader("Shaders", ImGuiTreeNodeFlags_DefaultOpen)) {
+        return;
+    }
+    ImGui::TextWrapped("live from %s", state.shaderDir.c_str());
+    if (state.shaderErrors.empty()) {
+        ImGui::TextDisabled("compiled; saving a file rebuilds its pipelines");
+        return;
+    }
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.4f, 0.4f, 1.0f));
+    for (const std::string& error : state.shaderErrors) {
+        ImGui::TextWrapped("%s", error.c_str());
+    }
+    ImGui::PopStyleColor();
 }
 
 void viewControls(Session& session) {
-    ShadingConfig& shading = session.shading();
-    const ViewRow& current = rowOf(shading.view);
-    if (ImGui::BeginCombo("view", std::string(current.name).c_str())) {
-        for (const View id : viewsFor(shading.model)) {
-            // With a split view, a view must exist for both halves' models.
-            if (session.splitRight() && !viewOffered(id, session.splitRight()->model)) {
-                continue;
-            }
+    const View shown = session.shading().view;
+    if (ImGui::BeginCombo("view", std::string(rowOf(shown).name).c_str())) {
+        for (const View id : session.views()) {  // with a split view: those both halves offer
             const ViewRow& view = rowOf(id);
-            if (ImGui::Selectable(std::string(view.name).c_str(), id == shading.view)) {
-                shading.view = id;
+            if (ImGui::Selectable(std::string(view.name).c_str(), id == shown)) {
+                session.setView(id);
             }
             if (ImGui::IsItemHovered()) {
                 ImGui::SetTooltip("%s", std::string(view.help).c_str());
             }
         }
         ImGui::EndCombo();
-    }
-    if (session.splitRight()) {
-        session.splitRight()->view = shading.view;
     }
 }
 
@@ -131,6 +147,31 @@ void lightControls(Session& session) {
     }
 }
 
+// MSAA samples (only the counts the device supports), tone mapper and exposure.
+void displayControls(Session& session, const PanelState& state) {
+    const std::string current = std::to_string(session.msaa()) + "x";
+    if (ImGui::BeginCombo("MSAA", current.c_str())) {
+        for (const std::uint32_t samples : state.msaaChoices) {
+            const std::string label = samples == 1 ? "1x (off)" : std::to_string(samples) + "x";
+            if (ImGui::Selectable(label.c_str(), samples == session.msaa())) {
+                session.setMsaa(samples);
+            }
+        }
+        ImGui::EndCombo();
+    }
+    DisplaySettings& display = session.display();
+    std::uint32_t toneMapper = std::uint32_t(display.toneMapper);
+    if (nameCombo("tone mapper", toneMapperNames(), toneMapper)) {
+        display.toneMapper = ToneMapper(toneMapper);
+    }
+    ImGui::SliderFloat("exposure", &display.exposure, -10.0f, 10.0f, "%+.2f EV");
+    ImGui::SameLine();
+    if (ImGui::SmallButton("0 EV")) {
+        display.exposure = 0.0f;
+    }
+    ImGui::TextDisabled("PFM screenshots stay linear, before exposure");
+}
+
 }  // namespace
 
 PanelRequests drawControlPanel(Session& session, const ViewerStats& stats, PanelState& state) {
@@ -144,6 +185,7 @@ PanelRequests drawControlPanel(Session& session, const ViewerStats& stats, Panel
         ImGui::End();
         return requests;
     }
+    shaderStatus(state);  // first: an error being worked on must not hide below the fold
     const Scene& scene = session.scene();
     if (ImGui::CollapsingHeader("Scene", ImGuiTreeNodeFlags_DefaultOpen)) {
         ImGui::Text("%s", scene.name.c_str());
@@ -162,18 +204,20 @@ PanelRequests drawControlPanel(Session& session, const ViewerStats& stats, Panel
         }
     }
     if (ImGui::CollapsingHeader("Shading", ImGuiTreeNodeFlags_DefaultOpen)) {
-        shadingControls(session.splitRight() ? "left" : "main", session.shading());
+        ShadingConfig left = session.shading();
+        if (shadingControls(session.splitRight() ? "left" : "main", left)) {
+            session.setShading(left);
+        }
         bool split = session.splitRight().has_value();
         if (ImGui::Checkbox("A/B split view (X)", &split)) {
-            if (split) {
-                session.splitRight() = session.shading();
-            } else {
-                session.splitRight().reset();
-            }
+            session.setSplitRight(split ? std::optional(session.shading()) : std::nullopt);
         }
         if (session.splitRight()) {
             ImGui::TextDisabled("right half:");
-            shadingControls("right", *session.splitRight());
+            ShadingConfig right = *session.splitRight();
+            if (shadingControls("right", right)) {
+                session.setSplitRight(right);
+            }
             float position = session.splitPosition();
             if (ImGui::SliderFloat("divider", &position, 0.0f, 1.0f)) {
                 session.setSplitPosition(position);
@@ -184,6 +228,9 @@ PanelRequests drawControlPanel(Session& session, const ViewerStats& stats, Panel
     if (ImGui::CollapsingHeader("Lights", ImGuiTreeNodeFlags_DefaultOpen)) {
         lightControls(session);
         ImGui::ColorEdit3("ambient", &session.ambient().x, ImGuiColorEditFlags_Float);
+    }
+    if (ImGui::CollapsingHeader("Display", ImGuiTreeNodeFlags_DefaultOpen)) {
+        displayControls(session, state);
     }
     if (ImGui::CollapsingHeader("Camera")) {
         FlyCamera& camera = session.camera();
