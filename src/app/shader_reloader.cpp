@@ -68,7 +68,11 @@ std::optional<ShaderReloader::Update> ShaderReloader::poll(Clock::time_point now
         // A new #include joins the watched files; files no longer included stay watched,
         // which costs at most a needless compile.
         watch(compilation.sources, i);
-        update.files.emplace_back(shaders::kShaderModules[i].file);
+        // A file with variant rows is named once.
+        const std::string file(shaders::kShaderModules[i].file);
+        if (std::find(update.files.begin(), update.files.end(), file) == update.files.end()) {
+            update.files.push_back(file);
+        }
         for (const ShaderDiagnostic& diagnostic : compilation.errors) {
             // An error in a shared file is reported by every module that includes it.
             const std::string line = diagnostic.text();

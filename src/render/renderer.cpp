@@ -261,10 +261,10 @@ void Renderer::ensureTargets(VkExtent2D extent) {
             : vk::createImage(
                   context_, extent, hdrFormat_,
                   VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT,
-                  VK_IMAGE_ASPECT_COLOR_BIT, "multisampled HDR scene image", samples_);
+                  VK_IMAGE_ASPECT_COLOR_BIT, "multisampled HDR scene image", 1, samples_);
     depth_ =
         vk::createImage(context_, extent, kDepthFormat, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
-                        VK_IMAGE_ASPECT_DEPTH_BIT, "depth buffer", samples_);
+                        VK_IMAGE_ASPECT_DEPTH_BIT, "depth buffer", 1, samples_);
     targetSamples_ = samples_;
     const VkDescriptorImageInfo imageInfo{hdrSampler_, hdr_.view,
                                           VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};

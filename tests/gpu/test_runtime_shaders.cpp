@@ -3,8 +3,11 @@
 // with frames in flight, take effect at once and stay validation clean.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <fstream>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 #include "gpu_fixture.hpp"
 #include "reference_compare.hpp"
@@ -88,10 +91,18 @@ std::string readText(const std::filesystem::path& path) {
     return text.str();
 }
 
-// PBR.frag's source with its final radiance replaced by a constant colour.
-std::vector<std::uint32_t> constantPbrFragment(const std::filesystem::path& folder) {
+using ShaderReplacements = std::vector<std::pair<shaders::ShaderId, std::vector<std::uint32_t>>>;
+
+// The rows of PBR.frag: the plain one and the constant-texture-index variant (the renderer
+// uses one of them, whichever the device needs).
+const std::array kPbrFragmentRows = {
+    shaders::shaderId("PBR.frag"), shaders::shaderId("PBR.frag", shaders::kConstantTextureIndices)};
+
+// Every row of PBR.frag compiled from its source with the final radiance replaced by a
+// constant colour.
+ShaderReplacements constantPbrFragment(const std::filesystem::path& folder) {
     std::string text = readText(kShaders / "PBR.frag");
-    const std::string final = "outColor = vec4(radiance, 1.0);";
+    const std::string final = "outColor = vec4(radiance, outputAlpha(f));";
     const std::size_t at = text.find(final);
     EXPECT_NE(at, std::string::npos);
     text.replace(at, final.size(), "outColor = vec4(0.25, 0.5, 0.75, 1.0);");
@@ -99,17 +110,29 @@ std::vector<std::uint32_t> constantPbrFragment(const std::filesystem::path& fold
                           std::filesystem::copy_options::recursive |
                               std::filesystem::copy_options::overwrite_existing);
     std::ofstream(folder / "PBR.frag", std::ios::binary | std::ios::trunc) << text;
-    ShaderCompilation compilation = compileShader(folder, shaders::shaderId("PBR.frag"));
-    EXPECT_TRUE(compilation.ok());
-    return std::move(compilation.spirv);
+    ShaderReplacements replacements;
+    for (const shaders::ShaderId id : kPbrFragmentRows) {
+        ShaderCompilation compilation = compileShader(folder, id);
+        EXPECT_TRUE(compilation.ok());
+        replacements.emplace_back(id, std::move(compilation.spirv));
+    }
+    return replacements;
+}
+
+// The embedded code of every row of PBR.frag.
+ShaderReplacements embeddedPbrFragment() {
+    ShaderReplacements replacements;
+    for (const shaders::ShaderId id : kPbrFragmentRows) {
+        replacements.emplace_back(id, embeddedShaderCode()[id.index]);
+    }
+    return replacements;
 }
 
 TEST_F(RuntimeShaders, ReplacedShadersTakeEffectBetweenFramesInFlight) {
     const auto folder = std::filesystem::path(::testing::TempDir()) / "shadelab_runtime_shaders";
     std::filesystem::remove_all(folder);
-    const std::vector<std::uint32_t> constant = constantPbrFragment(folder);
-    const std::vector<std::uint32_t> original =
-        embeddedShaderCode()[shaders::shaderId("PBR.frag").index];
+    const ShaderReplacements constant = constantPbrFragment(folder);
+    const ShaderReplacements original = embeddedPbrFragment();
 
     HeadlessRenderer renderer(context(), scene_, {kWidth, kHeight});
     const FrameInput pbr = input(ShadingModel::Pbr);
@@ -121,10 +144,11 @@ TEST_F(RuntimeShaders, ReplacedShadersTakeEffectBetweenFramesInFlight) {
     const FrameImages swapped = renderer.render(
         [&](int frame) {
             if (frame == 3) {
-                renderer.renderer().replaceShaders(
-                    {{shaders::shaderId("PBR.frag"), constant},
-                     {shaders::shaderId("light_marker.frag"),
-                      embeddedShaderCode()[shaders::shaderId("light_marker.frag").index]}});
+                ShaderReplacements replacements = constant;
+                replacements.emplace_back(
+                    shaders::shaderId("light_marker.frag"),
+                    embeddedShaderCode()[shaders::shaderId("light_marker.frag").index]);
+                renderer.renderer().replaceShaders(replacements);
             }
             return withMarkers;
         },
@@ -143,7 +167,7 @@ TEST_F(RuntimeShaders, ReplacedShadersTakeEffectBetweenFramesInFlight) {
     EXPECT_EQ(renderer.render(input(ShadingModel::BlinnPhong)).linear,
               fresh.render(input(ShadingModel::BlinnPhong)).linear);
 
-    renderer.renderer().replaceShaders({{shaders::shaderId("PBR.frag"), original}});
+    renderer.renderer().replaceShaders(original);
     EXPECT_EQ(renderer.render(pbr).linear, before.linear);
 }
 

@@ -193,9 +193,13 @@ TEST(ShaderReloader, RecompilesTheModulesOfASavedFile) {
     ASSERT_TRUE(update);
     EXPECT_TRUE(update->errors.empty());
     EXPECT_EQ(update->files, std::vector<std::string>{"PBR.frag"});
-    ASSERT_EQ(update->replacements.size(), 1u);
+    // Both rows of the file: the plain one and its constant-texture-index variant.
+    ASSERT_EQ(update->replacements.size(), 2u);
     EXPECT_EQ(update->replacements[0].first, shaderId("PBR.frag"));
+    EXPECT_EQ(update->replacements[1].first,
+              shaderId("PBR.frag", shaders::kConstantTextureIndices));
     EXPECT_FALSE(update->replacements[0].second.empty());
+    EXPECT_NE(update->replacements[0].second, update->replacements[1].second);
     EXPECT_FALSE(reloader.poll(later()));
 
     // An included file belongs to every module that includes it.
@@ -227,7 +231,7 @@ TEST(ShaderReloader, KeepsTheLastGoodCodeUntilTheErrorIsFixed) {
     update = reloader.poll(later());
     ASSERT_TRUE(update);
     EXPECT_TRUE(update->errors.empty());
-    EXPECT_EQ(update->replacements.size(), 1u);
+    EXPECT_EQ(update->replacements.size(), 2u);  // PBR.frag's two rows
     EXPECT_TRUE(reloader.errors().empty());
 }
 
