@@ -15,6 +15,7 @@
 #include "app/shader_reloader.hpp"
 #include "app/ui/control_panel.hpp"
 #include "app/ui/ui_layer.hpp"
+#include "app/viewer_commands.hpp"
 #include "app/viewer_input.hpp"
 #include "app/window.hpp"
 #include "render/frame_loop.hpp"
@@ -25,6 +26,7 @@
 #include "util/errors.hpp"
 #include "util/printable.hpp"
 #include "vk/context.hpp"
+#include "vk/handles.hpp"
 
 namespace shadelab {
 
@@ -142,6 +144,7 @@ void view(const ViewCommand& command, const std::shared_ptr<vk::ValidationLog>& 
     UiLayer ui(window, context, swapchain);
     input.setUiCapture([&] { return ui.wantsKeyboard(); }, [&] { return ui.wantsMouse(); });
     ScreenshotCapture screenshots(context);
+    ViewerCommands commands(command.stdinCommands);
     std::printf("shadelab: viewing %s on %s\n", session.scene().name.c_str(),
                 context.info().name.c_str());
     input.printState();
@@ -222,7 +225,8 @@ void view(const ViewCommand& command, const std::shared_ptr<vk::ValidationLog>& 
                     std::printf("shadelab: screenshot %s\n", path.c_str());
                 }
             } catch (const std::exception& error) {
-                std::fprintf(stderr, "shadelab: screenshot failed: %s\n", error.what());
+                std::fprintf(stderr, "shadelab: screenshot failed: %s\n",
+                             printableLine(error.what()).c_str());
             }
             std::fflush(stdout);
         }
@@ -231,10 +235,24 @@ void view(const ViewCommand& command, const std::shared_ptr<vk::ValidationLog>& 
             std::snprintf(panel.loadPath, sizeof(panel.loadPath), "%s", dropped->c_str());
             toLoad = std::move(dropped);
         }
+        for (const std::string& line : commands.poll()) {
+            if (line.rfind("load ", 0) == 0) {
+                toLoad = line.substr(5);
+                std::snprintf(panel.loadPath, sizeof(panel.loadPath), "%s", toLoad->c_str());
+            } else if (line == "stats") {
+                std::printf("shadelab: stats frames=%llu vulkan-objects=%lld\n",
+                            static_cast<unsigned long long>(frames.framesSubmitted()),
+                            static_cast<long long>(vk::liveObjectCount().load()));
+                std::fflush(stdout);
+            } else {
+                std::fprintf(stderr, "shadelab: unknown viewer command '%s' (load PATH, stats)\n",
+                             printableLine(line).c_str());
+            }
+        }
         if (toLoad) {
             if (auto error = switchScene(session, renderer, *toLoad, command.scene.useCache)) {
                 panel.loadError = *error;
-                std::fprintf(stderr, "shadelab: cannot load %s\n", error->c_str());
+                std::fprintf(stderr, "shadelab: cannot load %s\n", printableLine(*error).c_str());
             } else {
                 panel.loadError.clear();
                 std::printf("shadelab: loaded %s\n", session.scene().name.c_str());
@@ -264,7 +282,7 @@ void view(const ViewCommand& command, const std::shared_ptr<vk::ValidationLog>& 
 int runViewer(const ViewCommand& command) {
     const auto log = std::make_shared<vk::ValidationLog>();
     view(command, log);
-    return reportValidation(command.device.validation, *log);
+    return validationExitCode(command.device, *log);
 }
 
 }  // namespace shadelab

@@ -2,13 +2,24 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <vector>
 
 namespace shadelab {
 
+// The image formats `render --output` writes, by the file name's extension in any case
+// (.png, .PFM); nullopt for any other name.
+enum class ImageFileKind { Png, Pfm };
+std::optional<ImageFileKind> imageFileKind(const std::filesystem::path& path);
+
 // Writes 8-bit RGBA pixels (top row first) as an RGB PNG. Throws UserError on failure.
 void writePng(const std::filesystem::path& path, std::uint32_t width, std::uint32_t height,
               const std::vector<std::uint8_t>& rgba);
+
+// Encodes 8-bit pixels of `channels` channels (1 grey, 2 grey+alpha, 3 RGB, 4 RGBA; top row
+// first) as PNG bytes, for texture files. Throws UserError on failure.
+std::vector<std::uint8_t> encodePng(std::uint32_t width, std::uint32_t height, int channels,
+                                    const std::vector<std::uint8_t>& pixels);
 
 // Writes float RGBA pixels (top row first) as a little-endian colour PFM ("PF"): linear,
 // unclamped 32-bit floats. PFM stores the bottom row first; this takes care of it.

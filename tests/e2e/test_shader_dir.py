@@ -65,7 +65,10 @@ class ShaderDir(common.TempDirTestCase):
 
     def test_a_broken_shader_is_one_line_naming_file_and_line(self):
         shaders = copy_shaders(self.temp)
-        insert_line(os.path.join(shaders, "PBR.frag"), 14, "float broken = ;")
+        pbr = os.path.join(shaders, "PBR.frag")
+        with open(pbr) as f:
+            line = f.read().split("\n").index("void main() {") + 1  # outside any function
+        insert_line(pbr, line, "float broken = ;")
         out = self.path("broken.png")
         for command in (["render", "-o", out], ["bench", "--frames", "1", "--warmup", "0"],
                         ["view"]):  # the viewer stops before it opens a window
@@ -74,7 +77,7 @@ class ShaderDir(common.TempDirTestCase):
             lines = result.stderr.splitlines()
             self.assertEqual(len(lines), 1, (command, lines))
             self.assertRegex(lines[0], "^shadelab: error: " + re.escape(os.path.join(shaders, "PBR.frag"))
-                             + r":14: error: .+")
+                             + f":{line}: error: .+")
         self.assertFalse(os.path.exists(out))
 
     def test_an_error_in_an_included_file_names_that_file(self):

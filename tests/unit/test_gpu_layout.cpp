@@ -127,13 +127,16 @@ class SpirvLayout {
 
 std::vector<std::uint32_t> cppFrameUniforms() {
     return {offsetof(FrameUniforms, viewProjection), offsetof(FrameUniforms, cameraPosition),
-            offsetof(FrameUniforms, ambient), offsetof(FrameUniforms, lightInfo),
-            offsetof(FrameUniforms, viewport)};
+            offsetof(FrameUniforms, ambient),        offsetof(FrameUniforms, lightCount),
+            offsetof(FrameUniforms, reserved0),      offsetof(FrameUniforms, reserved1),
+            offsetof(FrameUniforms, reserved2),      offsetof(FrameUniforms, viewport)};
 }
 
 TEST(GpuLayout, GlslFrameUniformsMatchTheCppStruct) {
-    for (const auto& [name, spirv] : {std::pair{"PBR.frag", shaders::pbrFrag()},
-                                      std::pair{"BlinnPhong.frag", shaders::blinnPhongFrag()}}) {
+    for (const auto& [name, spirv] :
+         {std::pair{"PBR.frag", shaders::embeddedSpirv(shaders::shaderId("PBR.frag"))},
+          std::pair{"BlinnPhong.frag",
+                    shaders::embeddedSpirv(shaders::shaderId("BlinnPhong.frag"))}}) {
         const SpirvLayout layout(spirv);
         const auto frame = layout.blockMemberStruct(0, SL_BINDING_FRAME, false);
         ASSERT_TRUE(frame) << name << ": no FrameUniforms block at binding " << SL_BINDING_FRAME;
@@ -142,7 +145,7 @@ TEST(GpuLayout, GlslFrameUniformsMatchTheCppStruct) {
 }
 
 TEST(GpuLayout, GlslStorageStructsMatchTheCppStructs) {
-    const SpirvLayout layout(shaders::pbrFrag());
+    const SpirvLayout layout(shaders::embeddedSpirv(shaders::shaderId("PBR.frag")));
     const auto light = layout.blockMemberStruct(0, SL_BINDING_LIGHTS, true);
     ASSERT_TRUE(light) << "no GpuLight[] at binding " << SL_BINDING_LIGHTS;
     EXPECT_EQ(layout.lastStride(), sizeof(GpuLight));

@@ -45,6 +45,13 @@ std::filesystem::path copyOfShaders() {
     return folder;
 }
 
+// The 1-based number of the line of `text` that starts with `start`.
+int lineStarting(const std::string& text, const std::string& start) {
+    const std::size_t at = text.find("\n" + start);
+    EXPECT_NE(at, std::string::npos) << start;
+    return int(std::count(text.begin(), text.begin() + at + 1, '\n')) + 1;
+}
+
 // `text` with `line` inserted before its 1-based line `number`.
 std::string insertLine(const std::string& text, int number, const std::string& line) {
     std::size_t position = 0;
@@ -109,15 +116,17 @@ TEST(ShaderCompiler, ListsTheIncludedFilesAsSources) {
 
 TEST(ShaderCompiler, NamesFileAndLineOfAnError) {
     const auto folder = copyOfShaders();
-    writeText(folder / "PBR.frag",
-              insertLine(readText(folder / "PBR.frag"), 14, "float broken = ;"));
+    const std::string source = readText(folder / "PBR.frag");
+    const int line = lineStarting(source, "void main()");  // a line outside any function
+    writeText(folder / "PBR.frag", insertLine(source, line, "float broken = ;"));
     const ShaderCompilation compilation = compileShader(folder, shaderId("PBR.frag"));
     ASSERT_FALSE(compilation.ok());
     EXPECT_TRUE(compilation.spirv.empty());
     const ShaderDiagnostic& error = compilation.errors.front();
     EXPECT_EQ(error.file, (folder / "PBR.frag").lexically_normal().string());
-    EXPECT_EQ(error.line, 14);
-    EXPECT_EQ(error.text().rfind(error.file + ":14: error: ", 0), 0u) << error.text();
+    EXPECT_EQ(error.line, line);
+    EXPECT_EQ(error.text().rfind(error.file + ":" + std::to_string(line) + ": error: ", 0), 0u)
+        << error.text();
     // Other modules are unaffected.
     EXPECT_TRUE(compileShader(folder, shaderId("BlinnPhong.frag")).ok());
 }
@@ -136,8 +145,15 @@ TEST(ShaderCompiler, ReportsAMissingIncludeAndAMissingSource) {
     std::filesystem::remove(folder / "brdf.glsl");
     const ShaderCompilation include = compileShader(folder, shaderId("PBR.frag"));
     ASSERT_FALSE(include.ok());
-    EXPECT_EQ(include.errors.front().file, (folder / "PBR.frag").lexically_normal().string());
-    EXPECT_GT(include.errors.front().line, 0);
+    // Named where the #include is: that line of that file includes brdf.glsl.
+    const ShaderDiagnostic& error = include.errors.front();
+    ASSERT_GT(error.line, 0);
+    std::istringstream lines(readText(error.file));
+    std::string line;
+    for (int i = 0; i < error.line; ++i) {
+        std::getline(lines, line);
+    }
+    EXPECT_NE(line.find("#include \"brdf.glsl\""), std::string::npos) << error.text();
     std::filesystem::remove(folder / "output.frag");
     const ShaderCompilation source = compileShader(folder, shaderId("output.frag"));
     ASSERT_FALSE(source.ok());
@@ -188,12 +204,14 @@ TEST(ShaderReloader, KeepsTheLastGoodCodeUntilTheErrorIsFixed) {
     auto now = ShaderReloader::Clock::now();
     const auto later = [&] { return now += std::chrono::seconds(1); };
     const std::string good = readText(folder / "PBR.frag");
-    writeText(folder / "PBR.frag", insertLine(good, 14, "float broken = ;"));
+    const int line = lineStarting(good, "void main()");
+    writeText(folder / "PBR.frag", insertLine(good, line, "float broken = ;"));
     auto update = reloader.poll(later());
     ASSERT_TRUE(update);
     EXPECT_TRUE(update->replacements.empty());
     ASSERT_FALSE(update->errors.empty());
-    EXPECT_NE(update->errors.front().find("PBR.frag:14: error: "), std::string::npos);
+    EXPECT_NE(update->errors.front().find("PBR.frag:" + std::to_string(line) + ": error: "),
+              std::string::npos);
     EXPECT_EQ(reloader.errors(), update->errors);
 
     // Polls are rate-limited: no check before kPollInterval has passed.
