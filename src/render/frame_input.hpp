@@ -7,8 +7,8 @@
 #include <glm/glm.hpp>
 
 #include "shading/registry.hpp"
-#include "shared/gpu_types.h"
 #include "shading/tone_mapping.hpp"
+#include "shared/gpu_types.h"
 
 namespace shadelab {
 
