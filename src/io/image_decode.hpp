@@ -30,7 +30,8 @@ bool decodeImage(std::span<const std::uint8_t> encoded, TextureImage& image, std
 
 // Reads `length` bytes at `offset` of `path` (length 0: the whole file) into `out`. Only regular
 // files are opened: a FIFO, device or directory is refused after a stat that cannot block.
-// Returns false with `problem` set ("no such file", "is a device, not a file", ...).
+// Returns false with `problem` set to openInputFile's reason ("no such file", "is a named
+// pipe (FIFO), not a regular file", ...).
 bool readFileRange(const std::filesystem::path& path, std::uint64_t offset, std::uint64_t length,
                    std::vector<std::uint8_t>& out, std::string& problem);
 

@@ -630,7 +630,7 @@ class GltfContent(BadInputCase):
     def test_buffer_fifo_does_not_hang(self):
         os.mkfifo(self.path("pipe.bin"))
         model, _ = gltf_triangle(buffer_uri="pipe.bin")
-        self.assert_fails(self.gltf(model), 1, "is a device or pipe, not a file")
+        self.assert_fails(self.gltf(model), 1, "is a named pipe (FIFO), not a regular file")
 
     def test_bad_textures_fall_back_to_the_factor(self):
         good = png_bytes(16, 16, 4, [9] * 1024)
@@ -652,10 +652,10 @@ class GltfContent(BadInputCase):
         self.assert_works(self.gltf(model), "is outside the model's folder and is not read")
         os.symlink("/dev/zero", self.path("zero-device.png"))
         model, _ = gltf_triangle(image_uri="zero-device.png")
-        self.assert_works(self.gltf(model), "is a device or pipe, not a file")
+        self.assert_works(self.gltf(model), "is a character device, not a regular file")
         os.mkfifo(self.path("fifo.png"))
         model, _ = gltf_triangle(image_uri="fifo.png")
-        self.assert_works(self.gltf(model), "is a device or pipe, not a file")
+        self.assert_works(self.gltf(model), "is a named pipe (FIFO), not a regular file")
 
 
 class CommandLine(BadInputCase):

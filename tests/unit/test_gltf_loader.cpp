@@ -503,7 +503,7 @@ TEST_F(GltfBadInput, BufferOutsideTheFolderOrADevice) {
     nlohmann::json json = nlohmann::json::parse(writer.gltfWithDataUri());
     json["buffers"][0]["uri"] = "pipe.bin";
     const std::string pipeMessage = errorOf(json.dump(), "pipe.gltf");
-    EXPECT_NE(pipeMessage.find("not a file"), std::string::npos) << pipeMessage;
+    EXPECT_NE(pipeMessage.find("is a named pipe (FIFO), not a regular file"), std::string::npos) << pipeMessage;
 #endif
 }
 
@@ -587,7 +587,7 @@ TEST_F(GltfBadTexture, PathsOutsideTheFolderAndDevices) {
     GltfWriter writer = texturedQuad();
     writer.json()["images"][0] = {{"uri", "pipe.png"}};
     expectFallback(loadUncached(writeText(folder_ / "m.gltf", writer.gltfWithDataUri())),
-                   "pipe.png: texture is a device or pipe");
+                   "pipe.png: texture is a named pipe (FIFO)");
 #endif
 }
 

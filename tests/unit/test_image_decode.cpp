@@ -94,7 +94,7 @@ TEST(ImageDecode, ReadFileRangeRefusesSpecialFiles) {
     EXPECT_FALSE(readFileRange(folder, 0, 0, bytes, problem));
     EXPECT_EQ(problem, "is a directory");
     EXPECT_FALSE(readFileRange("/dev/zero", 0, 0, bytes, problem));
-    EXPECT_EQ(problem, "is a device or pipe, not a file");
+    EXPECT_EQ(problem, "is a character device, not a regular file");
     testing::writeBytes(folder / "f", {1, 2, 3, 4, 5});
     ASSERT_TRUE(readFileRange(folder / "f", 1, 3, bytes, problem)) << problem;
     EXPECT_EQ(bytes, (std::vector<std::uint8_t>{2, 3, 4}));
