@@ -5,6 +5,7 @@ exit cleanly."""
 import os
 import random
 import re
+import subprocess
 import sys
 import time
 
@@ -17,6 +18,7 @@ FAULTS = ",".join([
     "acquire=out-of-date@15", "acquire=suboptimal@30", "acquire=out-of-date@31",
     "present=out-of-date@45", "present=suboptimal@60", "framebuffer=zero@200:40",
 ])
+LAST_FAULT_FRAME = 240  # framebuffer=zero@200:40 ends there
 
 
 class SwapchainStress(common.TempDirTestCase):
@@ -24,8 +26,9 @@ class SwapchainStress(common.TempDirTestCase):
         display = VirtualDisplay()
         # One sample per pixel: the test counts frames, and 4x MSAA costs lavapipe about 3.5x
         # per frame (the viewer test resizes with MSAA).
-        viewer = Viewer(display.display, "--size", "320x240", "--msaa", "1", cwd=self.temp,
-                        env_extra={"SHADELAB_FAULTS": FAULTS})
+        viewer = Viewer(display.display, "--size", "320x240", "--msaa", "1", "--stdin-commands",
+                        cwd=self.temp, env_extra={"SHADELAB_FAULTS": FAULTS},
+                        stdin=subprocess.PIPE)
         try:
             viewer.wait_for_line(r"^shadelab: state ")
             window = viewer.window()
@@ -39,7 +42,19 @@ class SwapchainStress(common.TempDirTestCase):
                 viewer.xdotool("key", "--delay", "0", rng.choice(keys), rng.choice(keys))
                 time.sleep(0.05 if i % 5 else 0.3)
             viewer.xdotool("windowsize", "--sync", window, "320", "240")
-            time.sleep(1.5)  # frames must still come after the stress
+            # Frames must still come after the stress, and the run must reach past the last
+            # injected fault (the zero-size stretch ends at frame 240) however slow the machine.
+            deadline = time.monotonic() + 120
+            submitted = 0
+            while submitted <= LAST_FAULT_FRAME and time.monotonic() < deadline:
+                count = len(viewer.stdout)
+                viewer.process.stdin.write("stats\n")
+                viewer.process.stdin.flush()
+                time.sleep(0.5)
+                for line in list(viewer.stdout)[count:]:
+                    match = re.search(r"^shadelab: stats frames=(\d+)", line)
+                    if match:
+                        submitted = int(match.group(1))
             frames_before_quit = viewer.title_fps(window)
             viewer.xdotool("windowfocus", "--sync", window)
             viewer.xdotool("key", "Escape")
@@ -53,7 +68,7 @@ class SwapchainStress(common.TempDirTestCase):
         self.assertTrue(any("injecting faults" in line for line in viewer.stderr))
         summary = viewer.wait_for_line(r"frames, \d+ swapchain recreations")
         frames, recreations = map(int, re.findall(r"\d+", summary))
-        self.assertGreater(frames, 100)
+        self.assertGreater(frames, LAST_FAULT_FRAME)
         self.assertGreaterEqual(recreations, 5)  # the injected results alone force five
         self.assertGreater(frames_before_quit, 0)
 
