@@ -254,7 +254,15 @@ class ViewerSoak(common.TempDirTestCase):
             threading.Thread(target=log_trend, daemon=True).start()
             soak.normalise()
             number = 0
-            while number < WARMUP_ROUNDS + 3 or time.monotonic() - soak.started < SECONDS:
+            def more_rounds():
+                elapsed = time.monotonic() - soak.started
+                if number < WARMUP_ROUNDS + 3 or elapsed < SECONDS:
+                    return True
+                # A slow machine runs on until the frame count is reached, for at most twice
+                # the scripted time.
+                return soak.samples[-1][2] < MIN_FRAMES and elapsed < 2 * SECONDS
+
+            while more_rounds():
                 number += 1
                 soak.round(number, scenes)
             trend.set()
