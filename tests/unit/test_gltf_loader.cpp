@@ -503,7 +503,8 @@ TEST_F(GltfBadInput, BufferOutsideTheFolderOrADevice) {
     nlohmann::json json = nlohmann::json::parse(writer.gltfWithDataUri());
     json["buffers"][0]["uri"] = "pipe.bin";
     const std::string pipeMessage = errorOf(json.dump(), "pipe.gltf");
-    EXPECT_NE(pipeMessage.find("is a named pipe (FIFO), not a regular file"), std::string::npos) << pipeMessage;
+    EXPECT_NE(pipeMessage.find("is a named pipe (FIFO), not a regular file"), std::string::npos)
+        << pipeMessage;
 #endif
 }
 
