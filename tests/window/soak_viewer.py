@@ -39,6 +39,7 @@ WARMUP_ROUNDS = 4
 # must not grow with the rounds: a leak of a few MiB per round exceeds this within the run.
 RSS_BOUND_MIB = 24
 MIN_FRAMES = 1000
+OBJECT_SLACK = 2
 BASE_SIZE = (360, 270)
 CANONICAL = (r"shading=pbr view=final lights=1 animation=on markers=on panel=on split=off")
 SIZES = [(640, 360), (200, 500), (97, 61), (1024, 600), (1, 1), (480, 320), BASE_SIZE]
@@ -303,10 +304,19 @@ class ViewerSoak(common.TempDirTestCase):
         warm = soak.samples[warm_rounds - 1]
         later = soak.samples[warm_rounds:]
         self.assertGreaterEqual(len(later), 2)
+        # A state first reached late in the run may create an object that is then kept for
+        # the rest of it (a cached pipeline variant): at most OBJECT_SLACK such, and none may
+        # appear in the last half of the later rounds. A leak grows with every round and
+        # fails both (one fence per load: 130 -> 154 objects).
+        settled = later[len(later) // 2][3]
         for number, _, _, objects, rss in later:
-            if objects != warm[3]:
+            if objects > warm[3] + OBJECT_SLACK:
                 problems.append(f"round {number}: {objects} live Vulkan objects, {warm[3]} "
                                 f"after the warm-up")
+        if later[-1][3] > settled:
+            problems.append(f"live Vulkan objects still growing: {settled} at round "
+                            f"{later[len(later) // 2][0]}, {later[-1][3]} at the end")
+        for number, _, _, objects, rss in later:
             if (rss - warm[4]) / 1024 > RSS_BOUND_MIB:
                 problems.append(f"round {number}: resident memory {rss / 1024:.1f} MiB, more "
                                 f"than {RSS_BOUND_MIB} MiB above the warm-up's "
