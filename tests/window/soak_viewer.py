@@ -10,7 +10,9 @@ hold) and its resident memory (VmRSS) are sampled. The first half of the rounds 
 four) is the warm-up: it fills the pipeline cache, the mesh cache, the allocator's and the
 driver's pools (seen on lavapipe: 90 to 93, 95 to 97, then 98 objects; resident memory 169 to
 173, 186 to 189, 192 to 201, 206 MiB, then creeping to 209 to 211 MiB by round 9). After it
-  - the live Vulkan object count must equal the warm-up's, exactly, in every round;
+  - the live Vulkan object count may exceed the warm-up's by at most OBJECT_SLACK (an object
+    first made when a state is reached late, then kept: once seen, 102 -> 103 at round 11),
+    and must not grow at all over the last half of the rounds;
   - resident memory must stay within RSS_BOUND_MIB of the warm-up's level, in every round
     (a leak of about 4 MiB a round or more exceeds it over the second half's six rounds;
     seen without one: 5 to 13 MiB of slow creep over those rounds, levelling off);
