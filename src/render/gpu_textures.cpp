@@ -139,7 +139,10 @@ vk::Unique<VkSampler> createSampler(const vk::Context& context, const SamplerSet
     const bool linear = settings.magFilter == TextureFilter::Linear &&
                         settings.minFilter == TextureFilter::Linear &&
                         settings.mipFilter == TextureFilter::Linear && settings.mipmaps;
-    if (linear && context.info().samplerAnisotropy) {
+    // Not on CPU implementations: lavapipe's anisotropic filter walks its probes per pixel
+    // and makes each sample about 50 times dearer (docs/PERFORMANCE.md).
+    if (linear && context.info().samplerAnisotropy &&
+        context.info().type != VK_PHYSICAL_DEVICE_TYPE_CPU) {
         info.anisotropyEnable = VK_TRUE;
         info.maxAnisotropy = std::min(16.0f, context.info().limits.maxSamplerAnisotropy);
     }
