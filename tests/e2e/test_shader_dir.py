@@ -7,7 +7,7 @@ import common
 from common import run
 
 MAGENTA = (255, 0, 255)
-FINAL_OUTPUT = "outColor = vec4(radiance, 1.0);"
+FINAL_OUTPUT = "outColor = vec4(radiance, outputAlpha(f));"
 
 
 def copy_shaders(folder):

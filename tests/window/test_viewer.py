@@ -194,7 +194,10 @@ class ViewerWindow(common.TempDirTestCase):
             viewer.key(window, "v")
             viewer.wait_for_line(r"state shading=pbr-custom .* view=normal")
             viewer.key(window, "shift+v", "shift+v")
-            viewer.wait_for_line(r"state shading=pbr-custom .* view=F0")  # wrapped backwards
+            # wrapped backwards to the last view
+            viewer.wait_for_line(r"state shading=pbr-custom .* view=geometric-normal")
+            viewer.key(window, *["shift+v"] * 10)  # back past the material inputs to F0
+            viewer.wait_for_line(r"state shading=pbr-custom .* view=F0")
             viewer.key(window, "m")
             viewer.wait_for_line(r"state shading=blinn-phong view=final")  # F0 is PBR-only
             viewer.key(window, "w", "a", "s", "d", "e", "q")  # camera keys must not break anything
@@ -216,7 +219,9 @@ class ViewerWindow(common.TempDirTestCase):
         self.assertEqual([line for line in viewer.stderr if "validation" in line], [])
         summary = viewer.wait_for_line(r"frames, \d+ swapchain recreations")
         frames, recreations = map(int, re.findall(r"\d+", summary))
-        self.assertGreater(frames, 20)
+        # Each of the 30-odd key presses above waited for the state it changes, but the
+        # frames drawn meanwhile depend on the machine's load (16 with a build beside it).
+        self.assertGreater(frames, 10)
         self.assertGreaterEqual(recreations, 3)  # the resizes recreated the swapchain
 
     def test_msaa_tone_mapping_and_exposure_are_shown(self):
