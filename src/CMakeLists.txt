@@ -24,3 +24,11 @@ target_link_libraries(shadelab_core PUBLIC
 
 add_executable(shadelab main.cpp)
 target_link_libraries(shadelab PRIVATE shadelab_core)
+
+# glslang's static libraries are built without RTTI, so UndefinedBehaviorSanitizer's vptr check
+# (which needs the typeinfo of every polymorphic class it sees) cannot link against them; the
+# other checks stay on in the asan preset.
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=[^ ]*undefined")
+    set_source_files_properties(render/shader_compiler.cpp PROPERTIES COMPILE_OPTIONS
+                                -fno-sanitize=vptr)
+endif()
