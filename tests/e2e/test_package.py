@@ -86,17 +86,28 @@ class Package(unittest.TestCase):
             safe = {"filter": "data"} if hasattr(tarfile, "data_filter") else {}
             tar.extractall(unpacked.name, **safe)
         root = os.path.join(unpacked.name, "shadelab")
-        # The unpacked copy proves it builds and passes; the sanitizer and fuzzing stages add
-        # nothing about the archive and would triple the time.
+        # The unpacked copy proves that the archive alone builds everything (every target,
+        # the GPU and window test programs too), passes the tests that read the sources
+        # (unit and robustness: the shader table, the generated GLSL, the registry's README
+        # tables) and renders. The GPU, window and end-to-end tests would only repeat, on the
+        # same sources, what the outer suite runs, and double its time on a 2-core machine.
         env = dict(os.environ, **{NESTED: "1", "SHADELAB_TEST_STAGES": "release"})
-        # A fresh configure and build of everything (2 to 4 minutes on 2 cores), then ctest;
+        # A fresh configure and build of everything (3 to 5 minutes on 2 cores), then ctest;
         # the time limit stays below CTest's 1200 s so that a slow run still shows its output.
-        result = subprocess.run([os.path.join(root, "scripts", "test")], cwd=root, env=env,
-                                stdin=subprocess.DEVNULL, capture_output=True, text=True,
-                                timeout=1140)
+        result = subprocess.run([os.path.join(root, "scripts", "test"), "-L", "unit|robustness"],
+                                cwd=root, env=env, stdin=subprocess.DEVNULL, capture_output=True,
+                                text=True, timeout=1140)
         output = result.stdout + result.stderr
         self.assertEqual(result.returncode, 0, failure_report(output))
         self.assertIn("100% tests passed", output, failure_report(output))
+        image = os.path.join(unpacked.name, "materialtest.png")
+        render = subprocess.run([os.path.join(root, "build", "release", "src", "shadelab"),
+                                 "render", "-o", image, "--size", "160x120"],
+                                cwd=unpacked.name, env=env, stdin=subprocess.DEVNULL,
+                                capture_output=True, text=True, timeout=300)
+        self.assertEqual(render.returncode, 0, render.stderr)
+        with open(image, "rb") as png:
+            self.assertEqual(png.read(8), b"\x89PNG\r\n\x1a\n")
 
 
 def failure_report(output):
