@@ -57,19 +57,17 @@ vec2 slotUv(GpuTextureSlot slot) {
     return vec2(dot(slot.u.xy, inUv) + slot.u.z, dot(slot.v.xy, inUv) + slot.v.z);
 }
 
-// Texture `index` at `uv`. Without dynamic indexing of sampler arrays, a switch over
-// constant indices selects it (the index is uniform per draw, so every fragment of a draw
-// takes the same case).
-vec4 textureAt(uint index, vec2 uv) {
+// The texture of slot `slot` (array element `index`) at `uv`. Without dynamic indexing of
+// sampler arrays, the material's own set holds it at element `slot`, selected by a switch
+// over constants; `slot` is a constant at every call, so the compiler keeps one case.
+vec4 textureAt(uint slot, uint index, vec2 uv) {
 #ifdef SL_CONSTANT_TEXTURE_INDICES
-#define SL_TEXTURE_CASE(i) \
-    case i:                \
-        return texture(textures[i], uv);
-    switch (index) {
-        SL_TEXTURE_CASE(0) SL_TEXTURE_CASE(1) SL_TEXTURE_CASE(2) SL_TEXTURE_CASE(3)
-        SL_TEXTURE_CASE(4) SL_TEXTURE_CASE(5) SL_TEXTURE_CASE(6) SL_TEXTURE_CASE(7)
-        SL_TEXTURE_CASE(8) SL_TEXTURE_CASE(9) SL_TEXTURE_CASE(10) SL_TEXTURE_CASE(11)
-        SL_TEXTURE_CASE(12) SL_TEXTURE_CASE(13) SL_TEXTURE_CASE(14) SL_TEXTURE_CASE(15)
+#define SL_SLOT_CASE(i) \
+    case i:             \
+        return texture(slotTextures[i], uv);
+    switch (slot) {
+        SL_SLOT_CASE(0) SL_SLOT_CASE(1) SL_SLOT_CASE(2) SL_SLOT_CASE(3)
+        SL_SLOT_CASE(4) SL_SLOT_CASE(5) SL_SLOT_CASE(6) SL_SLOT_CASE(7)
     }
     return vec4(0.0);
 #else
@@ -84,7 +82,7 @@ vec4 sampleSlot(uint slot, GpuMaterial m, vec4 absent) {
     if (t.info.x == SL_NO_TEXTURE) {
         return absent;
     }
-    return textureAt(t.info.x, slotUv(t));
+    return textureAt(slot, t.info.x, slotUv(t));
 }
 
 float channel(vec4 texel, uint slot, GpuMaterial m) {
@@ -143,13 +141,13 @@ Fragment fragmentInputs() {
     // normal, the normal turns towards the viewer. The face normal's sign cancels, so this
     // does not depend on the winding (OBJ files do not agree on one).
     vec3 face = cross(dpdx, dpdy);
-    bool flip = m.alpha.w > 0.5 && dot(face, v) * dot(face, n) < 0.0;
+    bool flip = m.doubleSided != 0u && dot(face, v) * dot(face, n) < 0.0;
 
     tangentFrame(n, dpdx, dpdy, f.tangent, f.bitangent);
     vec3 shadingNormal = n;
     if (hasMap(SL_SLOT_NORMAL, m)) {
         vec3 t = normalTexel.xyz * 2.0 - 1.0;
-        t.xy *= m.params.w;
+        t.xy *= m.normalScale;
         shadingNormal = safeNormalize(f.tangent * t.x + f.bitangent * t.y + n * t.z, n);
     }
     float side = flip ? -1.0 : 1.0;
@@ -165,15 +163,15 @@ Fragment fragmentInputs() {
     mat.emissive = m.emissive.rgb * emissiveTexel.rgb;
     mat.shininess = hasMap(SL_SLOT_ROUGHNESS, m)
                         ? shininessFromRoughness(channel(roughnessTexel, SL_SLOT_ROUGHNESS, m) *
-                                                 m.params.z)
-                        : m.params.x;
-    mat.metalness = m.params.y * channel(metalnessTexel, SL_SLOT_METALNESS, m);
-    mat.occlusion = 1.0 + m.alpha.x * (channel(occlusionTexel, SL_SLOT_OCCLUSION, m) - 1.0);
+                                                 m.roughnessFactor)
+                        : m.shininess;
+    mat.metalness = m.metalness * channel(metalnessTexel, SL_SLOT_METALNESS, m);
+    mat.occlusion = 1.0 + m.occlusionStrength * (channel(occlusionTexel, SL_SLOT_OCCLUSION, m) - 1.0);
     mat.alpha = m.diffuse.a * baseTexel.a * inColor.a *
                 channel(opacityTexel, SL_SLOT_OPACITY, m);
     f.material = mat;
 
-    if (uint(m.alpha.z) == SL_ALPHA_MASK && mat.alpha < m.alpha.y) {
+    if (m.alphaMode == SL_ALPHA_MASK && mat.alpha < m.alphaCutoff) {
         discard;
     }
     return f;
@@ -182,7 +180,7 @@ Fragment fragmentInputs() {
 // The alpha the final view writes: blended materials blend by their opacity (straight alpha,
 // see the blend state); everything else, and every debug view, is opaque.
 float outputAlpha(Fragment f) {
-    return uint(materials[draw.materialIndex].alpha.z) == SL_ALPHA_BLEND ? f.material.alpha : 1.0;
+    return materials[draw.materialIndex].alphaMode == SL_ALPHA_BLEND ? f.material.alpha : 1.0;
 }
 
 // Unit direction towards light `index` (pointing *towards* the light, as the README's l).

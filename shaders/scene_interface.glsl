@@ -21,7 +21,10 @@ layout(set = 0, binding = SL_BINDING_MATERIALS, std430) readonly buffer Material
 // indexed through the material (a per-draw, dynamically uniform index). Elements the scene
 // does not use repeat element 0, so every element is valid.
 #ifdef SL_CONSTANT_TEXTURE_INDICES
-layout(set = 0, binding = SL_BINDING_TEXTURES) uniform sampler2D textures[SL_CONSTANT_INDEX_TEXTURES];
+// Devices that cannot index sampler arrays dynamically: the draw's material's own textures,
+// one element per slot (absent maps repeat a placeholder), indexed only by constants.
+layout(set = SL_SET_MATERIAL, binding = SL_BINDING_MATERIAL_TEXTURES) uniform sampler2D
+    slotTextures[SL_SLOT_COUNT];
 #else
 layout(constant_id = SL_SPEC_TEXTURE_CAPACITY) const uint kTextureCapacity = 1u;
 layout(set = 0, binding = SL_BINDING_TEXTURES) uniform sampler2D textures[kTextureCapacity];

@@ -22,6 +22,12 @@ using mat4 = glm::mat4;
 #define SL_BINDING_MATERIALS 2  // storage GpuMaterial[] (static)
 #define SL_BINDING_TEXTURES 3   // combined image sampler[texture capacity]: the scene's textures
 
+// ---- Scene pass, descriptor set 1: only on devices without dynamic indexing of sampler
+// arrays (shaders built with SL_CONSTANT_TEXTURE_INDICES), one set per material, bound per
+// draw, written at scene load.
+#define SL_SET_MATERIAL 1
+#define SL_BINDING_MATERIAL_TEXTURES 0  // combined image sampler[SL_SLOT_COUNT], one per slot
+
 // ---- Output pass, descriptor set 0 ------------------------------------------------------
 #define SL_BINDING_HDR_IMAGE 0  // combined image sampler: the linear HDR scene image
 
@@ -40,9 +46,8 @@ using mat4 = glm::mat4;
 // Size of the texture array: fixed per device (src/render/gpu_textures.cpp), every element
 // written, so the shaders index it with a dynamically uniform index and need no descriptor
 // indexing. Shaders built with SL_CONSTANT_TEXTURE_INDICES (for devices that cannot index
-// sampler arrays dynamically at all) have SL_CONSTANT_INDEX_TEXTURES elements instead.
+// sampler arrays dynamically at all) read each material's textures from set 1 instead.
 #define SL_SPEC_TEXTURE_CAPACITY 4
-#define SL_CONSTANT_INDEX_TEXTURES 16
 #define SL_SPEC_ENCODE_SRGB 0  // output pass: 1 when the target format is UNORM, not SRGB
 
 // Their values (SL_VIEW_*, SL_NDF_*, SL_MASKING_*, SL_DIFFUSE_*) are generated from the
@@ -98,12 +103,17 @@ struct GpuTextureSlot {
 };
 
 struct GpuMaterial {
-    vec4 diffuse;   // rgb: Kd (c_diff for Blinn-Phong, c_mat for PBR), a: opacity
-    vec4 specular;  // rgb: Ks (c_spec, Blinn-Phong only)
-    vec4 emissive;  // rgb: Ke (c_emit)
-    vec4 params;    // x: shininess alpha_p (MTL Pr), y: metalness M (MTL Pm),
-                    // z: roughness factor, w: normal scale
-    vec4 alpha;     // x: occlusion strength, y: alpha cutoff, z: SL_ALPHA_*, w: double-sided
+    vec4 diffuse;             // rgb: Kd (c_diff for Blinn-Phong, c_mat for PBR), a: opacity
+    vec4 specular;            // rgb: Ks (c_spec, Blinn-Phong only)
+    vec4 emissive;            // rgb: Ke (c_emit)
+    float shininess;          // alpha_p (MTL Pr) where there is no roughness map
+    float metalness;          // M (MTL Pm, glTF metallicFactor)
+    float roughnessFactor;    // multiplies the roughness map's channel
+    float normalScale;        // scales the normal map's x and y
+    float occlusionStrength;  // 0: the occlusion map has no effect, 1: its full effect
+    float alphaCutoff;        // SL_ALPHA_MASK: fragments of lower alpha are discarded
+    uint alphaMode;           // SL_ALPHA_*
+    uint doubleSided;         // 1: drawn without culling, the normal turned to the viewer
     GpuTextureSlot slots[SL_SLOT_COUNT];
 };
 

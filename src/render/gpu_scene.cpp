@@ -30,7 +30,7 @@ gpu::GpuTextureSlot toGpu(const TextureSlot& slot, const std::vector<std::uint32
     return out;
 }
 
-float alphaModeCode(AlphaMode mode) {
+std::uint32_t alphaModeCode(AlphaMode mode) {
     switch (mode) {
         case AlphaMode::Opaque:
             return SL_ALPHA_OPAQUE;
@@ -49,10 +49,14 @@ gpu::GpuMaterial toGpu(const Material& material, const std::vector<std::uint32_t
     out.diffuse = glm::vec4(material.diffuse, material.opacity);
     out.specular = glm::vec4(material.specular, 1.0f);
     out.emissive = glm::vec4(material.emissive, 1.0f);
-    out.params = glm::vec4(material.shininess, material.metalness, material.roughnessFactor,
-                           material.normalScale);
-    out.alpha = glm::vec4(material.occlusionStrength, material.alphaCutoff,
-                          alphaModeCode(material.alphaMode), material.doubleSided ? 1.0f : 0.0f);
+    out.shininess = material.shininess;
+    out.metalness = material.metalness;
+    out.roughnessFactor = material.roughnessFactor;
+    out.normalScale = material.normalScale;
+    out.occlusionStrength = material.occlusionStrength;
+    out.alphaCutoff = material.alphaCutoff;
+    out.alphaMode = alphaModeCode(material.alphaMode);
+    out.doubleSided = material.doubleSided ? 1u : 0u;
     const TextureSlot* slots[SL_SLOT_COUNT] = {};
     slots[SL_SLOT_BASE_COLOR] = &material.baseColor;
     slots[SL_SLOT_SPECULAR] = &material.specularMap;
@@ -80,6 +84,11 @@ GpuScene uploadScene(const vk::Context& context, const Scene& scene,
     for (const auto& material : scene.materials) {
         materials.push_back(toGpu(material, gpuScene.textures.textures));
         gpuScene.materialStates.push_back({material.alphaMode, material.doubleSided});
+        std::array<std::uint32_t, SL_SLOT_COUNT>& slotTextures =
+            gpuScene.materialTextures.emplace_back();
+        for (std::size_t slot = 0; slot < SL_SLOT_COUNT; ++slot) {
+            slotTextures[slot] = materials.back().slots[slot].info.x;
+        }
     }
     const VkDeviceSize vertexBytes = scene.vertices.size() * sizeof(Vertex);
     const VkDeviceSize indexBytes = scene.indices.size() * sizeof(std::uint32_t);

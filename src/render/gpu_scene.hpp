@@ -1,5 +1,7 @@
 #pragma once
 
+#include <array>
+#include <cstdint>
 #include <vector>
 
 #include "shared/gpu_types.h"
@@ -28,6 +30,9 @@ struct GpuScene {
         bool doubleSided = true;
     };
     std::vector<DrawState> materialStates;
+    // Each material's texture-array element per slot (SL_NO_TEXTURE: absent), for the
+    // per-material sets of devices without dynamic indexing (scene_descriptors.hpp).
+    std::vector<std::array<std::uint32_t, SL_SLOT_COUNT>> materialTextures;
     GpuTextures textures;
 };
 

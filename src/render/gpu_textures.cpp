@@ -139,8 +139,8 @@ vk::Unique<VkSampler> createSampler(const vk::Context& context, const SamplerSet
     const bool linear = settings.magFilter == TextureFilter::Linear &&
                         settings.minFilter == TextureFilter::Linear &&
                         settings.mipFilter == TextureFilter::Linear && settings.mipmaps;
-    // Not on CPU implementations: lavapipe's anisotropic filter walks its probes per pixel
-    // and makes each sample about 50 times dearer (docs/PERFORMANCE.md).
+    // Not on CPU implementations: with lavapipe's anisotropic filter a 512x512 render of one
+    // textured quad took 70 s instead of 5 (README, "Textures").
     if (linear && context.info().samplerAnisotropy &&
         context.info().type != VK_PHYSICAL_DEVICE_TYPE_CPU) {
         info.anisotropyEnable = VK_TRUE;
@@ -261,14 +261,19 @@ TextureCapacity textureCapacity(const vk::Context& context) {
     const std::uint32_t resources = limits.maxPerStageResources > kOtherStageResources
                                         ? limits.maxPerStageResources - kOtherStageResources
                                         : 1;
+    if (!capacity.dynamicIndexing) {
+        // Each material's set holds its SL_SLOT_COUNT textures (every device allows 16
+        // samplers per stage), however many the scene has.
+        capacity.textures = 1;
+        capacity.sceneTextures = kMaxTextureCapacity;
+        return capacity;
+    }
     // Combined image samplers count against both the sampler and the sampled-image limits.
-    // Every device allows 16 samplers per stage, so the constant-index variant always fits.
-    const std::uint32_t most =
-        capacity.dynamicIndexing ? kMaxTextureCapacity : std::uint32_t(SL_CONSTANT_INDEX_TEXTURES);
     capacity.textures = std::max(
-        1u, std::min({most, limits.maxPerStageDescriptorSampledImages,
+        1u, std::min({kMaxTextureCapacity, limits.maxPerStageDescriptorSampledImages,
                       limits.maxPerStageDescriptorSamplers, limits.maxDescriptorSetSampledImages,
                       limits.maxDescriptorSetSamplers, resources}));
+    capacity.sceneTextures = capacity.textures;
     return capacity;
 }
 
@@ -348,10 +353,10 @@ GpuTextures uploadTextures(const vk::Context& context, const Scene& scene,
     if (result.elements.empty()) {
         result.elements.push_back({0, 0});
     }
-    if (result.elements.size() > capacity.textures) {
+    if (result.elements.size() > capacity.sceneTextures) {
         throw UserError(scene.name + ": " + std::to_string(result.elements.size()) +
                         " distinct textures; this device binds at most " +
-                        std::to_string(capacity.textures));
+                        std::to_string(capacity.sceneTextures));
     }
 
     VkDeviceSize stagingBytes = 0;

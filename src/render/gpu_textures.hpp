@@ -17,10 +17,12 @@ class Context;
 // The array has this fixed size (the shaders get it as a specialization constant) and every
 // element is written, so indexing it with the per-draw index needs only the core
 // shaderSampledImageArrayDynamicIndexing feature, not descriptor indexing. Devices without
-// that feature (lavapipe of Mesa 22) get shaders that select the texture by a switch over
-// constant indices, and SL_CONSTANT_INDEX_TEXTURES textures.
+// that feature (lavapipe of Mesa 22) get shaders built with SL_CONSTANT_TEXTURE_INDICES,
+// which read each material's textures from its own set (one element per slot, bound per
+// draw); their array in set 0 has one element, which nothing reads.
 struct TextureCapacity {
-    std::uint32_t textures = 1;
+    std::uint32_t textures = 1;       // elements of the array in set 0
+    std::uint32_t sceneTextures = 1;  // distinct (image, sampler) pairs a scene may have
     bool dynamicIndexing = false;
 };
 TextureCapacity textureCapacity(const vk::Context& context);

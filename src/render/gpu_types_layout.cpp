@@ -27,8 +27,14 @@ static_assert(sizeof(GpuLight) == 32);  // std430 array stride of the struct
 static_assert(offsetof(GpuMaterial, diffuse) == 0);
 static_assert(offsetof(GpuMaterial, specular) == 16);
 static_assert(offsetof(GpuMaterial, emissive) == 32);
-static_assert(offsetof(GpuMaterial, params) == 48);
-static_assert(offsetof(GpuMaterial, alpha) == 64);
+static_assert(offsetof(GpuMaterial, shininess) == 48);
+static_assert(offsetof(GpuMaterial, metalness) == 52);
+static_assert(offsetof(GpuMaterial, roughnessFactor) == 56);
+static_assert(offsetof(GpuMaterial, normalScale) == 60);
+static_assert(offsetof(GpuMaterial, occlusionStrength) == 64);
+static_assert(offsetof(GpuMaterial, alphaCutoff) == 68);
+static_assert(offsetof(GpuMaterial, alphaMode) == 72);
+static_assert(offsetof(GpuMaterial, doubleSided) == 76);
 static_assert(offsetof(GpuMaterial, slots) == 80);
 static_assert(sizeof(GpuTextureSlot) == 48);
 static_assert(offsetof(GpuTextureSlot, u) == 16);

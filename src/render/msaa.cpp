@@ -12,7 +12,8 @@ VkSampleCountFlags attachmentSampleCounts(VkPhysicalDevice device, VkFormat form
     VkImageFormatProperties properties{};
     const VkResult result = vkGetPhysicalDeviceImageFormatProperties(
         device, format, VK_IMAGE_TYPE_2D, VK_IMAGE_TILING_OPTIMAL, usage, 0, &properties);
-    return result == VK_SUCCESS ? properties.sampleCounts : VK_SAMPLE_COUNT_1_BIT;
+    return result == VK_SUCCESS ? properties.sampleCounts
+                                : VkSampleCountFlags(VK_SAMPLE_COUNT_1_BIT);
 }
 
 }  // namespace

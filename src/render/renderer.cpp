@@ -93,6 +93,9 @@ Renderer::Renderer(const vk::Context& context, const Scene& scene, VkFormat outp
 
     createLayouts();
     createFrameSlots();
+    if (!textureCapacity_.dynamicIndexing) {
+        materialSets_ = createMaterialSets(context_, materialSetLayout_, scene_);
+    }
 
     createOutputPipeline();
     createLightMarkerPipeline();
@@ -144,14 +147,18 @@ void Renderer::createLayouts() {
     const VkDevice device = context_.device();
     // Set 0 of the scene pass: see sceneBindings() for what each binding holds and why.
     sceneSetLayout_ = createSceneSetLayout(context_, sceneBindings_);
-    const VkDescriptorSetLayout sceneSet = sceneSetLayout_;
+    std::vector<VkDescriptorSetLayout> sceneSets = {sceneSetLayout_};
+    if (!textureCapacity_.dynamicIndexing) {
+        materialSetLayout_ = createMaterialSetLayout(context_);
+        sceneSets.push_back(materialSetLayout_);
+    }
 
     // The material index changes per draw: a push constant, so no descriptor changes.
     const VkPushConstantRange drawConstants{VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                                             sizeof(gpu::DrawConstants)};
     VkPipelineLayoutCreateInfo sceneLayoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-    sceneLayoutInfo.setLayoutCount = 1;
-    sceneLayoutInfo.pSetLayouts = &sceneSet;
+    sceneLayoutInfo.setLayoutCount = u32(sceneSets.size());
+    sceneLayoutInfo.pSetLayouts = sceneSets.data();
     sceneLayoutInfo.pushConstantRangeCount = 1;
     sceneLayoutInfo.pPushConstantRanges = &drawConstants;
     VkPipelineLayout sceneLayout = VK_NULL_HANDLE;
@@ -234,6 +241,9 @@ void Renderer::setScene(const Scene& scene) {
     for (FrameSlot& slot : slots_) {
         writeSceneSet(context_.device(), slot.set, sceneBindings_, sceneResources(slot),
                       SceneSetWrite::PerSceneOnly);
+    }
+    if (!textureCapacity_.dynamicIndexing) {
+        materialSets_ = createMaterialSets(context_, materialSetLayout_, scene_);
     }
 }
 
@@ -433,8 +443,16 @@ void Renderer::sortDraws(const glm::vec3& camera) {
 }
 
 void Renderer::recordDraws(VkCommandBuffer commands, std::size_t begin, std::size_t end) const {
+    std::uint32_t boundMaterial = ~0u;
     for (std::size_t i = begin; i < end; ++i) {
         const DrawRange& draw = scene_.draws[drawOrder_[i]];
+        if (!materialSets_.sets.empty() && draw.materialIndex != boundMaterial) {
+            // Devices without dynamic indexing: the material's own textures.
+            vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, scenePipelineLayout_,
+                                    SL_SET_MATERIAL, 1, &materialSets_.sets[draw.materialIndex], 0,
+                                    nullptr);
+            boundMaterial = draw.materialIndex;
+        }
         // Single-sided materials cull their back faces (counter-clockwise is front).
         vkCmdSetCullMode(commands, scene_.materialStates[draw.materialIndex].doubleSided
                                        ? VK_CULL_MODE_NONE

@@ -126,6 +126,9 @@ class Renderer {
     GpuTimer timer_;
     vk::Unique<VkPipelineCache> pipelineCache_;
     vk::Unique<VkDescriptorSetLayout> sceneSetLayout_;
+    // Set 1, only on devices without dynamic indexing of sampler arrays (TextureCapacity).
+    vk::Unique<VkDescriptorSetLayout> materialSetLayout_;
+    MaterialSets materialSets_;
     vk::Unique<VkPipelineLayout> scenePipelineLayout_;
     vk::Unique<VkDescriptorSetLayout> outputSetLayout_;
     vk::Unique<VkPipelineLayout> outputPipelineLayout_;

@@ -97,4 +97,63 @@ void writeSceneSet(VkDevice device, VkDescriptorSet set, const std::vector<Scene
     vkUpdateDescriptorSets(device, std::uint32_t(writes.size()), writes.data(), 0, nullptr);
 }
 
+vk::Unique<VkDescriptorSetLayout> createMaterialSetLayout(const vk::Context& context) {
+    const VkDescriptorSetLayoutBinding binding{
+        SL_BINDING_MATERIAL_TEXTURES, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, SL_SLOT_COUNT,
+        VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
+    VkDescriptorSetLayoutCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+    info.bindingCount = 1;
+    info.pBindings = &binding;
+    VkDescriptorSetLayout layout = VK_NULL_HANDLE;
+    VK_CHECK(vkCreateDescriptorSetLayout(context.device(), &info, nullptr, &layout));
+    context.setName(layout, "material set layout");
+    return {context.device(), layout};
+}
+
+MaterialSets createMaterialSets(const vk::Context& context, VkDescriptorSetLayout layout,
+                                const GpuScene& scene) {
+    const VkDevice device = context.device();
+    const auto count = std::uint32_t(scene.materialTextures.size());
+    MaterialSets result;
+    const VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                                    count * SL_SLOT_COUNT};
+    VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+    poolInfo.maxSets = count;
+    poolInfo.poolSizeCount = 1;
+    poolInfo.pPoolSizes = &size;
+    VkDescriptorPool pool = VK_NULL_HANDLE;
+    VK_CHECK(vkCreateDescriptorPool(device, &poolInfo, nullptr, &pool));
+    result.pool = {device, pool};
+    context.setName(pool, "material descriptor pool");
+
+    const std::vector<VkDescriptorSetLayout> layouts(count, layout);
+    result.sets.resize(count);
+    VkDescriptorSetAllocateInfo allocateInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+    allocateInfo.descriptorPool = pool;
+    allocateInfo.descriptorSetCount = count;
+    allocateInfo.pSetLayouts = layouts.data();
+    VK_CHECK(vkAllocateDescriptorSets(device, &allocateInfo, result.sets.data()));
+
+    const GpuTextures& textures = scene.textures;
+    std::vector<VkDescriptorImageInfo> infos(std::size_t(count) * SL_SLOT_COUNT);
+    std::vector<VkWriteDescriptorSet> writes(count, {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET});
+    for (std::uint32_t m = 0; m < count; ++m) {
+        for (std::uint32_t slot = 0; slot < SL_SLOT_COUNT; ++slot) {
+            const std::uint32_t index = scene.materialTextures[m][slot];
+            const GpuTextureRef& element =
+                textures.elements[index < textures.elements.size() ? index : 0];
+            infos[m * SL_SLOT_COUNT + slot] = {textures.samplers[element.sampler],
+                                               textures.images[element.image].view,
+                                               VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+        }
+        writes[m].dstSet = result.sets[m];
+        writes[m].dstBinding = SL_BINDING_MATERIAL_TEXTURES;
+        writes[m].descriptorCount = SL_SLOT_COUNT;
+        writes[m].descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+        writes[m].pImageInfo = &infos[m * SL_SLOT_COUNT];
+    }
+    vkUpdateDescriptorSets(device, count, writes.data(), 0, nullptr);
+    return result;
+}
+
 }  // namespace shadelab

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "render/gpu_scene.hpp"
 #include "render/gpu_textures.hpp"
 #include "vk/handles.hpp"
 
@@ -50,5 +51,18 @@ enum class SceneSetWrite { All, PerSceneOnly };
 // One vkUpdateDescriptorSets call for the bindings `which` selects. Never called per frame.
 void writeSceneSet(VkDevice device, VkDescriptorSet set, const std::vector<SceneBinding>& bindings,
                    const SceneSetResources& resources, SceneSetWrite which);
+
+// Set 1 of the scene pass on devices without dynamic indexing of sampler arrays: one set per
+// material with its SL_SLOT_COUNT slot textures (absent maps get the scene's first texture,
+// which nothing samples), bound per draw. Allocated and written once per scene load.
+vk::Unique<VkDescriptorSetLayout> createMaterialSetLayout(const vk::Context& context);
+
+struct MaterialSets {
+    vk::Unique<VkDescriptorPool> pool;
+    std::vector<VkDescriptorSet> sets;  // per material
+};
+
+MaterialSets createMaterialSets(const vk::Context& context, VkDescriptorSetLayout layout,
+                                const GpuScene& scene);
 
 }  // namespace shadelab

@@ -477,8 +477,8 @@ void MeshCache::store(const std::filesystem::path& objPath, std::uint64_t objHas
         out.write(scene.vertices.data(), scene.vertices.size() * sizeof(Vertex));
         out.write(scene.indices.data(), scene.indices.size() * sizeof(std::uint32_t));
         out.commit();
-    } catch (const UserError& error) {
-        throw UserError("mesh cache " + std::string(error.what()));
+    } catch (const UserError& failure) {
+        throw UserError("mesh cache " + std::string(failure.what()));
     }
 }
 

@@ -78,7 +78,7 @@ class Package(unittest.TestCase):
                    and os.path.basename(name) not in (".gitignore", ".gitattributes", ".gitmodules")}
         self.assertEqual(names, tracked)
 
-    def test_unpacked_archive_builds_and_passes_the_whole_suite(self):
+    def test_unpacked_archive_builds_passes_and_renders(self):
         unpacked = tempfile.TemporaryDirectory(prefix="shadelab-unpacked-")
         self.addCleanup(unpacked.cleanup)
         with tarfile.open(self.archive) as tar:

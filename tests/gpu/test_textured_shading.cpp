@@ -5,6 +5,7 @@
 // materials.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -210,6 +211,60 @@ TEST_F(TexturedShading, UvViewIsTheInterpolatedTextureCoordinate) {
 // Linear (UNORM) texels arrive exactly; sRGB-encoded ones through the device's decoder,
 // whose precision Vulkan leaves to the implementation: lavapipe's is off by up to about 1%
 // for dark values, hence its own bound.
+// More textures than the 16 samplers per stage every device allows: 40 quads, each with a
+// material of its own whose base colour is a 1x1 texture of its own colour. On devices
+// without dynamic indexing each material's textures come from its own descriptor set; on
+// the others from the scene's array. Either way every quad shows exactly its texel.
+TEST_F(TexturedShading, EveryOneOfManyTexturesIsSampledByItsOwnMaterial) {
+    constexpr int kColumns = 8;
+    constexpr int kRows = 5;
+    Scene scene;
+    scene.name = "many textures";
+    std::vector<glm::dvec3> expected;
+    for (int i = 0; i < kColumns * kRows; ++i) {
+        const glm::u8vec4 texel(std::uint8_t(20 + 5 * i), std::uint8_t(240 - 4 * i),
+                                std::uint8_t(i % 2 == 0 ? 60 + 3 * i : 200 - 2 * i), 255);
+        expected.push_back(glm::dvec3(texel) / 255.0);
+        Material material;
+        material.name = "texture " + std::to_string(i);
+        material.diffuse = {1.0f, 1.0f, 1.0f};
+        material.baseColor.texture =
+            addTexture(scene, makeImage(1, 1, {texel}, material.name), false, nearestSampler());
+        scene.materials.push_back(material);
+        const float x = -1.2f + 0.3f * float(i % kColumns);
+        const float y = -0.75f + 0.3f * float(i / kColumns);
+        Quad quad;
+        quad.min = {x + 0.02f, y + 0.02f};
+        quad.max = {x + 0.28f, y + 0.28f};
+        quad.material = std::uint32_t(i);
+        addQuad(scene, quad);
+    }
+    build(scene);
+    const FrameImages shown = render(ShadingModel::BlinnPhong, View::BaseColor);
+    std::vector<int> pixelsOf(expected.size(), 0);
+    int unexpected = 0;
+    for (std::uint32_t y = 0; y < kHeight; ++y) {
+        for (std::uint32_t x = 0; x < kWidth; ++x) {
+            if (!covered(shown, x, y)) {
+                continue;
+            }
+            const glm::dvec3 got = rgb(shown, x, y);
+            const auto match = std::find_if(expected.begin(), expected.end(), [&](auto& colour) {
+                return glm::length(got - colour) < 1e-5;
+            });
+            if (match == expected.end()) {
+                ++unexpected;
+            } else {
+                ++pixelsOf[std::size_t(match - expected.begin())];
+            }
+        }
+    }
+    EXPECT_EQ(unexpected, 0);
+    for (std::size_t i = 0; i < expected.size(); ++i) {
+        EXPECT_GT(pixelsOf[i], 20) << "texture " << i;
+    }
+}
+
 TEST_F(TexturedShading, BaseColorViewIsFactorTimesTheTexelTheReferenceLooksUp) {
     for (const bool srgb : {false, true}) {
         SCOPED_TRACE(srgb ? "sRGB texture" : "linear texture");

@@ -154,11 +154,14 @@ TEST(GpuLayout, GlslStorageStructsMatchTheCppStructs) {
     const auto material = layout.blockMemberStruct(0, SL_BINDING_MATERIALS, true);
     ASSERT_TRUE(material) << "no GpuMaterial[] at binding " << SL_BINDING_MATERIALS;
     EXPECT_EQ(layout.lastStride(), sizeof(GpuMaterial));
-    EXPECT_EQ(
-        layout.offsets(*material),
-        (std::vector<std::uint32_t>{offsetof(GpuMaterial, diffuse), offsetof(GpuMaterial, specular),
-                                    offsetof(GpuMaterial, emissive), offsetof(GpuMaterial, params),
-                                    offsetof(GpuMaterial, alpha), offsetof(GpuMaterial, slots)}));
+    EXPECT_EQ(layout.offsets(*material),
+              (std::vector<std::uint32_t>{
+                  offsetof(GpuMaterial, diffuse), offsetof(GpuMaterial, specular),
+                  offsetof(GpuMaterial, emissive), offsetof(GpuMaterial, shininess),
+                  offsetof(GpuMaterial, metalness), offsetof(GpuMaterial, roughnessFactor),
+                  offsetof(GpuMaterial, normalScale), offsetof(GpuMaterial, occlusionStrength),
+                  offsetof(GpuMaterial, alphaCutoff), offsetof(GpuMaterial, alphaMode),
+                  offsetof(GpuMaterial, doubleSided), offsetof(GpuMaterial, slots)}));
     EXPECT_EQ(sizeof(GpuTextureSlot), 48u);
     EXPECT_EQ(sizeof(GpuMaterial), 80u + 48u * SL_SLOT_COUNT);
 }
