@@ -66,7 +66,8 @@ if generating then
     end
     if os.istarget("linux") and os.ishost("linux") then
         local debian = { { "glfw", "libglfw3-dev" }, { "tinyobjloader", "libtinyobjloader-dev" },
-                         { "meshoptimizer", "libmeshoptimizer-dev" }, { "stb", "libstb-dev" } }
+                         { "meshoptimizer", "libmeshoptimizer-dev" }, { "stb", "libstb-dev" },
+                         { "tinyexr", "libtinyexr-dev" } }
         for _, dependency in ipairs(debian) do
             if not os.findlib(dependency[1]) then
                 error(("shadelab: lib%s not found; apt-get install %s"):format(table.unpack(dependency)), 0)
@@ -131,24 +132,24 @@ workspace "shadelab"
 local function link_shadelab_core()
     links { "shadelab_core", "imgui_backends", "volk" }
     filter "system:not windows"
-        links { "imgui", "glfw", "tinyobjloader", "meshoptimizer", "stb", "dl", "pthread" }
+        links { "imgui", "glfw", "tinyobjloader", "meshoptimizer", "tinyexr", "stb", "dl", "pthread" }
     filter "system:windows"
-        links { "imgui", "glfw3", "tinyobjloader", "meshoptimizer" }
+        links { "imgui", "glfw3", "tinyobjloader", "meshoptimizer", "tinyexr" }
     filter {}
 end
 
 -- The sources shadelab_core includes or compiles that the build generates, in a project of its
 -- own that is finished before shadelab_core starts (make -j included): git_commit.cpp, and every
--- shaders/*.vert and *.frag compiled to a C initializer list with CMake's glslc flags
+-- shaders/*.vert, *.frag and *.comp compiled to a C initializer list with CMake's glslc flags
 -- (cmake/Shaders.cmake). The depfile is written as CMake's is, but premake's generators do not
 -- read depfiles: every shader lists every included file as an input instead.
 project "generated"
     kind "Utility"
     location "build/premake"
     prebuildcommands { '"' .. _PREMAKE_COMMAND .. '" --file="' .. _MAIN_SCRIPT .. '" shadelab-git-commit' }
-    files { "shaders/*.vert", "shaders/*.frag" }
+    files { "shaders/*.vert", "shaders/*.frag", "shaders/*.comp" }
 
-    filter "files:**.vert or **.frag"
+    filter "files:**.vert or **.frag or **.comp"
         buildmessage "glslc %{file.name}"
         buildcommands {
             '{MKDIR} "' .. generated .. '"',

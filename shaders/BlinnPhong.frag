@@ -4,6 +4,7 @@
 //       + sum over lights (c_diff / pi + (alpha_p + 2) / 8 (n.h)+^alpha_p c_spec) (n.l)+ c_light
 #include "fragment_common.glsl"
 #include "brdf.glsl"
+#include "environment.glsl"
 
 // Light i's contribution to L_o, split into the parts the debug views show.
 struct LightTerms {
@@ -34,7 +35,10 @@ void main() {
     }
     GpuMaterial m = materials[draw.materialIndex];
     vec3 emissive = m.emissive.rgb;
-    vec3 ambient = frame.ambient.rgb * m.diffuse.rgb;
+    // c_ambient c_diff, or the environment's light when one is set.
+    vec3 ambient = environmentLit() ? environmentBlinnPhong(s.n, s.v, m.diffuse.rgb,
+                                                            m.specular.rgb, m.params.x)
+                                    : frame.ambient.rgb * m.diffuse.rgb;
     uint lightCount = frame.lightInfo.x;
 
     if (kView == SL_VIEW_FINAL) {

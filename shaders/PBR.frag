@@ -7,6 +7,7 @@
 // compiled with only its own terms and no fragment branches on the choice.
 #include "fragment_common.glsl"
 #include "brdf.glsl"
+#include "environment.glsl"
 
 layout(constant_id = SL_SPEC_NDF) const uint kNdf = SL_NDF_BLINN_PHONG;
 layout(constant_id = SL_SPEC_MASKING) const uint kMasking = SL_MASKING_COOK_TORRANCE;
@@ -84,7 +85,10 @@ void main() {
     }
     GpuMaterial m = materials[draw.materialIndex];
     vec3 emissive = m.emissive.rgb;
-    vec3 ambient = frame.ambient.rgb * m.diffuse.rgb;  // L_ambient = c_ambient c_mat
+    // L_ambient = c_ambient c_mat, or the environment's light when one is set.
+    vec3 ambient = environmentLit() ? environmentPbr(s.n, s.v, m.diffuse.rgb, m.params.y,
+                                                     m.params.x, kNdf, kMasking, kDiffuse)
+                                    : frame.ambient.rgb * m.diffuse.rgb;
     uint lightCount = frame.lightInfo.x;
 
     if (kView == SL_VIEW_FINAL) {

@@ -28,6 +28,18 @@ const std::uint32_t kLightMarkerVert[] =
 const std::uint32_t kLightMarkerFrag[] =
 #include "light_marker.frag.spv.inc"
     ;
+const std::uint32_t kSkyboxFrag[] =
+#include "skybox.frag.spv.inc"
+    ;
+const std::uint32_t kEnvironmentPrefilterComp[] =
+#include "environment_prefilter.comp.spv.inc"
+    ;
+const std::uint32_t kEnvironmentIrradianceComp[] =
+#include "environment_irradiance.comp.spv.inc"
+    ;
+const std::uint32_t kAlbedoLutComp[] =
+#include "albedo_lut.comp.spv.inc"
+    ;
 }  // namespace
 
 std::span<const std::uint32_t> blinnPhongVert() {
@@ -53,6 +65,19 @@ std::span<const std::uint32_t> lightMarkerVert() {
 }
 std::span<const std::uint32_t> lightMarkerFrag() {
     return kLightMarkerFrag;
+}
+
+std::span<const std::uint32_t> skyboxFrag() {
+    return kSkyboxFrag;
+}
+std::span<const std::uint32_t> environmentPrefilterComp() {
+    return kEnvironmentPrefilterComp;
+}
+std::span<const std::uint32_t> environmentIrradianceComp() {
+    return kEnvironmentIrradianceComp;
+}
+std::span<const std::uint32_t> albedoLutComp() {
+    return kAlbedoLutComp;
 }
 
 }  // namespace shadelab::shaders

@@ -14,5 +14,9 @@ std::span<const std::uint32_t> fullscreenVert();
 std::span<const std::uint32_t> outputFrag();
 std::span<const std::uint32_t> lightMarkerVert();
 std::span<const std::uint32_t> lightMarkerFrag();
+std::span<const std::uint32_t> skyboxFrag();
+std::span<const std::uint32_t> environmentPrefilterComp();
+std::span<const std::uint32_t> environmentIrradianceComp();
+std::span<const std::uint32_t> albedoLutComp();
 
 }  // namespace shadelab::shaders

@@ -20,7 +20,7 @@ if(SHADELAB_DEFAULT_VALIDATION)
 endif()
 target_link_libraries(shadelab_core PUBLIC
     shadelab_shaders volk glm::glm glfw tinyobjloader::tinyobjloader
-    meshoptimizer::meshoptimizer PkgConfig::STB imgui_backends cli11 Threads::Threads)
+    meshoptimizer::meshoptimizer tinyexr::tinyexr PkgConfig::STB imgui_backends cli11 Threads::Threads)
 
 add_executable(shadelab main.cpp)
 target_link_libraries(shadelab PRIVATE shadelab_core)

@@ -10,7 +10,7 @@ SHADELAB_PACKAGES=(
     libvulkan-dev libvulkan-volk-dev vulkan-validationlayers mesa-vulkan-drivers vulkan-tools
     glslc spirv-tools
     libglfw3-dev libglm-dev libtinyobjloader-dev libstb-dev libimgui-dev
-    libmeshoptimizer-dev libcli11-dev libgtest-dev
+    libmeshoptimizer-dev libcli11-dev libgtest-dev libtinyexr-dev
     xvfb xauth xdotool x11-utils
     clang clang-format clang-tidy libclang-rt-14-dev
     python3

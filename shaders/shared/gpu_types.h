@@ -20,6 +20,16 @@ using mat4 = glm::mat4;
 #define SL_BINDING_FRAME 0      // uniform FrameUniforms (per frame in flight)
 #define SL_BINDING_LIGHTS 1     // storage GpuLight[] (per frame in flight)
 #define SL_BINDING_MATERIALS 2  // storage GpuMaterial[] (static)
+// Image-based lighting (written when the environment changes, never per frame):
+#define SL_BINDING_ENVIRONMENT 3  // sampler2D: equirectangular radiance, full mip chain
+#define SL_BINDING_IRRADIANCE 4   // sampler2D: cosine-weighted mean radiance around n
+#define SL_BINDING_PREFILTERED 5  // sampler2D[SL_NDF_COUNT]: prefiltered radiance per NDF
+#define SL_BINDING_ALBEDO_LUT 6   // sampler2DArray: directional-albedo tables
+
+// ---- Environment precomputation (compute shaders), descriptor set 0 ----------------------
+#define SL_BINDING_PRECOMPUTE_SOURCE 0  // sampler2D: the environment (prefilter, irradiance)
+#define SL_BINDING_PRECOMPUTE_OUTPUT 1  // storage image2D / image2DArray: what is computed
+#define SL_PRECOMPUTE_GROUP_SIZE 8      // local size in x and y
 
 // ---- Output pass, descriptor set 0 ------------------------------------------------------
 #define SL_BINDING_HDR_IMAGE 0  // combined image sampler: the linear HDR scene image
@@ -43,6 +53,23 @@ using mat4 = glm::mat4;
 #define SL_MASKING_SCHLICK_GGX 2
 #define SL_DIFFUSE_LAMBERT 0
 #define SL_DIFFUSE_BURLEY 1
+#define SL_NDF_COUNT 3
+#define SL_MASKING_COUNT 3
+#define SL_DIFFUSE_COUNT 2
+
+// ---- Image-based lighting tables ----------------------------------------------------------
+// Prefiltered radiance: mip level i of SL_PREFILTER_LEVELS holds roughness a = (i / (L - 1))^2,
+// so a fragment reads level sqrt(a) (L - 1). Level 0 is SL_PREFILTER_WIDTH wide.
+#define SL_PREFILTER_LEVELS 6
+#define SL_PREFILTER_WIDTH 256
+#define SL_IRRADIANCE_WIDTH 64
+// Directional-albedo tables: SL_ALBEDO_LUT_SIZE^2 texels over (n.v, a), texel i at
+// i / (size - 1). Layer 0: the Blinn-Phong model's lobe; then one layer per PBR term choice.
+#define SL_ALBEDO_LUT_SIZE 64
+#define SL_ALBEDO_LUT_LAYER_BLINN_PHONG 0
+#define SL_ALBEDO_LUT_LAYERS (1 + SL_NDF_COUNT * SL_MASKING_COUNT * SL_DIFFUSE_COUNT)
+#define SL_ALBEDO_LUT_LAYER(ndf, masking, diffuse) \
+    (1 + ((ndf)*SL_MASKING_COUNT + (masking)) * SL_DIFFUSE_COUNT + (diffuse))
 
 // ---- Views: what the scene pass writes (SL_SPEC_VIEW) -------------------------------------
 // Vector views write raw world-space components (red = x); term views write the term's
@@ -72,11 +99,15 @@ using mat4 = glm::mat4;
 #define SL_MAX_LIGHTS 1024
 
 struct FrameUniforms {
-    mat4 viewProjection;  // world -> clip; shading happens in world space
-    vec4 cameraPosition;  // xyz: camera position in world space
-    vec4 ambient;         // rgb: scene ambient light c_ambient
-    uvec4 lightInfo;      // x: number of active lights (<= SL_MAX_LIGHTS)
-    vec4 viewport;        // xy: target size in pixels, zw: its reciprocal
+    mat4 viewProjection;         // world -> clip; shading happens in world space
+    vec4 cameraPosition;         // xyz: camera position in world space
+    vec4 ambient;                // rgb: scene ambient light c_ambient
+    uvec4 lightInfo;             // x: number of active lights (<= SL_MAX_LIGHTS)
+    vec4 viewport;               // xy: target size in pixels, zw: its reciprocal
+    mat4 inverseViewProjection;  // clip -> world, for the skybox's view rays
+    // x: 1 when an environment replaces the ambient term, y: its intensity,
+    // z, w: cos and sin of its rotation about +Y
+    vec4 environment;
 };
 
 struct GpuLight {
@@ -93,6 +124,12 @@ struct GpuMaterial {
 
 struct DrawConstants {
     uint materialIndex;
+};
+
+// Environment precomputation push constants (one struct for the three compute shaders).
+struct PrecomputeConstants {
+    uvec4 size;   // xy: output size in texels, z: sample count, w: source mip level
+    vec4 params;  // x: roughness a, y: log2 of the source's texel solid angle at level 0
 };
 
 // Output pass push constants.

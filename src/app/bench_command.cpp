@@ -117,6 +117,28 @@ void bench(const BenchCommand& command, const std::shared_ptr<vk::ValidationLog>
     const float aspect = float(extent.width) / float(extent.height);
 
     using Clock = std::chrono::steady_clock;
+    // The environment's precomputation, timed step by step before the measured frames.
+    std::string environmentLine;
+    if (session.environment().kind != EnvironmentKind::None) {
+        const auto buildStart = Clock::now();
+        const EnvironmentMap map = buildEnvironmentMap(session.environment());
+        const double buildMs =
+            std::chrono::duration<double, std::milli>(Clock::now() - buildStart).count();
+        EnvironmentResources& environment = headless.renderer().environment();
+        headless.renderer().setEnvironment(map);
+        const ShadingConfig& shading = session.shading();
+        const Ndf ndf = shading.model == ShadingModel::BlinnPhong
+                            ? Ndf::BlinnPhong
+                            : effectiveTerms(shading.model, shading.terms).ndf;
+        const double prefilterMs = environment.prefilter(ndf);
+        const double tableMs = environment.computeAlbedoTable(shading.model, shading.terms);
+        char line[256];
+        std::snprintf(line, sizeof(line),
+                      "environment: map %.1f ms, upload + irradiance %.1f ms, prefilter %.1f ms, "
+                      "albedo table %.1f ms",
+                      buildMs, environment.lastUploadMilliseconds(), prefilterMs, tableMs);
+        environmentLine = line;
+    }
     const int total = command.warmup + command.frames;
     std::vector<double> gpuScene, gpuOutput, gpuFrame, cpuRecord, intervals;
     std::vector<Clock::time_point> starts;
@@ -179,6 +201,9 @@ void bench(const BenchCommand& command, const std::shared_ptr<vk::ValidationLog>
         printRow("GPU frame ms", results.gpuFrame);
     } else {
         std::printf("  GPU times: not available (the queue has no timestamp support)\n");
+    }
+    if (!environmentLine.empty()) {
+        std::printf("%s\n", environmentLine.c_str());
     }
     printRow("CPU record ms", results.cpuRecord);
     printRow("frame interval ms", results.frameInterval);

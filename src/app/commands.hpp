@@ -10,6 +10,7 @@
 #include "cli/value_parsers.hpp"
 #include "render/frame_input.hpp"
 #include "render/shading_config.hpp"
+#include "scene/environment.hpp"
 #include "scene/scene.hpp"
 
 namespace shadelab {
@@ -39,6 +40,7 @@ struct SceneOptions {
     bool lightMarkers = false;              // draw a dot at each active light
     HdrPrecision hdrPrecision = HdrPrecision::Float32;  // --hdr-format
     glm::vec3 background{0.015f, 0.015f, 0.02f};
+    EnvironmentSettings environment;  // --environment and its options
 };
 
 struct ViewCommand {

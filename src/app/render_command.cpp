@@ -30,6 +30,9 @@ void render(const RenderCommand& command, const std::shared_ptr<vk::ValidationLo
     Session session(command.scene);
     const VkExtent2D extent{command.size.width, command.size.height};
     HeadlessRenderer renderer(context, session.scene(), extent, command.scene.hdrPrecision);
+    if (session.environment().kind != EnvironmentKind::None) {
+        renderer.renderer().setEnvironment(buildEnvironmentMap(session.environment()));
+    }
     // Frame i shows animation time T (i + 1) / N; the last frame is exactly T, so the image
     // does not depend on how many frames led up to it.
     const SceneOptions& options = command.scene;

@@ -34,6 +34,7 @@ Session::Session(const SceneOptions& options)
       lightMarkers_(options.lightMarkers),
       ambient_(options.ambient),
       background_(options.background) {
+    environment_ = options.environment;
     for (const auto& warning : scene_.warnings) {
         std::fprintf(stderr, "shadelab: warning: %s\n", printableLine(warning).c_str());
     }
@@ -99,6 +100,10 @@ FrameInput Session::frameInput(float aspect) const {
     input.splitPosition = splitPosition_;
     input.background = background_;
     input.lightMarkers = lightMarkers_;
+    input.environmentLit = environment_.kind != EnvironmentKind::None;
+    input.environmentIntensity = environment_.intensity;
+    input.environmentRotationDegrees = environment_.rotationDegrees;
+    input.skybox = environment_.skybox;
     return input;
 }
 

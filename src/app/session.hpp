@@ -53,6 +53,10 @@ class Session {
     // bounds (unless the lights were given explicitly) and the camera frames it.
     void replaceScene(Scene scene);
 
+    // The environment's settings; its map is the renderer's (Renderer::setEnvironment).
+    EnvironmentSettings& environment() { return environment_; }
+    const EnvironmentSettings& environment() const { return environment_; }
+
     bool lightMarkers() const { return lightMarkers_; }
     void setLightMarkers(bool on) { lightMarkers_ = on; }
 
@@ -78,6 +82,7 @@ class Session {
     bool animating_;
     bool lightMarkers_;
     std::vector<PointLight> lights_;
+    EnvironmentSettings environment_;
     glm::vec3 ambient_;
     glm::vec3 background_;
 };

@@ -69,6 +69,9 @@ void view(const ViewCommand& command, const std::shared_ptr<vk::ValidationLog>& 
     Swapchain swapchain(
         context, [&] { return window.framebufferSize(); }, command.vsync);
     Renderer renderer(context, session.scene(), swapchain.format(), command.scene.hdrPrecision);
+    if (session.environment().kind != EnvironmentKind::None) {
+        renderer.setEnvironment(buildEnvironmentMap(session.environment()));
+    }
     FrameLoop frames(context);
     PanelState panel;
     ViewerInput input(window, session, panel);
@@ -147,6 +150,16 @@ void view(const ViewCommand& command, const std::shared_ptr<vk::ValidationLog>& 
                 std::fprintf(stderr, "shadelab: screenshot failed: %s\n", error.what());
             }
             std::fflush(stdout);
+        }
+        if (requests.rebuildEnvironment) {
+            try {
+                renderer.setEnvironment(buildEnvironmentMap(session.environment()));
+                panel.environmentError.clear();
+            } catch (const std::exception& error) {
+                session.environment().kind = EnvironmentKind::None;
+                panel.environmentError = error.what();
+                std::fprintf(stderr, "shadelab: environment not changed: %s\n", error.what());
+            }
         }
         std::optional<std::string> toLoad = requests.loadScene;
         if (auto dropped = input.consumeDrop()) {

@@ -56,6 +56,12 @@ struct SceneTexts {
     std::string splitAt = "0.5";
     std::string hdrFormat = "rgba32f";
     TermTexts terms;
+    std::string environment = "none";
+    std::string sunDirection = "0.35,0.6,-0.72";
+    std::string environmentRotation = "0";
+    std::string environmentIntensity = "1";
+    bool skybox = false;
+    bool noSkybox = false;
 };
 
 std::string viewHelp() {
@@ -153,6 +159,20 @@ void addSceneOptions(CLI::App* command, SceneTexts& texts) {
     command->add_option("--background", texts.background,
                         "linear background colour R,G,B where no geometry is drawn");
     addTermOptions(command, texts.terms);
+    command->add_option("--environment", texts.environment,
+                        "light from an environment instead of the constant ambient: none, sky "
+                        "(procedural, Preetham 1999), uniform:R,G,B, or an equirectangular "
+                        "FILE.hdr / FILE.exr");
+    command->add_option("--sun-dir", texts.sunDirection,
+                        "direction towards the sun of the sky X,Y,Z (Y > 0: above the horizon)");
+    command->add_option("--environment-rotation", texts.environmentRotation,
+                        "turn the environment about the vertical axis, in degrees");
+    command->add_option("--environment-intensity", texts.environmentIntensity,
+                        "scale the environment's radiance");
+    command->add_flag("--skybox", texts.skybox,
+                      "draw the environment behind the scene (the default with an environment)");
+    command->add_flag("--no-skybox", texts.noSkybox,
+                      "show --background behind the scene even with an environment");
     command->add_option("--split", texts.split,
                         "A/B split view A,B: the left part shaded with A, the right with B; "
                         "each MODEL[:NDF[:MASKING[:DIFFUSE]]], terms for pbr-custom, e.g. "
@@ -162,6 +182,39 @@ void addSceneOptions(CLI::App* command, SceneTexts& texts) {
     command->add_option("--hdr-format", texts.hdrFormat,
                         "the scene pass's target: rgba32f (exact), or rgba16f (half the bytes "
                         "per pixel; PFM values rounded to half precision)");
+}
+
+EnvironmentSettings toEnvironmentSettings(const SceneTexts& texts) {
+    EnvironmentSettings settings;
+    const std::string& text = texts.environment;
+    if (text == "none") {
+        settings.kind = EnvironmentKind::None;
+    } else if (text == "sky") {
+        settings.kind = EnvironmentKind::Sky;
+    } else if (text.rfind("uniform:", 0) == 0) {
+        settings.kind = EnvironmentKind::Uniform;
+        settings.uniformRadiance = parseColor("--environment uniform", text.substr(8));
+    } else if (text.empty()) {
+        throw UsageError("--environment: expected none, sky, uniform:R,G,B or a .hdr/.exr file");
+    } else {
+        settings.kind = EnvironmentKind::File;
+        settings.file = text;
+    }
+    const glm::vec3 sun = parseVec3("--sun-dir", texts.sunDirection);
+    if (!(sun.y > 0.0f) || !(glm::length(sun) > 0.0f)) {
+        throw UsageError("--sun-dir " + texts.sunDirection +
+                         ": the sun must be above the horizon (Y > 0)");
+    }
+    settings.sunDirection = glm::normalize(sun);
+    settings.rotationDegrees = float(
+        parseNumber("--environment-rotation", texts.environmentRotation, -360000.0, 360000.0));
+    settings.intensity =
+        float(parseNumber("--environment-intensity", texts.environmentIntensity, 0.0, 1e6));
+    if (texts.skybox && texts.noSkybox) {
+        throw UsageError("--skybox and --no-skybox contradict each other");
+    }
+    settings.skybox = !texts.noSkybox;
+    return settings;
 }
 
 // "MODEL[:NDF[:MASKING[:DIFFUSE]]]" of --split.
@@ -256,6 +309,7 @@ SceneOptions toSceneOptions(const SceneTexts& texts, bool markersByDefault) {
             parseSplitPart(texts.split, texts.split.substr(comma + 1), options.shading.view);
     }
     options.splitPosition = float(parseNumber("--split-at", texts.splitAt, 0.0, 1.0));
+    options.environment = toEnvironmentSettings(texts);
     if (texts.hdrFormat == "rgba16f") {
         options.hdrPrecision = HdrPrecision::Float16;
     } else if (texts.hdrFormat != "rgba32f") {

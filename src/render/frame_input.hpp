@@ -32,6 +32,11 @@ struct FrameInput {
     float splitPosition = 0.5f;
     glm::vec3 background{0.0f};  // linear colour where no geometry is drawn
     bool lightMarkers = false;   // draw a dot in each active light's colour at its position
+    // Image-based lighting (Renderer::setEnvironment gives the map): replaces the ambient.
+    bool environmentLit = false;
+    float environmentIntensity = 1.0f;
+    float environmentRotationDegrees = 0.0f;  // about +Y
+    bool skybox = false;  // draw the environment where no geometry is (final view only)
 };
 
 }  // namespace shadelab

@@ -14,7 +14,11 @@ static_assert(offsetof(FrameUniforms, cameraPosition) == 64);
 static_assert(offsetof(FrameUniforms, ambient) == 80);
 static_assert(offsetof(FrameUniforms, lightInfo) == 96);
 static_assert(offsetof(FrameUniforms, viewport) == 112);
-static_assert(sizeof(FrameUniforms) == 128);
+static_assert(offsetof(FrameUniforms, inverseViewProjection) == 128);
+static_assert(offsetof(FrameUniforms, environment) == 192);
+static_assert(sizeof(FrameUniforms) == 208);
+static_assert(offsetof(PrecomputeConstants, params) == 16);
+static_assert(sizeof(PrecomputeConstants) == 32);
 
 static_assert(offsetof(GpuLight, position) == 0);
 static_assert(offsetof(GpuLight, color) == 16);

@@ -47,7 +47,8 @@ Renderer::Renderer(const vk::Context& context, const Scene& scene, VkFormat outp
       hdrFormat_(precision == HdrPrecision::Float16 ? VK_FORMAT_R16G16B16A16_SFLOAT
                                                     : VK_FORMAT_R32G32B32A32_SFLOAT),
       scene_(timedUpload(context, scene, uploadMs_)),
-      timer_(context, kFramesInFlight) {
+      timer_(context, kFramesInFlight),
+      environment_(context) {
     const VkDevice device = context.device();
     VkPipelineCacheCreateInfo cacheInfo{VK_STRUCTURE_TYPE_PIPELINE_CACHE_CREATE_INFO};
     VkPipelineCache cache = VK_NULL_HANDLE;
@@ -64,6 +65,7 @@ Renderer::Renderer(const vk::Context& context, const Scene& scene, VkFormat outp
         vk::createShaderModule(context, shaders::lightMarkerVert(), "light_marker.vert");
     lightMarkerFrag_ =
         vk::createShaderModule(context, shaders::lightMarkerFrag(), "light_marker.frag");
+    skyboxFrag_ = vk::createShaderModule(context, shaders::skyboxFrag(), "skybox.frag");
 
     VkSamplerCreateInfo samplerInfo{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
     samplerInfo.magFilter = VK_FILTER_NEAREST;
@@ -96,6 +98,17 @@ Renderer::Renderer(const vk::Context& context, const Scene& scene, VkFormat outp
     markers.depthFormat = kDepthFormat;
     lightMarkerPipeline_ =
         vk::createGraphicsPipeline(context, pipelineCache_, markers, "light marker pipeline");
+
+    // The skybox is drawn first, behind everything: it neither tests nor writes depth.
+    vk::GraphicsPipelineDesc skybox;
+    skybox.layout = scenePipelineLayout_;
+    skybox.vertexShader = fullscreenVert_;
+    skybox.fragmentShader = skyboxFrag_;
+    skybox.colorFormat = hdrFormat_;
+    skybox.depthFormat = kDepthFormat;
+    skybox.depthTest = false;
+    skyboxPipeline_ =
+        vk::createGraphicsPipeline(context, pipelineCache_, skybox, "skybox pipeline");
 }
 
 Renderer::~Renderer() {
@@ -117,10 +130,20 @@ void Renderer::createLayouts() {
          VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
         {SL_BINDING_MATERIALS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT,
          nullptr},
+        // Image-based lighting (EnvironmentResources): images that never change, only their
+        // contents, when the environment or a term choice does.
+        {SL_BINDING_ENVIRONMENT, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
+         VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
+        {SL_BINDING_IRRADIANCE, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
+         VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
+        {SL_BINDING_PREFILTERED, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, SL_NDF_COUNT,
+         VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
+        {SL_BINDING_ALBEDO_LUT, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
+         VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
     };
     VkDescriptorSetLayoutCreateInfo sceneSetInfo{
         VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-    sceneSetInfo.bindingCount = 3;
+    sceneSetInfo.bindingCount = std::uint32_t(std::size(sceneBindings));
     sceneSetInfo.pBindings = sceneBindings;
     VkDescriptorSetLayout sceneSet = VK_NULL_HANDLE;
     VK_CHECK(vkCreateDescriptorSetLayout(device, &sceneSetInfo, nullptr, &sceneSet));
@@ -167,7 +190,7 @@ void Renderer::createLayouts() {
     const VkDescriptorPoolSize sizes[] = {
         {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kFramesInFlight},
         {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 2 * kFramesInFlight},
-        {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1},
+        {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1 + kFramesInFlight * (3 + SL_NDF_COUNT)},
     };
     VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
     poolInfo.maxSets = kFramesInFlight + 1;
@@ -217,6 +240,7 @@ void Renderer::createFrameSlots() {
             writes[w].pBufferInfo = infos[w];
         }
         vkUpdateDescriptorSets(device, 3, writes, 0, nullptr);
+        writeEnvironmentDescriptors(slot.set);
     }
 
     VkDescriptorSetLayout layout = outputSetLayout_;
@@ -226,6 +250,36 @@ void Renderer::createFrameSlots() {
     allocateInfo.pSetLayouts = &layout;
     VK_CHECK(vkAllocateDescriptorSets(device, &allocateInfo, &outputSet_));
     context_.setName(outputSet_, "output set");
+}
+
+void Renderer::writeEnvironmentDescriptors(VkDescriptorSet set) const {
+    const VkDescriptorImageInfo environment = environment_.environmentImage();
+    const VkDescriptorImageInfo irradiance = environment_.irradianceImage();
+    std::array<VkDescriptorImageInfo, SL_NDF_COUNT> prefiltered{};
+    for (std::uint32_t ndf = 0; ndf < SL_NDF_COUNT; ++ndf) {
+        prefiltered[ndf] = environment_.prefilteredImage(ndf);
+    }
+    const VkDescriptorImageInfo table = environment_.albedoTableImage();
+    const VkDescriptorImageInfo* infos[] = {&environment, &irradiance, prefiltered.data(), &table};
+    const std::uint32_t bindings[] = {SL_BINDING_ENVIRONMENT, SL_BINDING_IRRADIANCE,
+                                      SL_BINDING_PREFILTERED, SL_BINDING_ALBEDO_LUT};
+    const std::uint32_t counts[] = {1, 1, SL_NDF_COUNT, 1};
+    VkWriteDescriptorSet writes[4]{};
+    for (int w = 0; w < 4; ++w) {
+        writes[w].sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
+        writes[w].dstSet = set;
+        writes[w].dstBinding = bindings[w];
+        writes[w].descriptorCount = counts[w];
+        writes[w].descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+        writes[w].pImageInfo = infos[w];
+    }
+    vkUpdateDescriptorSets(context_.device(), 4, writes, 0, nullptr);
+}
+
+void Renderer::setEnvironment(const EnvironmentMap& map) {
+    // Frames in flight may sample the current map.
+    context_.waitIdle();
+    environment_.setMap(map);
 }
 
 void Renderer::setScene(const Scene& scene) {
@@ -304,6 +358,12 @@ void Renderer::writeFrameData(FrameSlot& slot, const FrameInput& input) const {
     uniforms.lightInfo = glm::uvec4(u32(lightCount), 0, 0, 0);
     const glm::vec2 size(float(hdr_.extent.width), float(hdr_.extent.height));
     uniforms.viewport = glm::vec4(size, 1.0f / size);
+    uniforms.inverseViewProjection = glm::inverse(input.viewProjection);
+    // The shaders turn world directions by -rotation into the map's frame.
+    const float angle = -glm::radians(input.environmentRotationDegrees);
+    const bool lit = input.environmentLit && environment_.hasMap();
+    uniforms.environment =
+        glm::vec4(lit ? 1.0f : 0.0f, input.environmentIntensity, std::cos(angle), std::sin(angle));
     std::memcpy(slot.uniforms.mapped, &uniforms, sizeof(uniforms));
 
     auto* lights = static_cast<gpu::GpuLight*>(slot.lights.mapped);
@@ -316,6 +376,13 @@ void Renderer::writeFrameData(FrameSlot& slot, const FrameInput& input) const {
 void Renderer::record(VkCommandBuffer commands, std::uint32_t slotIndex, const FrameInput& input,
                       const OutputTarget& target) {
     ensureTargets(target.extent);
+    if (input.environmentLit) {
+        // The first frame with a term choice computes its tables (cached afterwards).
+        environment_.prepare(input.shading);
+        if (input.splitRight) {
+            environment_.prepare(*input.splitRight);
+        }
+    }
     FrameSlot& slot = slots_[slotIndex];
     // Safe to overwrite: the caller waited for this slot's fence, so the GPU is done with it.
     writeFrameData(slot, input);
@@ -422,6 +489,13 @@ void Renderer::recordScenePass(VkCommandBuffer commands, const FrameSlot& slot,
     vkCmdSetViewport(commands, 0, 1, &viewport);
     vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, scenePipelineLayout_, 0, 1,
                             &slot.set, 0, nullptr);
+    if (input.skybox && input.environmentLit && environment_.hasMap() &&
+        input.shading.view == SL_VIEW_FINAL) {
+        const VkRect2D everything{{0, 0}, hdr_.extent};
+        vkCmdSetScissor(commands, 0, 1, &everything);
+        vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, skyboxPipeline_);
+        vkCmdDraw(commands, 3, 1, 0, 0);
+    }
     const VkDeviceSize offset = 0;
     const VkBuffer vertexBuffer = scene_.vertices.get();
     vkCmdBindVertexBuffers(commands, 0, 1, &vertexBuffer, &offset);

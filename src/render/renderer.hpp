@@ -4,6 +4,7 @@
 #include <map>
 #include <tuple>
 
+#include "render/environment_resources.hpp"
 #include "render/frame_input.hpp"
 #include "render/gpu_scene.hpp"
 #include "render/gpu_timer.hpp"
@@ -51,6 +52,10 @@ class Renderer {
     // in flight still read the old buffers.
     void setScene(const Scene& scene);
 
+    // Sets the environment that lights frames whose input asks for it. Waits for the device.
+    void setEnvironment(const EnvironmentMap& map);
+    EnvironmentResources& environment() { return environment_; }
+
     // GPU times of the frame last recorded in `slot`; call after waiting for its fence.
     std::optional<GpuFrameTimes> collectGpuTimes(std::uint32_t slot) {
         return timer_.collect(slot);
@@ -81,6 +86,7 @@ class Renderer {
     void ensureTargets(VkExtent2D extent);
     VkPipeline scenePipeline(const ShadingConfig& config);
     void writeFrameData(FrameSlot& slot, const FrameInput& input) const;
+    void writeEnvironmentDescriptors(VkDescriptorSet set) const;
     void recordScenePass(VkCommandBuffer commands, const FrameSlot& slot, const FrameInput& input);
     void recordOutputPass(VkCommandBuffer commands, const OutputTarget& target, int dividerColumn);
     int splitColumn(const FrameInput& input) const;
@@ -92,6 +98,7 @@ class Renderer {
     double uploadMs_ = 0.0;
     GpuScene scene_;
     GpuTimer timer_;
+    EnvironmentResources environment_;
     vk::Unique<VkPipelineCache> pipelineCache_;
     vk::Unique<VkDescriptorSetLayout> sceneSetLayout_;
     vk::Unique<VkPipelineLayout> scenePipelineLayout_;
@@ -107,8 +114,10 @@ class Renderer {
     vk::Unique<VkShaderModule> outputFrag_;
     vk::Unique<VkShaderModule> lightMarkerVert_;
     vk::Unique<VkShaderModule> lightMarkerFrag_;
+    vk::Unique<VkShaderModule> skyboxFrag_;
     vk::Unique<VkPipeline> outputPipeline_;
     vk::Unique<VkPipeline> lightMarkerPipeline_;
+    vk::Unique<VkPipeline> skyboxPipeline_;
     std::map<PipelineKey, vk::Unique<VkPipeline>> scenePipelines_;
     std::vector<std::uint32_t> drawOrder_;  // this frame's order of scene_.draws
     std::vector<float> drawDistance_;

@@ -137,6 +137,9 @@ std::vector<std::string> missingCapabilities(VkPhysicalDevice device, VkSurfaceK
     if (!features13.synchronization2) {
         missing.push_back("synchronization2");
     }
+    if (!features13.maintenance4) {
+        missing.push_back("maintenance4");
+    }
     if (findQueueFamily(device, surface) == UINT32_MAX) {
         missing.push_back(surface ? "a graphics queue that can present to the window"
                                   : "a graphics queue");
@@ -329,6 +332,9 @@ void Context::createDevice() {
         VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
     features13.dynamicRendering = VK_TRUE;
     features13.synchronization2 = VK_TRUE;
+    // glslc's SPIR-V 1.6 declares compute workgroup sizes with LocalSizeId, which needs
+    // maintenance4 (which every Vulkan 1.3 device supports).
+    features13.maintenance4 = VK_TRUE;
     VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
     features.pNext = &features13;
 

@@ -73,7 +73,8 @@ Buffer createBuffer(const Context& context, VkDeviceSize size, VkBufferUsageFlag
 }
 
 Image createImage(const Context& context, VkExtent2D extent, VkFormat format,
-                  VkImageUsageFlags usage, VkImageAspectFlags aspect, const std::string& name) {
+                  VkImageUsageFlags usage, VkImageAspectFlags aspect, const std::string& name,
+                  std::uint32_t mipLevels, std::uint32_t layers) {
     Image result;
     result.format = format;
     result.extent = extent;
@@ -81,8 +82,8 @@ Image createImage(const Context& context, VkExtent2D extent, VkFormat format,
     info.imageType = VK_IMAGE_TYPE_2D;
     info.format = format;
     info.extent = {extent.width, extent.height, 1};
-    info.mipLevels = 1;
-    info.arrayLayers = 1;
+    info.mipLevels = mipLevels;
+    info.arrayLayers = layers;
     info.samples = VK_SAMPLE_COUNT_1_BIT;
     info.tiling = VK_IMAGE_TILING_OPTIMAL;
     info.usage = usage;
@@ -100,9 +101,9 @@ Image createImage(const Context& context, VkExtent2D extent, VkFormat format,
 
     VkImageViewCreateInfo viewInfo{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
     viewInfo.image = image;
-    viewInfo.viewType = VK_IMAGE_VIEW_TYPE_2D;
+    viewInfo.viewType = layers > 1 ? VK_IMAGE_VIEW_TYPE_2D_ARRAY : VK_IMAGE_VIEW_TYPE_2D;
     viewInfo.format = format;
-    viewInfo.subresourceRange = {aspect, 0, 1, 0, 1};
+    viewInfo.subresourceRange = {aspect, 0, mipLevels, 0, layers};
     VkImageView view = VK_NULL_HANDLE;
     VK_CHECK(vkCreateImageView(context.device(), &viewInfo, nullptr, &view));
     result.view = {context.device(), view};

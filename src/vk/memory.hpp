@@ -3,6 +3,7 @@
 #include <volk.h>
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
 
 #include "vk/handles.hpp"
@@ -41,8 +42,10 @@ enum class MemoryUse {
 Buffer createBuffer(const Context& context, VkDeviceSize size, VkBufferUsageFlags usage,
                     MemoryUse use, const std::string& name);
 
+// `mipLevels` and `layers` above 1 give a mip chain and a 2D-array view of every layer.
 Image createImage(const Context& context, VkExtent2D extent, VkFormat format,
-                  VkImageUsageFlags usage, VkImageAspectFlags aspect, const std::string& name);
+                  VkImageUsageFlags usage, VkImageAspectFlags aspect, const std::string& name,
+                  std::uint32_t mipLevels = 1, std::uint32_t layers = 1);
 
 // Makes CPU writes to a non-coherent mapped range visible, or GPU writes readable
 // (both are no-ops on coherent memory, which is what HostUpload picks).

@@ -31,6 +31,7 @@ struct GraphicsPipelineDesc {
     VertexInput vertexInput = VertexInput::None;
     VkFormat colorFormat = VK_FORMAT_UNDEFINED;
     VkFormat depthFormat = VK_FORMAT_UNDEFINED;  // UNDEFINED: no depth attachment
+    bool depthTest = true;  // false: neither tests nor writes depth (a background pass)
 };
 
 // A pipeline for dynamic rendering with dynamic viewport and scissor.

@@ -15,6 +15,7 @@ import subprocess
 import unittest
 
 import common
+import environment_files
 
 SIZE = "32x24"
 TRIANGLE = "v 0 0 0\nv 1 0 0\nv 0 1 0\n"
@@ -460,6 +461,110 @@ class MtlContent(BadInputCase):
 
     def test_empty_library_falls_back(self):
         self.assert_works(self.with_mtl(""), "unknown material 'red'")
+
+
+class EnvironmentFiles(BadInputCase):
+    """--environment FILE: every broken .hdr / .exr is one line naming the file, exit 1."""
+
+    def environment(self, name, content):
+        return self.render("--environment", self.write(name, content))
+
+    def test_good_files_work(self):
+        self.assert_works(self.environment("sky.hdr", environment_files.hdr_bytes(8, 4)))
+        self.assert_works(self.environment("sky.exr", environment_files.exr_bytes(8, 4)))
+        self.assert_works(self.environment("SKY.HDR", environment_files.hdr_bytes(8, 4)))
+
+    def test_paths(self):
+        self.assert_fails(self.render("--environment", self.path("missing.hdr")), 1,
+                          "missing.hdr: no such file")
+        os.mkdir(self.path("folder.hdr"))
+        self.assert_fails(self.render("--environment", self.path("folder.hdr")), 1,
+                          "folder.hdr: is a directory")
+        self.assert_fails(self.environment("map.png", b"\x89PNG"), 1, "must be .hdr or .exr")
+        self.assert_fails(self.render("--environment", "/dev/zero"), 1,
+                          "/dev/zero: environment maps must be .hdr or .exr")
+        os.symlink("/dev/zero", self.path("zero.hdr"))
+        self.assert_fails(self.render("--environment", self.path("zero.hdr")), 1,
+                          "zero.hdr: not a regular file")
+
+    def test_fifo_does_not_hang(self):
+        os.mkfifo(self.path("pipe.exr"))
+        # Opening a FIFO for reading would block until a writer came: refused before opening.
+        self.assert_fails(self.render("--environment", self.path("pipe.exr"), timeout=60), 1,
+                          "pipe.exr: not a regular file")
+
+    def test_empty_files(self):
+        self.assert_fails(self.environment("empty.hdr", b""), 1, "empty.hdr: empty file")
+        self.assert_fails(self.environment("empty.exr", b""), 1, "empty.exr: empty file")
+
+    def test_malformed_hdr(self):
+        garbage = bytes((i * 7919 + 13) % 256 for i in range(4096))
+        self.assert_fails(self.environment("garbage.hdr", garbage), 1, "not a Radiance .hdr file")
+        self.assert_fails(self.environment("header.hdr", b"#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n"),
+                          1, "header.hdr: malformed .hdr")
+        self.assert_fails(self.environment("format.hdr", b"#?RADIANCE\nFORMAT=xyz\n\n-Y 2 +X 2\n"),
+                          1, "format.hdr: malformed .hdr")
+
+    def test_truncated_hdr(self):
+        whole = environment_files.hdr_bytes(16, 8)
+        for cut in (len(whole) - 4, len(whole) - 200, len(whole) // 2 + 3):
+            with self.subTest(cut=cut):
+                self.assert_fails(self.environment("cut.hdr", whole[:cut]), 1,
+                                  "cut.hdr: truncated .hdr")
+
+    def test_zero_and_huge_hdr_sizes(self):
+        zero = environment_files.hdr_bytes(0, 0)
+        self.assert_fails(self.environment("zero.hdr", zero), 1, "zero.hdr: zero-sized image (0x0)")
+        # Declared 100000 x 100000 (40 GB of floats) with four texels behind it: refused from
+        # the header, before any allocation.
+        huge = environment_files.hdr_bytes(2, 2, declared=(100000, 100000))
+        self.assert_fails(self.environment("huge.hdr", huge), 1, "exceeds 16384x8192")
+        self.assert_fails(self.environment("wide.hdr", environment_files.hdr_bytes(
+            2, 2, declared=(16385, 1))), 1, "declared size 16385x1 exceeds")
+
+    def test_malformed_exr(self):
+        garbage = bytes((i * 7919 + 13) % 256 for i in range(4096))
+        self.assert_fails(self.environment("garbage.exr", garbage), 1,
+                          "garbage.exr: not an OpenEXR file")
+        whole = environment_files.exr_bytes(8, 4)
+        self.assert_fails(self.environment("header.exr", whole[:40]), 1,
+                          "header.exr: malformed OpenEXR")
+        for cut in (len(whole) - 7, len(whole) // 2):
+            with self.subTest(cut=cut):
+                self.assert_fails(self.environment("cut.exr", whole[:cut]), 1,
+                                  "cut.exr: malformed OpenEXR")
+
+    def test_huge_and_empty_exr_windows(self):
+        huge = environment_files.exr_bytes(2, 2, window=(0, 0, 99999, 99999))
+        self.assert_fails(self.environment("huge.exr", huge), 1,
+                          "huge.exr: declared size 100000x100000 exceeds")
+        empty = environment_files.exr_bytes(2, 2, window=(5, 5, 4, 4))
+        self.assert_fails(self.environment("inverted.exr", empty), 1, "inverted.exr: ")
+
+    def test_non_finite_and_negative_texels(self):
+        for value, problem in ((math.inf, "not finite"), (math.nan, "not finite"),
+                               (-1.0, "negative")):
+            with self.subTest(value=value):
+                content = environment_files.exr_bytes(
+                    8, 4, texel=lambda x, y: (value, 1.0, 1.0) if (x, y) == (5, 2) else (1, 1, 1))
+                self.assert_fails(self.environment("bad.exr", content), 1,
+                                  f"bad.exr: texel (5, 2) is {problem}")
+
+    def test_bad_environment_options(self):
+        cases = [
+            (["--environment", "uniform:1,-1,1"], "colour components must not be negative"),
+            (["--environment", "uniform:1,1"], "expected a colour as three numbers"),
+            (["--environment", ""], "--environment: expected none, sky"),
+            (["--sun-dir", "0,-1,0", "--environment", "sky"], "the sun must be above the horizon"),
+            (["--sun-dir", "0,0,0"], "the sun must be above the horizon"),
+            (["--sun-dir", "1,nan,0"], "'nan' is not a finite number"),
+            (["--environment-intensity", "-1"], "must be between 0 and 1000000"),
+            (["--environment-rotation", "inf"], "not a finite number"),
+            (["--skybox", "--no-skybox"], "contradict each other"),
+        ]
+        for args, fragment in cases:
+            with self.subTest(args=args):
+                self.assert_fails(self.render(*args), 2, fragment)
 
 
 class CommandLine(BadInputCase):

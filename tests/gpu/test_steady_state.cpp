@@ -114,12 +114,14 @@ class SteadyState : public ::testing::Test {
     std::unique_ptr<vk::Context> context_;
 };
 
-TEST_F(SteadyState, FramesAllocateNothingWriteNoDescriptorsCreateNoPipelines) {
-    SceneOptions options;
-    options.lightCount = 9;
-    options.lightMarkers = true;
-    Session session(options);  // the built-in scene, animated lights
-    HeadlessRenderer renderer(context(), session.scene(), {96, 64});
+// Renders warm-up frames, then counts what 100 frames allocate, write and create.
+struct SteadyCounts {
+    int allocations = -1;
+    int writes = -1;
+    int pipelines = -1;
+};
+
+SteadyCounts countSteadyFrames(HeadlessRenderer& renderer, Session& session) {
     constexpr int kWarmup = 10;
     constexpr int kMeasured = 100;
     int countedAllocations = -1;
@@ -143,11 +145,21 @@ TEST_F(SteadyState, FramesAllocateNothingWriteNoDescriptorsCreateNoPipelines) {
             return session.frameInput(1.5f);
         },
         kWarmup + kMeasured + 1);
+    return {countedAllocations, countedWrites, countedPipelines};
+}
+
+TEST_F(SteadyState, FramesAllocateNothingWriteNoDescriptorsCreateNoPipelines) {
+    SceneOptions options;
+    options.lightCount = 9;
+    options.lightMarkers = true;
+    Session session(options);  // the built-in scene, animated lights
+    HeadlessRenderer renderer(context(), session.scene(), {96, 64});
+    const SteadyCounts counts = countSteadyFrames(renderer, session);
     if (kCountingAllocations) {
-        EXPECT_EQ(countedAllocations, 0);
+        EXPECT_EQ(counts.allocations, 0);
     }
-    EXPECT_EQ(countedWrites, 0);
-    EXPECT_EQ(countedPipelines, 0);
+    EXPECT_EQ(counts.writes, 0);
+    EXPECT_EQ(counts.pipelines, 0);
     // The counters work: an allocation is counted, and so is a pipeline for a new view.
     allocations = 0;
     countAllocations = true;
@@ -164,6 +176,24 @@ TEST_F(SteadyState, FramesAllocateNothingWriteNoDescriptorsCreateNoPipelines) {
         },
         1);
     EXPECT_EQ(pipelinesCreated, 1);
+}
+
+// With an environment and its skybox the same holds: its tables are computed in the first
+// frames, and its descriptors were written when the renderer was made.
+TEST_F(SteadyState, EnvironmentFramesAllocateNothingWriteNoDescriptorsCreateNoPipelines) {
+    SceneOptions options;
+    options.lightCount = 3;
+    options.environment.kind = EnvironmentKind::Sky;
+    options.splitRight = ShadingConfig{ShadingModel::BlinnPhong, SL_VIEW_FINAL, {}};
+    Session session(options);
+    HeadlessRenderer renderer(context(), session.scene(), {96, 64});
+    renderer.renderer().setEnvironment(buildEnvironmentMap(session.environment()));
+    const SteadyCounts counts = countSteadyFrames(renderer, session);
+    if (kCountingAllocations) {
+        EXPECT_EQ(counts.allocations, 0);
+    }
+    EXPECT_EQ(counts.writes, 0);
+    EXPECT_EQ(counts.pipelines, 0);
 }
 
 }  // namespace

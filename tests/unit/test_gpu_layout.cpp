@@ -15,7 +15,9 @@ TEST(GpuLayout, FrameUniformsFollowStd140) {
     EXPECT_EQ(offsetof(FrameUniforms, ambient), 80u);
     EXPECT_EQ(offsetof(FrameUniforms, lightInfo), 96u);
     EXPECT_EQ(offsetof(FrameUniforms, viewport), 112u);
-    EXPECT_EQ(sizeof(FrameUniforms), 128u);
+    EXPECT_EQ(offsetof(FrameUniforms, inverseViewProjection), 128u);
+    EXPECT_EQ(offsetof(FrameUniforms, environment), 192u);
+    EXPECT_EQ(sizeof(FrameUniforms), 208u);
 }
 
 TEST(GpuLayout, StorageStructsFollowStd430) {

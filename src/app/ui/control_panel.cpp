@@ -125,6 +125,38 @@ void lightControls(Session& session) {
     }
 }
 
+// Returns true when the map must be rebuilt (kind, uniform colour or sun changed); rotation,
+// intensity and the skybox apply to the next frame as they are.
+bool environmentControls(EnvironmentSettings& environment) {
+    bool rebuild = false;
+    const bool hasFile = !environment.file.empty();
+    const char* kinds[] = {"none (constant ambient)", "sky", "uniform", "file"};
+    int kind = int(environment.kind);
+    if (ImGui::Combo("environment", &kind, kinds, hasFile ? 4 : 3)) {
+        environment.kind = EnvironmentKind(kind);
+        rebuild = environment.kind != EnvironmentKind::None;
+    }
+    if (hasFile) {
+        ImGui::TextDisabled("file: %s", environment.file.filename().string().c_str());
+    }
+    if (environment.kind == EnvironmentKind::Uniform) {
+        ImGui::ColorEdit3("radiance", &environment.uniformRadiance.x, ImGuiColorEditFlags_Float);
+        rebuild = rebuild || ImGui::IsItemDeactivatedAfterEdit();
+    }
+    if (environment.kind == EnvironmentKind::Sky) {
+        glm::vec3 sun = environment.sunDirection;
+        if (ImGui::DragFloat3("sun direction", &sun.x, 0.01f, -1.0f, 1.0f) && sun.y > 0.01f) {
+            environment.sunDirection = glm::normalize(sun);
+        }
+        rebuild = rebuild || ImGui::IsItemDeactivatedAfterEdit();
+    }
+    ImGui::SliderFloat("rotation", &environment.rotationDegrees, -180.0f, 180.0f, "%.0f deg");
+    ImGui::SliderFloat("intensity", &environment.intensity, 0.01f, 100.0f, "%.2f",
+                       ImGuiSliderFlags_Logarithmic);
+    ImGui::Checkbox("skybox", &environment.skybox);
+    return rebuild;
+}
+
 }  // namespace
 
 PanelRequests drawControlPanel(Session& session, const ViewerStats& stats, PanelState& state) {
@@ -178,6 +210,14 @@ PanelRequests drawControlPanel(Session& session, const ViewerStats& stats, Panel
     if (ImGui::CollapsingHeader("Lights", ImGuiTreeNodeFlags_DefaultOpen)) {
         lightControls(session);
         ImGui::ColorEdit3("ambient", &session.ambient().x, ImGuiColorEditFlags_Float);
+    }
+    if (ImGui::CollapsingHeader("Environment")) {
+        requests.rebuildEnvironment = environmentControls(session.environment());
+        if (!state.environmentError.empty()) {
+            ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.4f, 0.4f, 1.0f));
+            ImGui::TextWrapped("%s", state.environmentError.c_str());
+            ImGui::PopStyleColor();
+        }
     }
     if (ImGui::CollapsingHeader("Camera")) {
         FlyCamera& camera = session.camera();

@@ -20,13 +20,15 @@ struct ViewerStats {
 // What the panel asks the viewer to do that the session cannot do itself.
 struct PanelRequests {
     std::optional<std::string> loadScene;  // a path typed into the panel
+    bool rebuildEnvironment = false;       // its kind, colour or sun changed
 };
 
 struct PanelState {
     bool visible = true;
     bool help = false;
     char loadPath[1024] = {};
-    std::string loadError;  // shown in red until the next successful load
+    std::string loadError;         // shown in red until the next successful load
+    std::string environmentError;  // why the last environment change failed
 };
 
 // The control panel: shading model, each PBR term, view, split view, lights (count, colours,

@@ -1,0 +1,80 @@
+// Image-based lighting of the scene shaders: the environment term that replaces the
+// specification's constant ambient when an environment is set (split-sum approximation,
+// Karis, "Real Shading in Unreal Engine 4", SIGGRAPH 2013 course; see README).
+#ifndef ENVIRONMENT_GLSL
+#define ENVIRONMENT_GLSL
+
+#include "brdf.glsl"
+#include "equirect.glsl"
+#include "scene_interface.glsl"
+
+layout(set = 0, binding = SL_BINDING_ENVIRONMENT) uniform sampler2D environmentMap;
+layout(set = 0, binding = SL_BINDING_IRRADIANCE) uniform sampler2D irradianceMap;
+layout(set = 0, binding = SL_BINDING_PREFILTERED) uniform sampler2D prefilteredMaps[SL_NDF_COUNT];
+layout(set = 0, binding = SL_BINDING_ALBEDO_LUT) uniform sampler2DArray albedoLut;
+
+bool environmentLit() {
+    return frame.environment.x != 0.0;
+}
+
+// World direction -> the map's frame (the environment turned about +Y).
+vec3 toEnvironmentFrame(vec3 d) {
+    float c = frame.environment.z;
+    float s = frame.environment.w;
+    return vec3(c * d.x + s * d.z, d.y, -s * d.x + c * d.z);
+}
+
+vec2 environmentUv(vec3 worldDirection) {
+    return equirectUv(toEnvironmentFrame(worldDirection));
+}
+
+// Radiance arriving from `worldDirection` (the skybox).
+vec3 environmentRadiance(vec3 worldDirection) {
+    return frame.environment.y * textureLod(environmentMap, environmentUv(worldDirection), 0.0).rgb;
+}
+
+// (1 / pi) integral L(l) (n.l)+ dl: the radiance a white Lambertian surface reflects.
+vec3 environmentIrradiance(vec3 n) {
+    return frame.environment.y * textureLod(irradianceMap, environmentUv(n), 0.0).rgb;
+}
+
+// Radiance around the mirror direction r, prefiltered with NDF `ndf` at roughness a.
+vec3 prefilteredRadiance(uint ndf, vec3 r, float a) {
+    float level = sqrt(clamp(a, 0.0, 1.0)) * float(SL_PREFILTER_LEVELS - 1);
+    return frame.environment.y * textureLod(prefilteredMaps[ndf], environmentUv(r), level).rgb;
+}
+
+// (A, B, C) of the directional-albedo table `layer` (see albedo_lut.comp). Texel i holds
+// the value at i / (size - 1): the texture coordinate of x is (x (size - 1) + 0.5) / size.
+vec3 albedoTerms(uint layer, float nDotV, float a) {
+    const float size = float(SL_ALBEDO_LUT_SIZE);
+    vec2 x = clamp(vec2(nDotV, a), 0.0, 1.0);
+    return textureLod(albedoLut, vec3((x * (size - 1.0) + 0.5) / size, float(layer)), 0.0).rgb;
+}
+
+// The microfacet models' environment term: F0 A + B times the prefiltered radiance in the
+// mirror direction, plus the diffuse lobe's factor times the irradiance.
+vec3 environmentPbr(vec3 n, vec3 v, vec3 cMat, float metalness, float shininess, uint ndf,
+                    uint masking, uint diffuseTerm) {
+    float a = roughnessFromShininess(shininess);
+    float nDotV = max(dot(n, v), 0.0);
+    vec3 terms = albedoTerms(SL_ALBEDO_LUT_LAYER(ndf, masking, diffuseTerm), nDotV, a);
+    vec3 f0 = baseReflectivity(cMat, metalness);
+    vec3 specular = prefilteredRadiance(ndf, reflect(-v, n), a) * (f0 * terms.x + terms.y);
+    vec3 diffuseFactor = cMat * (1.0 - metalness) * terms.z;
+    if (diffuseTerm == SL_DIFFUSE_LAMBERT) {
+        diffuseFactor *= 1.0 - f0;
+    }
+    return specular + diffuseFactor * environmentIrradiance(n);
+}
+
+// The modified Blinn-Phong model's: c_diff times the irradiance, and its own lobe, whose
+// half vectors follow the Blinn-Phong NDF of the same exponent.
+vec3 environmentBlinnPhong(vec3 n, vec3 v, vec3 cDiff, vec3 cSpec, float shininess) {
+    float a = roughnessFromShininess(shininess);
+    float lobe = albedoTerms(SL_ALBEDO_LUT_LAYER_BLINN_PHONG, max(dot(n, v), 0.0), a).x;
+    return cDiff * environmentIrradiance(n) +
+           cSpec * lobe * prefilteredRadiance(SL_NDF_BLINN_PHONG, reflect(-v, n), a);
+}
+
+#endif
