@@ -52,15 +52,28 @@ vec3 albedoTerms(uint layer, float nDotV, float a) {
     return textureLod(albedoLut, vec3((x * (size - 1.0) + 0.5) / size, float(layer)), 0.0).rgb;
 }
 
-// The microfacet models' environment term: F0 A + B times the prefiltered radiance in the
-// mirror direction, plus the diffuse lobe's factor times the irradiance.
+// Where the prefiltered radiance is read: the mirror direction r for smooth surfaces, moving
+// towards n as the lobe widens. A rough lobe seen at an angle is not centred on r (its peak
+// leans towards n; the n = v = r prefilter cannot know v), and reading at r alone makes a
+// small bright source in the mirror direction too bright. The blend is Lagarde and de
+// Rousiers' fit, "Moving Frostbite to Physically Based Rendering", SIGGRAPH 2014 (for GGX;
+// used for every NDF here, whose lobes have the same width at the same a).
+vec3 dominantDirection(vec3 n, vec3 r, float a) {
+    float smoothness = clamp(1.0 - a, 0.0, 1.0);
+    float blend = smoothness * (sqrt(smoothness) + a);
+    return normalize(mix(n, r, blend));
+}
+
+// The microfacet models' environment term: F0 A + B times the prefiltered radiance around
+// the lobe's dominant direction, plus the diffuse lobe's factor times the irradiance.
 vec3 environmentPbr(vec3 n, vec3 v, vec3 cMat, float metalness, float shininess, uint ndf,
                     uint masking, uint diffuseTerm) {
     float a = roughnessFromShininess(shininess);
     float nDotV = max(dot(n, v), 0.0);
     vec3 terms = albedoTerms(SL_ALBEDO_LUT_LAYER(ndf, masking, diffuseTerm), nDotV, a);
     vec3 f0 = baseReflectivity(cMat, metalness);
-    vec3 specular = prefilteredRadiance(ndf, reflect(-v, n), a) * (f0 * terms.x + terms.y);
+    vec3 specular =
+        prefilteredRadiance(ndf, dominantDirection(n, reflect(-v, n), a), a) * (f0 * terms.x + terms.y);
     vec3 diffuseFactor = cMat * (1.0 - metalness) * terms.z;
     if (diffuseTerm == SL_DIFFUSE_LAMBERT) {
         diffuseFactor *= 1.0 - f0;
@@ -74,7 +87,8 @@ vec3 environmentBlinnPhong(vec3 n, vec3 v, vec3 cDiff, vec3 cSpec, float shinine
     float a = roughnessFromShininess(shininess);
     float lobe = albedoTerms(SL_ALBEDO_LUT_LAYER_BLINN_PHONG, max(dot(n, v), 0.0), a).x;
     return cDiff * environmentIrradiance(n) +
-           cSpec * lobe * prefilteredRadiance(SL_NDF_BLINN_PHONG, reflect(-v, n), a);
+           cSpec * lobe *
+               prefilteredRadiance(SL_NDF_BLINN_PHONG, dominantDirection(n, reflect(-v, n), a), a);
 }
 
 #endif
