@@ -4,6 +4,7 @@ import json
 import os
 
 import common
+import environment_files
 from common import run
 
 
@@ -94,6 +95,55 @@ class CommandLine(common.TempDirTestCase):
         self.assertEqual(run("render", "--size", "64x48", "--lights", "3", "-o", start).returncode, 0)
         with open(start, "rb") as f:
             self.assertNotEqual(f.read(), images[0])  # time 3 s really moved the lights
+
+    def render_pfm(self, name, *args):
+        output = self.path(name)
+        result = run("render", "--size", "48x36", "--validation", "-o", output, *args)
+        self.assertEqual(result.returncode, 0, result.stderr)
+        with open(output, "rb") as f:
+            return f.read()
+
+    def test_environment_none_is_the_constant_ambient(self):
+        self.assertEqual(self.render_pfm("default.pfm"),
+                         self.render_pfm("none.pfm", "--environment", "none"))
+        self.assertNotEqual(self.render_pfm("default.pfm"),
+                            self.render_pfm("sky.pfm", "--environment", "sky"))
+
+    def test_environment_files_light_like_the_same_uniform_environment(self):
+        # 0.5 is exact in RGBE and in float EXR: a file of it is the uniform environment.
+        half = lambda x, y: (0.5, 0.5, 0.5)
+        with open(self.path("half.hdr"), "wb") as f:
+            f.write(environment_files.hdr_bytes(16, 8, half))
+        with open(self.path("half.exr"), "wb") as f:
+            f.write(environment_files.exr_bytes(16, 8, half))
+        uniform = self.render_pfm("uniform.pfm", "--environment", "uniform:0.5,0.5,0.5")
+        self.assertEqual(self.render_pfm("hdr.pfm", "--environment", self.path("half.hdr")), uniform)
+        self.assertEqual(self.render_pfm("exr.pfm", "--environment", self.path("half.exr")), uniform)
+        brighter = self.render_pfm("twice.pfm", "--environment", "uniform:0.5,0.5,0.5",
+                                   "--environment-intensity", "2")
+        self.assertNotEqual(brighter, uniform)
+
+    def test_skybox_replaces_the_background(self):
+        sky = self.path("sky.pfm")
+        plain = self.path("plain.pfm")
+        for output, extra in ((sky, []), (plain, ["--no-skybox"])):
+            result = run("render", "--size", "48x36", "--validation", "-o", output,
+                         "--environment", "sky", "--background", "0.25,0.5,0.75",
+                         "--camera-pos", "0,1,8", "--camera-target", "0,3,0", *extra)
+            self.assertEqual(result.returncode, 0, result.stderr)
+        _, _, sky_rows = common.read_pfm(sky)
+        _, _, plain_rows = common.read_pfm(plain)
+        top_left_plain = plain_rows[0][0]
+        self.assertEqual([round(c, 5) for c in top_left_plain], [0.25, 0.5, 0.75])
+        r, g, b = sky_rows[0][0]
+        self.assertGreater(b, r)  # the sky is blue above the horizon
+        self.assertNotEqual(sky_rows[0][0], plain_rows[0][0])
+        rotated = self.path("rotated.pfm")
+        result = run("render", "--size", "48x36", "-o", rotated, "--environment", "sky",
+                     "--camera-pos", "0,1,8", "--camera-target", "0,3,0",
+                     "--environment-rotation", "90")
+        self.assertEqual(result.returncode, 0, result.stderr)
+        self.assertNotEqual(common.read_pfm(rotated)[2], sky_rows)
 
     def test_no_animate_keeps_the_start_positions(self):
         still = run("render", "--size", "16x16", "--lights", "2", "--time", "5", "--no-animate",
