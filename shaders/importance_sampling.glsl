@@ -4,6 +4,7 @@
 #define IMPORTANCE_SAMPLING_GLSL
 
 #include "brdf.glsl"
+#include "generated/shading_vocabulary.glsl"
 #include "shared/gpu_types.h"
 
 // Point i of an N-point Hammersley set in [0, 1)^2 (radical inverse in base 2).
@@ -26,6 +27,12 @@ float sampleNdfCosTheta(uint ndf, float a, float u) {
         // tan^2 theta = -a^2 ln(1 - u)
         return inversesqrt(1.0 - a * a * log(1.0 - u));
     }
+    if (ndf == SL_NDF_GTR1) {
+        // cos^2 theta = (1 - a^(2 (1 - u))) / (1 - a^2); as a -> 1, D -> 1 / pi: 1 - u.
+        float a2 = a * a;
+        float cos2 = abs(1.0 - a2) < 1e-4 ? 1.0 - u : (1.0 - pow(a2, 1.0 - u)) / (1.0 - a2);
+        return sqrt(clamp(cos2, 0.0, 1.0));
+    }
     // Blinn-Phong: cos theta = u^(1 / (alpha_p + 2))
     return pow(u, 1.0 / (shininessFromRoughness(a) + 2.0));
 }
@@ -36,6 +43,9 @@ float evaluateNdf(uint ndf, float nDotH, float a) {
     }
     if (ndf == SL_NDF_BECKMANN) {
         return ndfBeckmann(nDotH, a);
+    }
+    if (ndf == SL_NDF_GTR1) {
+        return ndfGtr1(nDotH, a);
     }
     return ndfBlinnPhong(nDotH, shininessFromRoughness(a));
 }

@@ -45,15 +45,9 @@ using mat4 = glm::mat4;
 #define SL_SPEC_DIFFUSE 3      // PBR: diffuse term (SL_DIFFUSE_*)
 #define SL_SPEC_ENCODE_SRGB 0  // output pass: 1 when the target format is UNORM, not SRGB
 
-#define SL_NDF_BLINN_PHONG 0
-#define SL_NDF_BECKMANN 1
-#define SL_NDF_GGX 2
-#define SL_MASKING_COOK_TORRANCE 0
-#define SL_MASKING_SMITH_GGX 1
-#define SL_MASKING_SCHLICK_GGX 2
-#define SL_DIFFUSE_LAMBERT 0
-#define SL_DIFFUSE_BURLEY 1
-#define SL_NDF_COUNT 3
+// Their values (SL_VIEW_*, SL_NDF_*, SL_MASKING_*, SL_DIFFUSE_*) are generated from the
+// shading registry (src/shading/registry.cpp) into shaders/generated/shading_vocabulary.glsl.
+#define SL_NDF_COUNT 4      // the registry's NDF rows (static_assert in environment_resources.cpp)
 #define SL_MASKING_COUNT 3
 #define SL_DIFFUSE_COUNT 2
 
@@ -70,30 +64,6 @@ using mat4 = glm::mat4;
 #define SL_ALBEDO_LUT_LAYERS (1 + SL_NDF_COUNT * SL_MASKING_COUNT * SL_DIFFUSE_COUNT)
 #define SL_ALBEDO_LUT_LAYER(ndf, masking, diffuse) \
     (1 + ((ndf)*SL_MASKING_COUNT + (masking)) * SL_DIFFUSE_COUNT + (diffuse))
-
-// ---- Views: what the scene pass writes (SL_SPEC_VIEW) -------------------------------------
-// Vector views write raw world-space components (red = x); term views write the term's
-// value for light 0. The host's view table (src/render/views.cpp) names each one.
-#define SL_VIEW_FINAL 0
-#define SL_VIEW_NORMAL 1
-#define SL_VIEW_VIEW_DIR 2
-#define SL_VIEW_LIGHT_DIR 3
-#define SL_VIEW_POSITION 4
-#define SL_VIEW_HALF_DIR 5
-// Terms of light 0's contribution (and the per-scene ambient / emission):
-#define SL_VIEW_AMBIENT 6
-#define SL_VIEW_EMISSIVE 7
-#define SL_VIEW_DIFFUSE 8
-#define SL_VIEW_SPECULAR 9
-#define SL_VIEW_N_DOT_L 10
-#define SL_VIEW_N_DOT_H 11
-#define SL_VIEW_N_DOT_V 12
-#define SL_VIEW_H_DOT_V 13
-// Microfacet terms (PBR models only):
-#define SL_VIEW_D 14
-#define SL_VIEW_F 15
-#define SL_VIEW_G 16
-#define SL_VIEW_F0 17
 
 // ---- Limits ------------------------------------------------------------------------------
 #define SL_MAX_LIGHTS 1024

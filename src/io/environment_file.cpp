@@ -48,7 +48,7 @@ std::vector<unsigned char> readRegularFile(const std::filesystem::path& path,
     if (!file.kind(kind)) {
         throw UserError(label + ": cannot be read: " + errnoMessage(errno));
     }
-    if (!kind.regular) {  // replaced between the check and the open
+    if (!kind.regular()) {  // replaced between the check and the open
         throw UserError(label + ": not a regular file");
     }
     if (kind.size == 0) {

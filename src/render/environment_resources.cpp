@@ -22,6 +22,10 @@ constexpr VkFormat kFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
 // log2(kEnvironmentWidth) + 1: down to 1 x 1.
 constexpr std::uint32_t kEnvironmentLevels = 11;
 static_assert((kEnvironmentWidth >> (kEnvironmentLevels - 1)) == 1);
+// The shaders' table counts follow the registry's rows.
+static_assert(SL_NDF_COUNT == std::uint32_t(Ndf::Gtr1) + 1);
+static_assert(SL_MASKING_COUNT == std::uint32_t(Masking::SchlickGgx) + 1);
+static_assert(SL_DIFFUSE_COUNT == std::uint32_t(DiffuseTerm::Burley) + 1);
 constexpr std::uint32_t kIrradianceSourceLevel = 3;  // 128 x 64 texels, summed exactly
 constexpr std::uint32_t kPrefilterSamples = 512;
 constexpr std::uint32_t kTableSamples = 2048;

@@ -3,7 +3,7 @@
 #include <array>
 #include <map>
 
-#include "render/shading_config.hpp"
+#include "shading/registry.hpp"
 #include "scene/environment.hpp"
 #include "shared/gpu_types.h"
 #include "vk/handles.hpp"

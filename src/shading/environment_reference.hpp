@@ -5,6 +5,7 @@
 #include <glm/glm.hpp>
 
 #include "scene/environment.hpp"
+#include "shading/registry.hpp"
 #include "shading/types.hpp"
 
 namespace shadelab::reference {

@@ -69,11 +69,11 @@ class EnvironmentLighting : public GpuTest {
         input.environmentRotationDegrees = rotation;
         input.environmentIntensity = intensity;
         input.skybox = true;
-        input.shading.view = SL_VIEW_POSITION;
+        input.shading.view = View::Position;
         const FrameImages positions = renderer_->render(input);
-        input.shading.view = SL_VIEW_NORMAL;
+        input.shading.view = View::Normal;
         const FrameImages normals = renderer_->render(input);
-        input.shading.view = SL_VIEW_FINAL;
+        input.shading.view = View::Final;
         const FrameImages shaded = renderer_->render(input);
         std::vector<Pixel> pixels;
         for (std::uint32_t y = 0; y < kSize; ++y) {
@@ -128,15 +128,16 @@ class WhiteFurnace : public EnvironmentLighting,
 
 // The table is sampled with 2048 Hammersley points per texel and interpolated bilinearly
 // between 64 x 64 texels over (n.v, a); the error is largest at grazing n.v, where the albedo
-// changes fastest: 5.0e-3 worst on lavapipe (GGX with Smith masking, n.v 0.06), 1e-4 to 1e-3
-// for most choices. Twice that bound still catches a missing Fresnel factor or a swapped term.
-constexpr double kFurnaceTolerance = 0.01;
+// changes fastest, and for GTR1, whose long tail 2048 samples resolve least well: 9.9e-3 worst
+// on lavapipe (GTR1 with Smith masking, n.v 0.06), 1e-4 to 1e-3 for most choices. Twice that
+// still catches a missing Fresnel factor or a swapped term.
+constexpr double kFurnaceTolerance = 0.02;
 constexpr double kFurnaceMinNDotV = 0.05;
 
 TEST_P(WhiteFurnace, PixelsShowTheirDirectionalAlbedo) {
     const FurnaceCase& c = GetParam();
     makeScene(c.shininess);
-    const std::vector<Pixel> pixels = render(uniformMap(1.0f), {c.model, SL_VIEW_FINAL, c.terms});
+    const std::vector<Pixel> pixels = render(uniformMap(1.0f), {c.model, View::Final, c.terms});
     // The albedo integral takes about 2 ms: check a spread of pixels over n.v, on both
     // surfaces (each sorted by n.v, every k-th).
     std::vector<const Pixel*> sphere;
@@ -148,8 +149,8 @@ TEST_P(WhiteFurnace, PixelsShowTheirDirectionalAlbedo) {
     }
     ASSERT_GT(sphere.size(), 500u);
     ASSERT_GT(plane.size(), 500u);
-    const reference::ShadingModel model = reference::toReference(c.model);
-    const reference::PbrTerms terms = reference::toReference(c.model, c.terms);
+    const ShadingModel model = c.model;
+    const PbrTerms terms = c.terms;
     double worst = 0.0;
     double worstNDotV = 0.0;
     double grazingDielectric = 0.0;
@@ -206,12 +207,12 @@ std::vector<FurnaceCase> furnaceCases() {
         {"custom_default_shininess1", ShadingModel::PbrCustom, 1},
         {"custom_default_shininess1000", ShadingModel::PbrCustom, 1000},
     };
-    static const char* ndfs[] = {"blinn_phong", "beckmann", "ggx"};
+    static const char* ndfs[] = {"blinn_phong", "beckmann", "ggx", "gtr1"};
     static const char* maskings[] = {"cook_torrance", "smith_ggx", "schlick_ggx"};
     static const char* diffuses[] = {"lambert", "burley"};
     static std::vector<std::string> names;
-    names.reserve(18);
-    for (std::uint32_t n = 0; n < 3; ++n) {
+    names.reserve(24);
+    for (std::uint32_t n = 0; n < 4; ++n) {
         for (std::uint32_t m = 0; m < 3; ++m) {
             for (std::uint32_t d = 0; d < 2; ++d) {
                 names.push_back(std::string("custom_") + ndfs[n] + "_" + maskings[m] + "_" +
@@ -287,9 +288,9 @@ TEST_P(SplitSumError, MatchesTheFullEnvironmentIntegral) {
     const EnvironmentMap map =
         c.sky ? makeSky(EnvironmentSettings{}.sunDirection) : highContrastMap();
     constexpr float kRotation = 30.0f;
-    const std::vector<Pixel> pixels = render(map, {c.model, SL_VIEW_FINAL, c.terms}, kRotation);
-    const reference::ShadingModel model = reference::toReference(c.model);
-    const reference::PbrTerms terms = reference::toReference(c.model, c.terms);
+    const std::vector<Pixel> pixels = render(map, {c.model, View::Final, c.terms}, kRotation);
+    const ShadingModel model = c.model;
+    const PbrTerms terms = c.terms;
     // The mean of the channels at 12 pixels spread over the image (every k-th covered pixel).
     // Errors are relative to the reference, or to 5% of the pixels' mean reference where that
     // is larger: a dark pixel next to a bright source (the tail of a sharp lobe catching it)
@@ -364,7 +365,7 @@ TEST_F(EnvironmentLighting, SkyboxShowsTheMapWhereNothingIsDrawn) {
     renderer_->renderer().setEnvironment(map);
     constexpr float kRotation = 75.0f;
     constexpr float kIntensity = 0.5f;
-    FrameInput input = makeInput(camera_, 1.0f, {}, {ShadingModel::Pbr, SL_VIEW_FINAL, {}});
+    FrameInput input = makeInput(camera_, 1.0f, {}, {ShadingModel::Pbr, View::Final, {}});
     input.environmentLit = true;
     input.environmentRotationDegrees = kRotation;
     input.environmentIntensity = kIntensity;
@@ -406,7 +407,7 @@ TEST_F(EnvironmentLighting, SkyboxShowsTheMapWhereNothingIsDrawn) {
 TEST_F(EnvironmentLighting, UnlitFramesKeepTheConstantAmbient) {
     makeScene(32.0f);
     FrameInput input = makeInput(camera_, 1.0f, {{{2.0f, 4.0f, 3.0f}, {1.0f, 0.9f, 0.8f}}},
-                                 {ShadingModel::Pbr, SL_VIEW_FINAL, {}}, glm::vec3(0.05f));
+                                 {ShadingModel::Pbr, View::Final, {}}, glm::vec3(0.05f));
     const FrameImages before = renderer_->render(input);
     renderer_->renderer().setEnvironment(highContrastMap());
     const FrameImages after = renderer_->render(input);

@@ -171,7 +171,7 @@ TEST_F(SteadyState, FramesAllocateNothingWriteNoDescriptorsCreateNoPipelines) {
     renderer.render(
         [&](int) {
             FrameInput input = session.frameInput(1.5f);
-            input.shading.view = SL_VIEW_NORMAL;
+            input.shading.view = View::Normal;
             return input;
         },
         1);
@@ -184,7 +184,7 @@ TEST_F(SteadyState, EnvironmentFramesAllocateNothingWriteNoDescriptorsCreateNoPi
     SceneOptions options;
     options.lightCount = 3;
     options.environment.kind = EnvironmentKind::Sky;
-    options.splitRight = ShadingConfig{ShadingModel::BlinnPhong, SL_VIEW_FINAL, {}};
+    options.splitRight = ShadingConfig{ShadingModel::BlinnPhong, View::Final, {}};
     Session session(options);
     HeadlessRenderer renderer(context(), session.scene(), {96, 64});
     renderer.renderer().setEnvironment(buildEnvironmentMap(session.environment()));
