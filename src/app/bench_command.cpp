@@ -84,6 +84,7 @@ void writeJson(ReplacingFile& file, const BenchCommand& command, const vk::Conte
     out << "  \"frames\": " << command.frames << ",\n  \"warmup\": " << command.warmup << ",\n";
     out << "  \"load\": {\"cache_hit\": " << (scene.load.cacheHit ? "true" : "false")
         << ", \"read_ms\": " << scene.load.readMs << ", \"process_ms\": " << scene.load.processMs
+        << ", \"texture_decode_ms\": " << scene.load.textureMs
         << ", \"upload_ms\": " << renderer.uploadMilliseconds() << "},\n";
     out << "  \"gpu_ms\": ";
     if (results.gpuTimes) {
@@ -110,10 +111,12 @@ void bench(const BenchCommand& command, const std::shared_ptr<vk::ValidationLog>
     if (!command.json.empty()) {
         jsonFile.emplace(command.json);
     }
+    const ShaderCode shaders = shaderCodeFor(command.scene.shaderDir);  // errors before the device
     const vk::Context context(contextOptionsFor(command.device, log));
     Session session(command.scene);
     const VkExtent2D extent{command.size.width, command.size.height};
-    HeadlessRenderer headless(context, session.scene(), extent, command.scene.hdrPrecision);
+    HeadlessRenderer headless(context, session.scene(), extent, command.scene.hdrPrecision,
+                              shaders);
     const float aspect = float(extent.width) / float(extent.height);
 
     using Clock = std::chrono::steady_clock;
@@ -208,9 +211,10 @@ void bench(const BenchCommand& command, const std::shared_ptr<vk::ValidationLog>
     printRow("CPU record ms", results.cpuRecord);
     printRow("frame interval ms", results.frameInterval);
     std::printf("  %-20s %10.1f\n", "frames per second", results.fps);
-    std::printf("load: %s %.1f ms, process %.1f ms, upload %.1f ms\n",
+    std::printf("load: %s %.1f ms, process %.1f ms, texture decode %.1f ms, upload %.1f ms\n",
                 scene.load.cacheHit ? "cache read" : "parse", scene.load.readMs,
-                scene.load.processMs, headless.renderer().uploadMilliseconds());
+                scene.load.processMs, scene.load.textureMs,
+                headless.renderer().uploadMilliseconds());
     if (!command.json.empty()) {
         writeJson(*jsonFile, command, context, session, headless.renderer(), results);
         std::printf("wrote %s\n", command.json.string().c_str());

@@ -46,6 +46,7 @@ struct SceneOptions {
     bool animate = true;                    // false: lights stay at their start positions
     bool lightMarkers = false;              // draw a dot at each active light
     HdrPrecision hdrPrecision = HdrPrecision::Float32;  // --hdr-format
+    std::filesystem::path shaderDir;  // --shader-dir: GLSL compiled at run time; empty: built in
     glm::vec3 background{0.015f, 0.015f, 0.02f};
     EnvironmentSettings environment;  // --environment and its options
 };
@@ -55,6 +56,7 @@ struct ViewCommand {
     SceneOptions scene;
     ImageSize size{1280, 720};
     bool vsync = true;
+    bool stdinCommands = false;  // --stdin-commands: read viewer commands (viewer_commands.hpp)
 };
 
 struct RenderCommand {
@@ -93,6 +95,9 @@ struct AlbedoCommand {
 int runViewer(const ViewCommand& command);
 int runRender(const RenderCommand& command);
 int runGenerateMaterialTest(const std::filesystem::path& directory);
+
+// Writes texturetest.obj, texturetest.mtl and its PNG textures into `directory`.
+int runGenerateTextureTest(const std::filesystem::path& directory);
 int runAlbedo(const AlbedoCommand& command);
 int runBench(const BenchCommand& command);
 int runGenerateCity(const GenerateCityCommand& command);

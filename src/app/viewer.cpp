@@ -12,15 +12,19 @@
 #include "app/scene_switch.hpp"
 #include "app/screenshot.hpp"
 #include "app/session.hpp"
+#include "app/shader_reloader.hpp"
 #include "app/ui/control_panel.hpp"
 #include "app/ui/ui_layer.hpp"
+#include "app/viewer_commands.hpp"
 #include "app/viewer_input.hpp"
 #include "app/window.hpp"
 #include "render/frame_loop.hpp"
 #include "render/renderer.hpp"
 #include "render/swapchain.hpp"
 #include "shading/registry.hpp"
+#include "util/printable.hpp"
 #include "vk/context.hpp"
+#include "vk/handles.hpp"
 
 namespace shadelab {
 
@@ -57,7 +61,31 @@ class FrameStats {
     ViewerStats stats_;
 };
 
+// Swaps in the shaders of a live edit, or reports why it failed (the last good ones stay).
+void applyShaderUpdate(ShaderReloader::Update& update, Renderer& renderer, PanelState& panel) {
+    panel.shaderErrors = update.errors;
+    if (!update.errors.empty()) {
+        for (const std::string& error : update.errors) {
+            std::fprintf(stderr, "shadelab: %s\n", printableLine(error).c_str());
+        }
+        std::fflush(stderr);
+        return;
+    }
+    renderer.replaceShaders(update.replacements);
+    std::string files;
+    for (const std::string& file : update.files) {
+        files += (files.empty() ? "" : ", ") + file;
+    }
+    std::printf("shadelab: shaders reloaded: %s\n", printableLine(files).c_str());
+    std::fflush(stdout);
+}
+
 void view(const ViewCommand& command, const std::shared_ptr<vk::ValidationLog>& log) {
+    // Shader errors at start end the program before a window opens, as in a headless render.
+    std::optional<ShaderReloader> reloader;
+    if (!command.scene.shaderDir.empty()) {
+        reloader.emplace(command.scene.shaderDir);
+    }
     Window window(int(command.size.width), int(command.size.height), "shadelab");
     vk::ContextOptions contextOptions = contextOptionsFor(command.device, log);
     contextOptions.instanceExtensions = Window::requiredInstanceExtensions();
@@ -69,18 +97,21 @@ void view(const ViewCommand& command, const std::shared_ptr<vk::ValidationLog>& 
     Session session(command.scene);
     Swapchain swapchain(
         context, [&] { return window.framebufferSize(); }, command.vsync);
-    Renderer renderer(context, session.scene(), swapchain.format(), command.scene.hdrPrecision);
+    Renderer renderer(context, session.scene(), swapchain.format(), command.scene.hdrPrecision,
+                      reloader ? reloader->initialCode() : embeddedShaderCode());
     if (session.environment().kind != EnvironmentKind::None) {
         renderer.setEnvironment(buildEnvironmentMap(session.environment()));
     }
     FrameLoop frames(context);
     PanelState panel;
+    panel.shaderDir = command.scene.shaderDir.string();
     ViewerInput input(window, session, panel);
     // The window's callbacks first: the UI's GLFW backend chains to them.
     window.setCallbacks(input.callbacks([&] { swapchain.invalidate(); }));
     UiLayer ui(window, context, swapchain);
     input.setUiCapture([&] { return ui.wantsKeyboard(); }, [&] { return ui.wantsMouse(); });
     ScreenshotCapture screenshots(context);
+    ViewerCommands commands(command.stdinCommands);
     std::printf("shadelab: viewing %s on %s\n", session.scene().name.c_str(),
                 context.info().name.c_str());
     input.printState();
@@ -106,6 +137,12 @@ void view(const ViewCommand& command, const std::shared_ptr<vk::ValidationLog>& 
             Window::waitEvents(0.1);  // minimized: nothing to draw into
             continue;
         }
+        // A frame boundary: shaders saved since the last frame are swapped in here.
+        if (reloader) {
+            if (auto update = reloader->poll(now)) {
+                applyShaderUpdate(*update, renderer, panel);
+            }
+        }
         const FrameLoop::Frame frame = frames.begin();
         if (const auto gpu = renderer.collectGpuTimes(frame.slot)) {
             stats.addGpu(*gpu);
@@ -126,12 +163,12 @@ void view(const ViewCommand& command, const std::shared_ptr<vk::ValidationLog>& 
                         session.frameInput(float(extent.width) / float(extent.height)),
                         image->target);
         if (screenshot && !screenshot->withUi) {
-            screenshots.record(frame.commands, image->target.image, swapchain.format(), extent,
+            screenshots.record(frame.commands, image->target, swapchain.format(),
                                screenshot->linear ? &renderer : nullptr);
         }
         ui.record(frame.commands, swapchain, *image);
         if (screenshot && screenshot->withUi) {
-            screenshots.record(frame.commands, image->target.image, swapchain.format(), extent,
+            screenshots.record(frame.commands, image->target, swapchain.format(),
                                screenshot->linear ? &renderer : nullptr);
         }
         swapchain.recordPresentTransition(frame.commands, *image);
@@ -165,6 +202,20 @@ void view(const ViewCommand& command, const std::shared_ptr<vk::ValidationLog>& 
         if (auto dropped = input.consumeDrop()) {
             std::snprintf(panel.loadPath, sizeof(panel.loadPath), "%s", dropped->c_str());
             toLoad = std::move(dropped);
+        }
+        for (const std::string& line : commands.poll()) {
+            if (line.rfind("load ", 0) == 0) {
+                toLoad = line.substr(5);
+                std::snprintf(panel.loadPath, sizeof(panel.loadPath), "%s", toLoad->c_str());
+            } else if (line == "stats") {
+                std::printf("shadelab: stats frames=%llu vulkan-objects=%lld\n",
+                            static_cast<unsigned long long>(frames.framesSubmitted()),
+                            static_cast<long long>(vk::liveObjectCount().load()));
+                std::fflush(stdout);
+            } else {
+                std::fprintf(stderr, "shadelab: unknown viewer command '%s' (load PATH, stats)\n",
+                             printableLine(line).c_str());
+            }
         }
         if (toLoad) {
             if (auto error = switchScene(session, renderer, *toLoad, command.scene.useCache)) {

@@ -55,6 +55,7 @@ struct SceneTexts {
     std::string split;
     std::string splitAt = "0.5";
     std::string hdrFormat = "rgba32f";
+    std::string shaderDir;
     TermTexts terms;
     std::string environment = "none";
     std::string sunDirection = "0.35,0.6,-0.72";
@@ -199,6 +200,9 @@ void addSceneOptions(CLI::App* command, SceneTexts& texts) {
     command->add_option("--hdr-format", texts.hdrFormat,
                         "the scene pass's target: rgba32f (exact), or rgba16f (half the bytes "
                         "per pixel; PFM values rounded to half precision)");
+    command->add_option("--shader-dir", texts.shaderDir,
+                        "compile the GLSL shaders of this folder at start (the viewer: again "
+                        "whenever one is saved) instead of using the built-in SPIR-V");
 }
 
 EnvironmentSettings toEnvironmentSettings(const SceneTexts& texts) {
@@ -319,6 +323,7 @@ SceneOptions toSceneOptions(const SceneTexts& texts, bool markersByDefault) {
     }
     options.splitPosition = float(parseNumber("--split-at", texts.splitAt, 0.0, 1.0));
     options.environment = toEnvironmentSettings(texts);
+    options.shaderDir = texts.shaderDir;
     if (texts.hdrFormat == "rgba16f") {
         options.hdrPrecision = HdrPrecision::Float16;
     } else if (texts.hdrFormat != "rgba32f") {
@@ -329,8 +334,8 @@ SceneOptions toSceneOptions(const SceneTexts& texts, bool markersByDefault) {
 
 bool isSubcommandName(const std::string& argument) {
     return argument == "view" || argument == "render" || argument == "bench" ||
-           argument == "generate-materialtest" || argument == "generate-city" ||
-           argument == "albedo";
+           argument == "generate-materialtest" || argument == "generate-texturetest" ||
+           argument == "generate-city" || argument == "albedo";
 }
 
 }  // namespace
@@ -355,6 +360,10 @@ int runCli(int argc, char** argv) {
     addSceneOptions(view, viewScene);
     view->add_option("--size", viewSize, "initial window size WIDTHxHEIGHT");
     view->add_flag("--no-vsync", noVsync, "present without waiting for vertical sync");
+    bool stdinCommands = false;
+    view->add_flag("--stdin-commands", stdinCommands,
+                   "read commands from standard input between frames, one a line: "
+                   "'load PATH' loads a scene, 'stats' prints frames and live Vulkan objects");
     addDeviceOptions(view, viewDevice);
 
     DeviceTexts renderDevice;
@@ -380,6 +389,12 @@ int runCli(int argc, char** argv) {
     CLI::App* generate = app.add_subcommand(
         "generate-materialtest", "write the built-in material-test scene as materialtest.obj/.mtl");
     generate->add_option("directory", directory, "folder to write into");
+
+    std::string textureDirectory = ".";
+    CLI::App* textureTest = app.add_subcommand(
+        "generate-texturetest",
+        "write the textured material-test scene (texturetest.obj/.mtl and PNG textures)");
+    textureTest->add_option("directory", textureDirectory, "folder to write into");
 
     DeviceTexts benchDevice;
     SceneTexts benchScene;
@@ -451,6 +466,9 @@ int runCli(int argc, char** argv) {
     if (*generate) {
         return runGenerateMaterialTest(directory);
     }
+    if (*textureTest) {
+        return runGenerateTextureTest(textureDirectory);
+    }
     if (*benchApp) {
         BenchCommand command;
         command.device = toDeviceOptions(benchDevice);
@@ -499,6 +517,7 @@ int runCli(int argc, char** argv) {
     command.scene = toSceneOptions(viewScene, true);
     command.size = parseSize("--size", viewSize);
     command.vsync = !noVsync;
+    command.stdinCommands = stdinCommands;
     return runViewer(command);
 }
 

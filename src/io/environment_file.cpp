@@ -8,9 +8,9 @@
 #include <cstdlib>
 #include <memory>
 #include <string>
-#include <system_error>
 
 #include "io/file_descriptor.hpp"
+#include "io/input_file.hpp"
 #include "util/errors.hpp"
 
 namespace shadelab {
@@ -25,44 +25,24 @@ std::string lowerExtension(const std::filesystem::path& path) {
     return extension;
 }
 
-// The whole file, read only if it is a regular file of a plausible size. The type is checked
-// before opening: opening a FIFO for reading blocks until a writer appears.
+// The whole file, read only if it is a regular file (openInputFile: a FIFO or a device is
+// refused before a byte is read) of a plausible size.
 std::vector<unsigned char> readRegularFile(const std::filesystem::path& path,
                                            const std::string& label) {
-    std::error_code error;
-    const auto status = std::filesystem::status(path, error);
-    if (error || status.type() == std::filesystem::file_type::not_found) {
-        throw UserError(label + ": no such file");
-    }
-    if (status.type() == std::filesystem::file_type::directory) {
-        throw UserError(label + ": is a directory");
-    }
-    if (status.type() != std::filesystem::file_type::regular) {
-        throw UserError(label + ": not a regular file");
-    }
-    const FileDescriptor file = FileDescriptor::openForReading(path);
-    if (!file.valid()) {
-        throw UserError(label + ": cannot be read: " + errnoMessage(errno));
-    }
-    FileKind kind;
-    if (!file.kind(kind)) {
-        throw UserError(label + ": cannot be read: " + errnoMessage(errno));
-    }
-    if (!kind.regular()) {  // replaced between the check and the open
-        throw UserError(label + ": not a regular file");
-    }
-    if (kind.size == 0) {
+    const InputFile input = openInputFile(path, label);
+    const FileDescriptor& file = input.descriptor;
+    if (input.size == 0) {
         throw UserError(label + ": empty file");
     }
-    if (kind.size > kMaxEnvironmentFileBytes) {
+    if (input.size > kMaxEnvironmentFileBytes) {
         throw UserError(label + ": file larger than 1 GiB");
     }
-    std::vector<unsigned char> bytes(static_cast<std::size_t>(kind.size));
+    std::vector<unsigned char> bytes(static_cast<std::size_t>(input.size));
     std::size_t used = 0;
     while (used < bytes.size()) {
         const long long got = file.read(bytes.data() + used, bytes.size() - used);
         if (got < 0) {
-            throw UserError(label + ": cannot be read: " + errnoMessage(errno));
+            throwCannotRead(label, errno);
         }
         if (got == 0) {
             break;  // shrank while reading

@@ -5,9 +5,9 @@
 #include <cmath>
 #include <cstring>
 #include <numbers>
+#include <stdexcept>
 #include <string>
 
-#include "embedded_shaders.hpp"
 #include "util/errors.hpp"
 #include "vk/check.hpp"
 #include "vk/commands.hpp"
@@ -105,7 +105,8 @@ std::uint32_t albedoTableLayer(ShadingModel model, const PbrTerms& chosen) {
                                std::uint32_t(terms.diffuse));
 }
 
-EnvironmentResources::EnvironmentResources(const vk::Context& context) : context_(context) {
+EnvironmentResources::EnvironmentResources(const vk::Context& context, const ShaderCode& code)
+    : context_(context) {
     const VkDevice device = context.device();
     VkFormatProperties properties{};
     vkGetPhysicalDeviceFormatProperties(context.physicalDevice(), kFormat, &properties);
@@ -161,11 +162,12 @@ EnvironmentResources::EnvironmentResources(const vk::Context& context) : context
         vk::createImage(context, {SL_ALBEDO_LUT_SIZE, SL_ALBEDO_LUT_SIZE}, kFormat, computed,
                         VK_IMAGE_ASPECT_COLOR_BIT, "albedo tables", 1, SL_ALBEDO_LUT_LAYERS);
 
-    prefilterShader_ = vk::createShaderModule(context, shaders::environmentPrefilterComp(),
-                                              "environment_prefilter.comp");
-    irradianceShader_ = vk::createShaderModule(context, shaders::environmentIrradianceComp(),
-                                               "environment_irradiance.comp");
-    tableShader_ = vk::createShaderModule(context, shaders::albedoLutComp(), "albedo_lut.comp");
+    for (std::uint32_t i = 0; i < shaders::kShaderModuleCount; ++i) {
+        if (shaders::kShaderModules[i].stage == shaders::ShaderStage::Compute) {
+            moduleOf({i}) = vk::createShaderModule(context, code[i],
+                                                   std::string(shaders::kShaderModules[i].file));
+        }
+    }
     createPrecomputeLayout();
     clearAll();
 }
@@ -369,21 +371,65 @@ void EnvironmentResources::setMap(const EnvironmentMap& map) {
                    VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT,
                    VK_ACCESS_2_TRANSFER_WRITE_BIT, kReaders, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
 
-        toStorage(commands, irradiance_.get(), allOf());
-        vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_COMPUTE,
-                          computePipeline(irradianceShader_, {}, "irradiance pipeline"));
-        vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_COMPUTE, precomputeLayout_, 0, 1,
-                                &irradianceSet_, 0, nullptr);
-        gpu::PrecomputeConstants constants{};
-        constants.size = {SL_IRRADIANCE_WIDTH, SL_IRRADIANCE_WIDTH / 2, 0, kIrradianceSourceLevel};
-        vkCmdPushConstants(commands, precomputeLayout_, VK_SHADER_STAGE_COMPUTE_BIT, 0,
-                           sizeof(constants), &constants);
-        vkCmdDispatch(commands, groups(SL_IRRADIANCE_WIDTH), groups(SL_IRRADIANCE_WIDTH / 2), 1);
-        toSampled(commands, irradiance_.get(), allOf());
+        computeIrradiance(commands);
     });
     prefiltered_.fill(false);
     hasMap_ = true;
     uploadMs_ = millisecondsSince(start);
+}
+
+// Records the irradiance map's computation from the environment map, which is sampled.
+void EnvironmentResources::computeIrradiance(VkCommandBuffer commands) {
+    toStorage(commands, irradiance_.get(), allOf());
+    vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_COMPUTE,
+                      computePipeline(irradianceShader_, {}, "irradiance pipeline"));
+    vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_COMPUTE, precomputeLayout_, 0, 1,
+                            &irradianceSet_, 0, nullptr);
+    gpu::PrecomputeConstants constants{};
+    constants.size = {SL_IRRADIANCE_WIDTH, SL_IRRADIANCE_WIDTH / 2, 0, kIrradianceSourceLevel};
+    vkCmdPushConstants(commands, precomputeLayout_, VK_SHADER_STAGE_COMPUTE_BIT, 0,
+                       sizeof(constants), &constants);
+    vkCmdDispatch(commands, groups(SL_IRRADIANCE_WIDTH), groups(SL_IRRADIANCE_WIDTH / 2), 1);
+    toSampled(commands, irradiance_.get(), allOf());
+}
+
+void EnvironmentResources::replaceShaders(
+    const std::vector<std::pair<shaders::ShaderId, std::vector<std::uint32_t>>>& replacements) {
+    bool replaced = false;
+    for (const auto& [id, spirv] : replacements) {
+        if (id.info().stage != shaders::ShaderStage::Compute) {
+            continue;
+        }
+        if (!replaced) {
+            // Frames in flight sample the images these shaders write, and the pipelines
+            // destroyed below may still run in none of them only once the device is idle.
+            VK_CHECK(vkDeviceWaitIdle(context_.device()));
+            replaced = true;
+        }
+        moduleOf(id) = vk::createShaderModule(context_, spirv, std::string(id.info().file));
+    }
+    if (!replaced) {
+        return;
+    }
+    pipelines_.clear();
+    prefiltered_.fill(false);
+    tableReady_.fill(false);
+    if (hasMap_) {
+        vk::submitAndWait(context_, [&](VkCommandBuffer commands) { computeIrradiance(commands); });
+    }
+}
+
+vk::Unique<VkShaderModule>& EnvironmentResources::moduleOf(shaders::ShaderId id) {
+    if (id == shaders::shaderId("environment_prefilter.comp")) {
+        return prefilterShader_;
+    }
+    if (id == shaders::shaderId("environment_irradiance.comp")) {
+        return irradianceShader_;
+    }
+    if (id == shaders::shaderId("albedo_lut.comp")) {
+        return tableShader_;
+    }
+    throw std::logic_error(std::string(id.info().file) + " is not an environment shader");
 }
 
 double EnvironmentResources::prefilter(Ndf ndf) {

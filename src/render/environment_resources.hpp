@@ -3,8 +3,9 @@
 #include <array>
 #include <map>
 
-#include "shading/registry.hpp"
+#include "render/shader_compiler.hpp"
 #include "scene/environment.hpp"
+#include "shading/registry.hpp"
 #include "shared/gpu_types.h"
 #include "vk/handles.hpp"
 #include "vk/memory.hpp"
@@ -23,7 +24,8 @@ class Context;
 // depend on the environment and are kept for the renderer's lifetime.
 class EnvironmentResources {
   public:
-    explicit EnvironmentResources(const vk::Context& context);
+    // `code`: the SPIR-V of every shader module; the compute rows of kShaderModules are used.
+    EnvironmentResources(const vk::Context& context, const ShaderCode& code);
     EnvironmentResources(const EnvironmentResources&) = delete;
     EnvironmentResources& operator=(const EnvironmentResources&) = delete;
 
@@ -32,6 +34,12 @@ class EnvironmentResources {
     // Throws UserError if the device cannot filter float images.
     void setMap(const EnvironmentMap& map);
     bool hasMap() const { return hasMap_; }
+
+    // Replaces the compute shaders among `replacements` (edited sources, compiled again) and
+    // recomputes what they computed: the irradiance map at once, the prefiltered maps and
+    // the tables on next use. Waits for the device: frames in flight read the images.
+    void replaceShaders(
+        const std::vector<std::pair<shaders::ShaderId, std::vector<std::uint32_t>>>& replacements);
 
     // Computes what shading with `config` reads, if missing; returns the milliseconds spent.
     double prepare(const ShadingConfig& config);
@@ -48,6 +56,8 @@ class EnvironmentResources {
   private:
     void createPrecomputeLayout();
     void clearAll();
+    void computeIrradiance(VkCommandBuffer commands);
+    vk::Unique<VkShaderModule>& moduleOf(shaders::ShaderId id);
     VkPipeline computePipeline(VkShaderModule module, std::vector<std::uint32_t> constants,
                                const char* name);
     VkDescriptorSet allocateSet(VkImageView output, const char* name);
