@@ -299,6 +299,7 @@ end
 test_program("shadelab_unit_tests", { "tests/unit/*.cpp" })
 test_program("shadelab_gpu_tests", { "tests/gpu/*.cpp" })
 test_program("shadelab_robustness_tests", { "tests/robustness/*.cpp", "tests/fuzz/obj_fuzz_case.cpp",
-                                            "tests/fuzz/mesh_cache_fuzz_case.cpp" })
+                                            "tests/fuzz/mesh_cache_fuzz_case.cpp",
+                                            "tests/fuzz/gltf_fuzz_case.cpp" })
     includedirs { "tests/fuzz" }
     defines { 'SHADELAB_FUZZ_CORPUS_DIR="' .. root .. '/tests/fuzz/corpus"' }
