@@ -159,14 +159,24 @@ local function link_shadelab_core()
     filter {}
 end
 
--- The shader table (shaders/shader_modules.hpp) is the one list of shaders: its file names, one
--- row per line, as cmake/Shaders.cmake reads them; and the C++ that embeds their SPIR-V in table
--- order, as shadelab_write_embedded_shader_list writes it.
+-- The shader table (shaders/shader_modules.hpp) is the one list of shaders: its rows, one per
+-- line, as cmake/Shaders.cmake reads them (a file, and the macro of a variant row, if any); and
+-- the C++ that embeds their SPIR-V in table order, as shadelab_write_embedded_shader_list writes
+-- it. A variant row's SPIR-V is FILE.DEFINE.spv.inc.
 local shader_files = {}
+local shader_variants = {}  -- { file = "shaders/FILE", define = "NAME" } per variant row
+local embedded_names = {}
 for row in io.lines(root .. "/shaders/shader_modules.hpp") do
     local file = row:match('^%s*ShaderModuleInfo{"([^"]+)", ShaderStage::')
     if file then
-        table.insert(shader_files, "shaders/" .. file)
+        local define = row:match(', "([%a_][%w_]*)"},')
+        if define then
+            table.insert(shader_variants, { file = "shaders/" .. file, define = define })
+            table.insert(embedded_names, file .. "." .. define)
+        else
+            table.insert(shader_files, "shaders/" .. file)
+            table.insert(embedded_names, file)
+        end
     end
 end
 if #shader_files == 0 then
@@ -175,11 +185,11 @@ end
 if generating then
     local text = "// Generated from shaders/shader_modules.hpp by premake5.lua.\n"
     local names = {}
-    for index, file in ipairs(shader_files) do
-        local name = "kSpirv" .. (index - 1)
-        text = text .. "const std::uint32_t " .. name .. "[] =\n#include \"" .. path.getname(file)
+    for index, name in ipairs(embedded_names) do
+        local array = "kSpirv" .. (index - 1)
+        text = text .. "const std::uint32_t " .. array .. "[] =\n#include \"" .. name
             .. ".spv.inc\"\n    ;\n"
-        table.insert(names, name)
+        table.insert(names, array)
     end
     text = text .. "const std::span<const std::uint32_t> kEmbeddedSpirv[] = {" .. table.concat(names, ", ") .. "};\n"
     os.mkdir(generated)
@@ -206,6 +216,17 @@ project "generated"
                 .. ' -o "' .. generated .. '/%{file.name}.spv.inc" "%{!file.abspath}"',
         }
         buildoutputs { generated .. "/%{file.name}.spv.inc" }
+    -- Each variant row: the same file compiled again with its macro defined.
+    for _, variant in ipairs(shader_variants) do
+        filter("files:" .. variant.file)
+            buildcommands {
+                'glslc --target-env=vulkan1.3 -Werror -O -mfmt=c -D' .. variant.define .. ' -I "'
+                    .. root .. '/shaders"'
+                    .. ' -o "' .. generated .. '/%{file.name}.' .. variant.define .. '.spv.inc" "%{!file.abspath}"',
+            }
+            buildoutputs { generated .. "/%{file.name}." .. variant.define .. ".spv.inc" }
+    end
+    filter "files:**.vert or **.frag"
         buildinputs(table.join(os.matchfiles(root .. "/shaders/**.glsl"),
                                os.matchfiles(root .. "/shaders/shared/*.h")))
     filter {}

@@ -1,9 +1,8 @@
 #version 460
-// Modified (normalised) Blinn-Phong, spec 2.2, per fragment in world space:
-// L_o = c_emit + c_ambient c_diff
+// Modified (normalised) Blinn-Phong (README), per fragment in world space:
+// L_o = c_emit + c_ambient c_diff o (o: the occlusion map's factor)
 //       + sum over lights (c_diff / pi + (alpha_p + 2) / 8 (n.h)+^alpha_p c_spec) (n.l)+ c_light
 #include "fragment_common.glsl"
-#include "brdf.glsl"
 #include "environment.glsl"
 
 // Light i's contribution to L_o, split into the parts the debug views show.
@@ -15,7 +14,7 @@ struct LightTerms {
     float hDotV;
 };
 
-LightTerms evaluateLight(Surface s, GpuMaterial m, uint index) {
+LightTerms evaluateLight(Surface s, MaterialInputs m, uint index) {
     vec3 l = lightDirection(s, index);
     vec3 h = halfVector(s, l);
     vec3 cLight = lights[index].color.rgb;
@@ -23,23 +22,25 @@ LightTerms evaluateLight(Surface s, GpuMaterial m, uint index) {
     t.nDotL = max(dot(s.n, l), 0.0);
     t.nDotH = max(dot(s.n, h), 0.0);
     t.hDotV = dot(h, s.v);
-    t.diffuse = m.diffuse.rgb / PI * t.nDotL * cLight;
-    t.specular = blinnPhongSpecularLobe(t.nDotH, m.params.x) * t.nDotL * m.specular.rgb * cLight;
+    t.diffuse = m.baseColor / PI * t.nDotL * cLight;
+    t.specular = blinnPhongSpecularLobe(t.nDotH, m.shininess) * t.nDotL * m.specular * cLight;
     return t;
 }
 
 void main() {
-    Surface s = surfaceAtFragment();
-    if (writeVectorView(s)) {
+    Fragment f = fragmentInputs();
+    if (writeInputView(f)) {
         return;
     }
-    GpuMaterial m = materials[draw.materialIndex];
-    vec3 emissive = m.emissive.rgb;
-    // c_ambient c_diff, or the environment's light when one is set.
-    vec3 ambient = environmentLit() ? environmentBlinnPhong(s.n, s.v, m.diffuse.rgb,
-                                                            m.specular.rgb, m.params.x)
-                                    : frame.ambient.rgb * m.diffuse.rgb;
-    uint lightCount = frame.lightInfo.x;
+    Surface s = f.surface;
+    MaterialInputs m = f.material;
+    vec3 emissive = m.emissive;
+    // c_ambient c_diff o, or the environment's light when one is set (o multiplies its
+    // diffuse part).
+    vec3 ambient = environmentLit() ? environmentBlinnPhong(s.n, s.v, m.baseColor, m.specular,
+                                                            m.shininess, m.occlusion)
+                                    : frame.ambient.rgb * m.baseColor * m.occlusion;
+    uint lightCount = frame.lightCount;
 
     if (kView == SL_VIEW_FINAL) {
         vec3 radiance = emissive + ambient;
@@ -47,7 +48,7 @@ void main() {
             LightTerms t = evaluateLight(s, m, i);
             radiance += t.diffuse + t.specular;
         }
-        outColor = vec4(radiance, 1.0);
+        outColor = vec4(radiance, outputAlpha(f));
         return;
     }
 

@@ -1,8 +1,8 @@
 #version 460
-// Microfacet PBR, spec 2.3, per fragment in world space:
+// Microfacet PBR (README, "Microfacet PBR"), per fragment in world space:
 // L_o = c_emit + c_ambient c_mat + sum over lights f_r c_light (n.l)+,
 // f_r = L_diffuse + D F G / (4 (n.v)+ (n.l)+).
-// The same shader serves "pbr" (the spec's terms: Blinn-Phong D, Cook-Torrance G, Lambert
+// The same shader serves "pbr" (the README's fixed terms: Blinn-Phong D, Cook-Torrance G, Lambert
 // diffuse) and "pbr-custom": the terms are specialization constants, so each pipeline is
 // compiled with only its own terms and no fragment branches on the choice.
 #include "fragment_common.glsl"
@@ -21,10 +21,10 @@ struct LightTerms {
     float hDotV;
 };
 
-LightTerms evaluateLight(Surface s, GpuMaterial m, uint index) {
-    vec3 cMat = m.diffuse.rgb;
-    float shininess = m.params.x;
-    float metalness = m.params.y;
+LightTerms evaluateLight(Surface s, MaterialInputs m, uint index) {
+    vec3 cMat = m.baseColor;
+    float shininess = m.shininess;
+    float metalness = m.metalness;
     float a = roughnessFromShininess(shininess);
     vec3 l = lightDirection(s, index);
     vec3 h = halfVector(s, l);
@@ -44,7 +44,7 @@ LightTerms evaluateLight(Surface s, GpuMaterial m, uint index) {
     t.diffuse = diffuseBrdf * cLight * t.nDotL;
     // The specular term D F G / (4 (n.v)+ (n.l)+) is multiplied by (n.l)+, which cancels:
     // what remains, D F G / (4 (n.v)+), needs no epsilon. Where (n.l)+ or (n.v)+ is 0 the
-    // spec's form is 0 / 0 and the term is 0. As n.v -> 0, G falls at least as fast as n.v
+    // README's form is 0 / 0 and the term is 0. As n.v -> 0, G falls at least as fast as n.v
     // for every masking term, so the quotient stays finite; the 1e-20 bound only keeps a
     // denormal n.v (flushed to zero by some GPUs) from dividing zero by zero.
     t.specular = (nDotL > 0.0 && nDotV > 1e-20) ? t.d * t.f * t.g / (4.0 * nDotV) * cLight
@@ -53,17 +53,20 @@ LightTerms evaluateLight(Surface s, GpuMaterial m, uint index) {
 }
 
 void main() {
-    Surface s = surfaceAtFragment();
-    if (writeVectorView(s)) {
+    Fragment f = fragmentInputs();
+    if (writeInputView(f)) {
         return;
     }
-    GpuMaterial m = materials[draw.materialIndex];
-    vec3 emissive = m.emissive.rgb;
-    // L_ambient = c_ambient c_mat, or the environment's light when one is set.
-    vec3 ambient = environmentLit() ? environmentPbr(s.n, s.v, m.diffuse.rgb, m.params.y,
-                                                     m.params.x, kNdf, kMasking, kDiffuse)
-                                    : frame.ambient.rgb * m.diffuse.rgb;
-    uint lightCount = frame.lightInfo.x;
+    Surface s = f.surface;
+    MaterialInputs m = f.material;
+    vec3 emissive = m.emissive;
+    // L_ambient = c_ambient c_mat, or the environment's light when one is set; the occlusion
+    // map's factor multiplies either's diffuse part.
+    vec3 ambient = environmentLit()
+                       ? environmentPbr(s.n, s.v, m.baseColor, m.metalness, m.shininess,
+                                        m.occlusion, kNdf, kMasking, kDiffuse)
+                       : frame.ambient.rgb * m.baseColor * m.occlusion;
+    uint lightCount = frame.lightCount;
 
     if (kView == SL_VIEW_FINAL) {
         vec3 radiance = emissive + ambient;
@@ -71,7 +74,7 @@ void main() {
             LightTerms t = evaluateLight(s, m, i);
             radiance += t.diffuse + t.specular;
         }
-        outColor = vec4(radiance, 1.0);
+        outColor = vec4(radiance, outputAlpha(f));
         return;
     }
 
@@ -93,7 +96,7 @@ void main() {
         case SL_VIEW_D: value = vec3(t.d); break;
         case SL_VIEW_F: value = t.f; break;
         case SL_VIEW_G: value = vec3(t.g); break;
-        case SL_VIEW_F0: value = baseReflectivity(m.diffuse.rgb, m.params.y); break;
+        case SL_VIEW_F0: value = baseReflectivity(m.baseColor, m.metalness); break;
     }
     outColor = vec4(value, 1.0);
 }

@@ -65,9 +65,10 @@ vec3 dominantDirection(vec3 n, vec3 r, float a) {
 }
 
 // The microfacet models' environment term: F0 A + B times the prefiltered radiance around
-// the lobe's dominant direction, plus the diffuse lobe's factor times the irradiance.
-vec3 environmentPbr(vec3 n, vec3 v, vec3 cMat, float metalness, float shininess, uint ndf,
-                    uint masking, uint diffuseTerm) {
+// the lobe's dominant direction, plus the diffuse lobe's factor times the irradiance, which
+// `occlusion` (the occlusion map's factor, as for the constant ambient) multiplies.
+vec3 environmentPbr(vec3 n, vec3 v, vec3 cMat, float metalness, float shininess, float occlusion,
+                    uint ndf, uint masking, uint diffuseTerm) {
     float a = roughnessFromShininess(shininess);
     float nDotV = max(dot(n, v), 0.0);
     vec3 terms = albedoTerms(SL_ALBEDO_LUT_LAYER(ndf, masking, diffuseTerm), nDotV, a);
@@ -78,15 +79,16 @@ vec3 environmentPbr(vec3 n, vec3 v, vec3 cMat, float metalness, float shininess,
     if (diffuseTerm == SL_DIFFUSE_LAMBERT) {
         diffuseFactor *= 1.0 - f0;
     }
-    return specular + diffuseFactor * environmentIrradiance(n);
+    return specular + occlusion * diffuseFactor * environmentIrradiance(n);
 }
 
-// The modified Blinn-Phong model's: c_diff times the irradiance, and its own lobe, whose
-// half vectors follow the Blinn-Phong NDF of the same exponent.
-vec3 environmentBlinnPhong(vec3 n, vec3 v, vec3 cDiff, vec3 cSpec, float shininess) {
+// The modified Blinn-Phong model's: c_diff times the irradiance (times `occlusion`), and its
+// own lobe, whose half vectors follow the Blinn-Phong NDF of the same exponent.
+vec3 environmentBlinnPhong(vec3 n, vec3 v, vec3 cDiff, vec3 cSpec, float shininess,
+                           float occlusion) {
     float a = roughnessFromShininess(shininess);
     float lobe = albedoTerms(SL_ALBEDO_LUT_LAYER_BLINN_PHONG, max(dot(n, v), 0.0), a).x;
-    return cDiff * environmentIrradiance(n) +
+    return occlusion * cDiff * environmentIrradiance(n) +
            cSpec * lobe *
                prefilteredRadiance(SL_NDF_BLINN_PHONG, dominantDirection(n, reflect(-v, n), a), a);
 }

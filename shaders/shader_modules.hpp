@@ -27,19 +27,29 @@ struct ShaderModuleInfo {
     std::string_view file;  // in shaders/; its extension names the stage, as for glslc
     ShaderStage stage;
     std::uint32_t pipelines;  // PipelineUse bits
+    // A macro defined when compiling (as glslc -DNAME), or empty: a row per variant of a file.
+    std::string_view define = {};
 };
+
+// The fragment shaders' variant that indexes the texture array with constants only, for
+// devices without shaderSampledImageArrayDynamicIndexing (src/render/gpu_textures.hpp).
+inline constexpr std::string_view kConstantTextureIndices = "SL_CONSTANT_TEXTURE_INDICES";
 
 // Every shader module, one row each. This table is the only list: the build reads the file
 // names from it (shaders/CMakeLists.txt and premake5.lua match the rows by the pattern
 // `{"FILE", ShaderStage::`, one row per line), embeds the SPIR-V of each row in table order
 // (embedded_shaders.cpp), and the run-time compiler of --shader-dir compiles the same files.
+// A row may end with a macro name, `"NAME"}`, which both compilers define: the row is then a
+// variant of FILE, embedded as FILE.NAME.spv.inc.
 // Adding a shader is a row here plus the pipeline that uses it, found by shaderId("FILE").
 // clang-format off
 inline constexpr std::array kShaderModules = {
     ShaderModuleInfo{"BlinnPhong.vert", ShaderStage::Vertex, kBlinnPhongScenePipelines},
     ShaderModuleInfo{"BlinnPhong.frag", ShaderStage::Fragment, kBlinnPhongScenePipelines},
+    ShaderModuleInfo{"BlinnPhong.frag", ShaderStage::Fragment, kBlinnPhongScenePipelines, "SL_CONSTANT_TEXTURE_INDICES"},
     ShaderModuleInfo{"PBR.vert", ShaderStage::Vertex, kPbrScenePipelines},
     ShaderModuleInfo{"PBR.frag", ShaderStage::Fragment, kPbrScenePipelines},
+    ShaderModuleInfo{"PBR.frag", ShaderStage::Fragment, kPbrScenePipelines, "SL_CONSTANT_TEXTURE_INDICES"},
     ShaderModuleInfo{"fullscreen.vert", ShaderStage::Vertex, kOutputPipeline | kSkyboxPipeline},
     ShaderModuleInfo{"output.frag", ShaderStage::Fragment, kOutputPipeline},
     ShaderModuleInfo{"light_marker.vert", ShaderStage::Vertex, kLightMarkerPipeline},
@@ -60,10 +70,11 @@ struct ShaderId {
     friend bool operator==(ShaderId, ShaderId) = default;
 };
 
-// The row of `file`; a name missing from the table does not compile.
-consteval ShaderId shaderId(std::string_view file) {
+// The row of `file` compiled with `define` (none by default); a row missing from the table
+// does not compile.
+consteval ShaderId shaderId(std::string_view file, std::string_view define = {}) {
     for (std::uint32_t i = 0; i < kShaderModuleCount; ++i) {
-        if (kShaderModules[i].file == file) {
+        if (kShaderModules[i].file == file && kShaderModules[i].define == define) {
             return {i};
         }
     }

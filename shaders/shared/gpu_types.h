@@ -1,6 +1,6 @@
 // GPU-visible structs, binding indices and constants: the single definition, included by
-// both the C++ host code and the GLSL shaders. Uniform blocks use only vec4/mat4/uvec4
-// members, so std140 and the C++ layout agree without padding rules; src/render/
+// both the C++ host code and the GLSL shaders. Uniform blocks use only vec4/mat4 members and
+// scalars in groups of four, so std140 and the C++ layout agree without padding rules; src/render/
 // gpu_types_layout.cpp static_asserts every offset.
 #ifndef SHADELAB_GPU_TYPES_H
 #define SHADELAB_GPU_TYPES_H
@@ -20,11 +20,12 @@ using mat4 = glm::mat4;
 #define SL_BINDING_FRAME 0      // uniform FrameUniforms (per frame in flight)
 #define SL_BINDING_LIGHTS 1     // storage GpuLight[] (per frame in flight)
 #define SL_BINDING_MATERIALS 2  // storage GpuMaterial[] (static)
+#define SL_BINDING_TEXTURES 3   // combined image sampler[texture capacity]: the scene's textures
 // Image-based lighting (written when the environment changes, never per frame):
-#define SL_BINDING_ENVIRONMENT 3  // sampler2D: equirectangular radiance, full mip chain
-#define SL_BINDING_IRRADIANCE 4   // sampler2D: cosine-weighted mean radiance around n
-#define SL_BINDING_PREFILTERED 5  // sampler2D[SL_NDF_COUNT]: prefiltered radiance per NDF
-#define SL_BINDING_ALBEDO_LUT 6   // sampler2DArray: directional-albedo tables
+#define SL_BINDING_ENVIRONMENT 4  // sampler2D: equirectangular radiance, full mip chain
+#define SL_BINDING_IRRADIANCE 5   // sampler2D: cosine-weighted mean radiance around n
+#define SL_BINDING_PREFILTERED 6  // sampler2D[SL_NDF_COUNT]: prefiltered radiance per NDF
+#define SL_BINDING_ALBEDO_LUT 7   // sampler2DArray: directional-albedo tables
 
 // ---- Environment precomputation (compute shaders), descriptor set 0 ----------------------
 #define SL_BINDING_PRECOMPUTE_SOURCE 0  // sampler2D: the environment (prefilter, irradiance)
@@ -37,17 +38,26 @@ using mat4 = glm::mat4;
 // ---- Vertex attributes --------------------------------------------------------------------
 #define SL_ATTRIBUTE_POSITION 0
 #define SL_ATTRIBUTE_NORMAL 1
+#define SL_ATTRIBUTE_UV 2
+#define SL_ATTRIBUTE_TANGENT 3
+#define SL_ATTRIBUTE_COLOR 4
 
 // ---- Specialization constants ------------------------------------------------------------
-#define SL_SPEC_VIEW 0         // scene pass: which quantity the fragment shader outputs
-#define SL_SPEC_NDF 1          // PBR: normal distribution function (SL_NDF_*)
-#define SL_SPEC_MASKING 2      // PBR: masking-shadowing term (SL_MASKING_*)
-#define SL_SPEC_DIFFUSE 3      // PBR: diffuse term (SL_DIFFUSE_*)
+#define SL_SPEC_VIEW 0     // scene pass: which quantity the fragment shader outputs
+#define SL_SPEC_NDF 1      // PBR: normal distribution function (SL_NDF_*)
+#define SL_SPEC_MASKING 2  // PBR: masking-shadowing term (SL_MASKING_*)
+#define SL_SPEC_DIFFUSE 3  // PBR: diffuse term (SL_DIFFUSE_*)
+// Size of the texture array: fixed per device (src/render/gpu_textures.cpp), every element
+// written, so the shaders index it with a dynamically uniform index and need no descriptor
+// indexing. Shaders built with SL_CONSTANT_TEXTURE_INDICES (for devices that cannot index
+// sampler arrays dynamically at all) have SL_CONSTANT_INDEX_TEXTURES elements instead.
+#define SL_SPEC_TEXTURE_CAPACITY 4
+#define SL_CONSTANT_INDEX_TEXTURES 16
 #define SL_SPEC_ENCODE_SRGB 0  // output pass: 1 when the target format is UNORM, not SRGB
 
 // Their values (SL_VIEW_*, SL_NDF_*, SL_MASKING_*, SL_DIFFUSE_*) are generated from the
 // shading registry (src/shading/registry.cpp) into shaders/generated/shading_vocabulary.glsl.
-#define SL_NDF_COUNT 4      // the registry's NDF rows (static_assert in environment_resources.cpp)
+#define SL_NDF_COUNT 4  // the registry's NDF rows (static_assert in environment_resources.cpp)
 #define SL_MASKING_COUNT 3
 #define SL_DIFFUSE_COUNT 2
 
@@ -65,14 +75,39 @@ using mat4 = glm::mat4;
 #define SL_ALBEDO_LUT_LAYER(ndf, masking, diffuse) \
     (1 + ((ndf)*SL_MASKING_COUNT + (masking)) * SL_DIFFUSE_COUNT + (diffuse))
 
+// ---- Output pass tone mappers (OutputConstants::toneMapper) ------------------------------
+#define SL_TONEMAP_CLAMP 0
+#define SL_TONEMAP_REINHARD 1
+#define SL_TONEMAP_ACES 2
+#define SL_TONEMAP_PBR_NEUTRAL 3
+
 // ---- Limits ------------------------------------------------------------------------------
 #define SL_MAX_LIGHTS 1024
 
+// ---- Material texture slots (GpuMaterial::slots) -----------------------------------------
+#define SL_SLOT_BASE_COLOR 0
+#define SL_SLOT_SPECULAR 1
+#define SL_SLOT_EMISSIVE 2
+#define SL_SLOT_ROUGHNESS 3
+#define SL_SLOT_METALNESS 4
+#define SL_SLOT_NORMAL 5
+#define SL_SLOT_OCCLUSION 6
+#define SL_SLOT_OPACITY 7
+#define SL_SLOT_COUNT 8
+#define SL_NO_TEXTURE 0xffffffffu  // GpuTextureSlot::info.x of an absent map
+
+#define SL_ALPHA_OPAQUE 0
+#define SL_ALPHA_MASK 1
+#define SL_ALPHA_BLEND 2
+
 struct FrameUniforms {
-    mat4 viewProjection;         // world -> clip; shading happens in world space
-    vec4 cameraPosition;         // xyz: camera position in world space
-    vec4 ambient;                // rgb: scene ambient light c_ambient
-    uvec4 lightInfo;             // x: number of active lights (<= SL_MAX_LIGHTS)
+    mat4 viewProjection;  // world -> clip; shading happens in world space
+    vec4 cameraPosition;  // xyz: camera position in world space
+    vec4 ambient;         // rgb: scene ambient light c_ambient
+    uint lightCount;      // number of active lights, <= SL_MAX_LIGHTS
+    uint reserved0;       // lightCount's 16-byte slot, so that std140 and C++ agree
+    uint reserved1;
+    uint reserved2;
     vec4 viewport;               // xy: target size in pixels, zw: its reciprocal
     mat4 inverseViewProjection;  // clip -> world, for the skybox's view rays
     // x: 1 when an environment replaces the ambient term, y: its intensity,
@@ -85,11 +120,22 @@ struct GpuLight {
     vec4 color;     // rgb: c_light
 };
 
+// A material's use of one texture. The coordinate sampled is (dot(u.xy, uv) + u.z,
+// dot(v.xy, uv) + v.z): offset + R(rotation) S(scale) uv, precomputed on the host.
+struct GpuTextureSlot {
+    uvec4 info;  // x: texture array index (SL_NO_TEXTURE: absent), y: channel
+    vec4 u;
+    vec4 v;
+};
+
 struct GpuMaterial {
-    vec4 diffuse;   // rgb: Kd (c_diff for Blinn-Phong, c_mat for PBR)
+    vec4 diffuse;   // rgb: Kd (c_diff for Blinn-Phong, c_mat for PBR), a: opacity
     vec4 specular;  // rgb: Ks (c_spec, Blinn-Phong only)
     vec4 emissive;  // rgb: Ke (c_emit)
-    vec4 params;    // x: shininess alpha_p (MTL Pr), y: metalness M (MTL Pm)
+    vec4 params;    // x: shininess alpha_p (MTL Pr), y: metalness M (MTL Pm),
+                    // z: roughness factor, w: normal scale
+    vec4 alpha;     // x: occlusion strength, y: alpha cutoff, z: SL_ALPHA_*, w: double-sided
+    GpuTextureSlot slots[SL_SLOT_COUNT];
 };
 
 struct DrawConstants {
@@ -102,9 +148,13 @@ struct PrecomputeConstants {
     vec4 params;  // x: roughness a, y: log2 of the source's texel solid angle at level 0
 };
 
-// Output pass push constants.
+// Output pass push constants. Exposure and tone mapper are push constants, not
+// specialization constants: changing them (a panel slider) then needs no pipeline variant
+// and no pipeline creation, and the branch on a uniform value costs nothing measurable.
 struct OutputConstants {
-    int dividerX;  // pixel column of the split-view divider line; -1: none
+    int dividerX;         // pixel column of the split-view divider line; -1: none
+    uint toneMapper;      // SL_TONEMAP_*
+    float exposureScale;  // 2^EV, applied before tone mapping
 };
 
 #ifdef __cplusplus

@@ -11,6 +11,7 @@
 #include "app/session.hpp"
 #include "io/replacing_file.hpp"
 #include "render/headless.hpp"
+#include "render/msaa.hpp"
 #include "shading/registry.hpp"
 #include "util/build_info.hpp"
 #include "util/errors.hpp"
@@ -76,6 +77,8 @@ void writeJson(ReplacingFile& file, const BenchCommand& command, const vk::Conte
         << jsonString(describeModel(session.shading().model, session.shading().terms))
         << ",\n  \"view\": " << jsonString(std::string(rowOf(session.shading().view).name))
         << ",\n  \"lights\": " << session.lights().size() << ",\n";
+    out << "  \"msaa\": " << renderer.sampleCount()
+        << ",\n  \"hdr_format\": " << jsonString(hdrFormatName(renderer.hdrPrecision())) << ",\n";
     out << "  \"scene\": {\"name\": " << jsonString(scene.name)
         << ", \"vertices\": " << scene.vertices.size()
         << ", \"triangles\": " << scene.triangleCount()
@@ -115,8 +118,8 @@ void bench(const BenchCommand& command, const std::shared_ptr<vk::ValidationLog>
     const vk::Context context(contextOptionsFor(command.device, log));
     Session session(command.scene);
     const VkExtent2D extent{command.size.width, command.size.height};
-    HeadlessRenderer headless(context, session.scene(), extent, command.scene.hdrPrecision,
-                              shaders);
+    HeadlessRenderer headless(context, session.scene(), extent, command.scene.hdrPrecision, shaders,
+                              command.scene.msaa);
     const float aspect = float(extent.width) / float(extent.height);
 
     using Clock = std::chrono::steady_clock;
@@ -197,6 +200,8 @@ void bench(const BenchCommand& command, const std::shared_ptr<vk::ValidationLog>
     std::printf("scene: %zu vertices, %zu triangles, %zu materials, %zu draw calls\n",
                 scene.vertices.size(), scene.triangleCount(), scene.materials.size(),
                 scene.draws.size());
+    std::printf("targets: MSAA %ux, HDR %s\n", headless.renderer().sampleCount(),
+                hdrFormatName(headless.renderer().hdrPrecision()));
     std::printf("  %-20s %10s %10s\n", "", "median", "p95");
     if (results.gpuTimes) {
         printRow("GPU scene pass ms", results.gpuScene);
@@ -226,7 +231,7 @@ void bench(const BenchCommand& command, const std::shared_ptr<vk::ValidationLog>
 int runBench(const BenchCommand& command) {
     const auto log = std::make_shared<vk::ValidationLog>();
     bench(command, log);
-    return reportValidation(command.device.validation, *log);
+    return validationExitCode(command.device, *log);
 }
 
 }  // namespace shadelab

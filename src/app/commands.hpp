@@ -48,6 +48,10 @@ struct SceneOptions {
     HdrPrecision hdrPrecision = HdrPrecision::Float32;  // --hdr-format
     std::filesystem::path shaderDir;  // --shader-dir: GLSL compiled at run time; empty: built in
     glm::vec3 background{0.015f, 0.015f, 0.02f};
+    // --msaa: samples per pixel; 0 (the viewer's default): 4, or the most the device
+    // supports below 4.
+    std::uint32_t msaa = 1;
+    DisplaySettings display;          // --exposure, --tonemap
     EnvironmentSettings environment;  // --environment and its options
 };
 

@@ -14,14 +14,6 @@ namespace shadelab {
 
 namespace {
 
-bool hasExtension(const std::filesystem::path& path, const char* extension) {
-    std::string actual = path.extension().string();
-    for (char& c : actual) {
-        c = char(std::tolower(static_cast<unsigned char>(c)));
-    }
-    return actual == extension;
-}
-
 void render(const RenderCommand& command, const std::shared_ptr<vk::ValidationLog>& log) {
     using Clock = std::chrono::steady_clock;
     const auto start = Clock::now();
@@ -30,8 +22,8 @@ void render(const RenderCommand& command, const std::shared_ptr<vk::ValidationLo
 
     Session session(command.scene);
     const VkExtent2D extent{command.size.width, command.size.height};
-    HeadlessRenderer renderer(context, session.scene(), extent, command.scene.hdrPrecision,
-                              shaders);
+    HeadlessRenderer renderer(context, session.scene(), extent, command.scene.hdrPrecision, shaders,
+                              command.scene.msaa);
     if (session.environment().kind != EnvironmentKind::None) {
         renderer.renderer().setEnvironment(buildEnvironmentMap(session.environment()));
     }
@@ -50,7 +42,7 @@ void render(const RenderCommand& command, const std::shared_ptr<vk::ValidationLo
         },
         options.frames);
 
-    if (hasExtension(command.output, ".pfm")) {
+    if (imageFileKind(command.output) == ImageFileKind::Pfm) {
         writePfm(command.output, images.width, images.height, images.linear);
     } else {
         writePng(command.output, images.width, images.height, images.display);
@@ -70,7 +62,7 @@ void render(const RenderCommand& command, const std::shared_ptr<vk::ValidationLo
 int runRender(const RenderCommand& command) {
     const auto log = std::make_shared<vk::ValidationLog>();
     render(command, log);  // the context is gone when this returns
-    return reportValidation(command.device.validation, *log);
+    return validationExitCode(command.device, *log);
 }
 
 }  // namespace shadelab

@@ -7,8 +7,12 @@
 #include <vector>
 
 #include "app/commands.hpp"
+#include "app/session.hpp"
 #include "cli/value_parsers.hpp"
+#include "io/image_files.hpp"
+#include "render/msaa.hpp"
 #include "shading/registry.hpp"
+#include "shading/tone_mapping.hpp"
 #include "util/errors.hpp"
 
 namespace shadelab {
@@ -56,6 +60,9 @@ struct SceneTexts {
     std::string splitAt = "0.5";
     std::string hdrFormat = "rgba32f";
     std::string shaderDir;
+    std::string msaa;  // empty: the command's default
+    std::string exposure = "0";
+    std::string tonemap = "clamp";
     TermTexts terms;
     std::string environment = "none";
     std::string sunDirection = "0.35,0.6,-0.72";
@@ -150,6 +157,32 @@ ShadingModel toModel(const std::string& text) {
     return ShadingModel(parseName("--shading", text, modelChoices()));
 }
 
+// Anti-aliasing and the output pass's exposure and tone mapping.
+void addDisplayOptions(CLI::App* command, SceneTexts& texts) {
+    command->add_option("--msaa", texts.msaa,
+                        "MSAA samples per pixel: 1, 2, 4 or 8, as the device supports "
+                        "(default: 4 in the viewer, 1 headless, where the tests need exact "
+                        "per-pixel shading); PFM pixels are the average of their samples");
+    command->add_option("--exposure", texts.exposure,
+                        "exposure in EV, -20 to 20: the image is scaled by 2^EV before tone "
+                        "mapping (PNG and window; the PFM stays the unscaled radiance)");
+    command->add_option("--tonemap", texts.tonemap,
+                        "tone mapper of the displayed image: " + joinNames(toneMapperNames()));
+}
+
+std::uint32_t parseMsaa(const std::string& text, std::uint32_t byDefault) {
+    if (text.empty()) {
+        return byDefault;
+    }
+    const auto samples = std::uint32_t(parseInteger("--msaa", text, 1, 8));
+    for (const std::uint32_t choice : kMsaaChoices) {
+        if (choice == samples) {
+            return samples;
+        }
+    }
+    throw UsageError("--msaa " + text + ": expected 1, 2, 4 or 8");
+}
+
 void addSceneOptions(CLI::App* command, SceneTexts& texts) {
     command->add_option("scene", texts.scene,
                         "OBJ file to load (default: the built-in material-test scene)");
@@ -165,7 +198,8 @@ void addSceneOptions(CLI::App* command, SceneTexts& texts) {
                         "a point light X,Y,Z:R,G,B; repeat for more; replaces the generated "
                         "lights (light 0 at 0,9.3,-3 with colour 1,1,0.8, then a coloured ring)");
     command->add_option("--lights", texts.lightCount,
-                        "number of active lights, 0 to 1024 (default 1, or all --light lights)");
+                        "number of active lights, 0 to " + std::to_string(kMaxLights) +
+                            " (default 1, or all --light lights)");
     command->add_option("--time", texts.time, "animation time in seconds (0: start positions)");
     command->add_flag("--no-cache", texts.noCache,
                       "parse the OBJ even if the mesh cache ($XDG_CACHE_HOME/shadelab) has it");
@@ -203,6 +237,7 @@ void addSceneOptions(CLI::App* command, SceneTexts& texts) {
     command->add_option("--shader-dir", texts.shaderDir,
                         "compile the GLSL shaders of this folder at start (the viewer: again "
                         "whenever one is saved) instead of using the built-in SPIR-V");
+    addDisplayOptions(command, texts);
 }
 
 EnvironmentSettings toEnvironmentSettings(const SceneTexts& texts) {
@@ -260,7 +295,7 @@ ShadingConfig parseSplitPart(const std::string& whole, const std::string& part, 
     terms.masking = fields.size() > 2 ? fields[2] : "";
     terms.diffuse = fields.size() > 3 ? fields[3] : "";
     config.terms = toTerms(terms, config.model);
-    if (!viewOffered(view, config.model)) {
+    if (!Session::viewFits(view, config, std::nullopt)) {
         throw UsageError("--split " + whole + ": the view needs a PBR model on both sides");
     }
     config.view = view;
@@ -274,8 +309,10 @@ DeviceOptions toDeviceOptions(const DeviceTexts& texts) {
     return options;
 }
 
-// The viewer draws light markers unless told not to; headless renders only when asked.
-SceneOptions toSceneOptions(const SceneTexts& texts, bool markersByDefault) {
+// The viewer draws light markers unless told not to, and anti-aliases by default; headless
+// renders do either only when asked.
+SceneOptions toSceneOptions(const SceneTexts& texts, bool markersByDefault,
+                            std::uint32_t msaaByDefault) {
     SceneOptions options;
     options.scene = texts.scene;
     if (!texts.cameraPosition.empty()) {
@@ -292,7 +329,7 @@ SceneOptions toSceneOptions(const SceneTexts& texts, bool markersByDefault) {
     options.shading.model = toModel(texts.shading);
     options.shading.terms = toTerms(texts.terms, options.shading.model);
     const View view = View(parseName("--view", texts.view, viewChoices()));
-    if (!viewOffered(view, options.shading.model)) {
+    if (!Session::viewFits(view, options.shading, std::nullopt)) {
         throw UsageError("--view " + texts.view +
                          " needs a PBR model (--shading pbr or pbr-custom)");
     }
@@ -302,7 +339,7 @@ SceneOptions toSceneOptions(const SceneTexts& texts, bool markersByDefault) {
         options.lights.push_back(parseLight("--light", light));
     }
     if (!texts.lightCount.empty()) {
-        const long long available = options.lights.empty() ? 1024 : options.lights.size();
+        const long long available = options.lights.empty() ? kMaxLights : options.lights.size();
         options.lightCount = std::size_t(parseInteger("--lights", texts.lightCount, 0, available));
     }
     options.time = parseNumber("--time", texts.time, 0.0, 1e9);
@@ -329,6 +366,10 @@ SceneOptions toSceneOptions(const SceneTexts& texts, bool markersByDefault) {
     } else if (texts.hdrFormat != "rgba32f") {
         throw UsageError("--hdr-format " + texts.hdrFormat + ": expected rgba32f or rgba16f");
     }
+    options.msaa = parseMsaa(texts.msaa, msaaByDefault);
+    options.display.exposure = float(parseNumber("--exposure", texts.exposure, -20.0, 20.0));
+    options.display.toneMapper =
+        ToneMapper(parseName("--tonemap", texts.tonemap, toneMapperNames()));
     return options;
 }
 
@@ -472,7 +513,7 @@ int runCli(int argc, char** argv) {
     if (*benchApp) {
         BenchCommand command;
         command.device = toDeviceOptions(benchDevice);
-        command.scene = toSceneOptions(benchScene, false);
+        command.scene = toSceneOptions(benchScene, false, 1);
         command.size = parseSize("--size", benchSize);
         command.frames = int(parseInteger("--frames", benchFrames, 1, 1000000));
         command.warmup = int(parseInteger("--warmup", benchWarmup, 0, 1000000));
@@ -501,12 +542,10 @@ int runCli(int argc, char** argv) {
     if (*render) {
         RenderCommand command;
         command.device = toDeviceOptions(renderDevice);
-        command.scene = toSceneOptions(renderScene, false);
+        command.scene = toSceneOptions(renderScene, false, 1);
         command.size = parseSize("--size", renderSize);
         command.output = output;
-        const std::string extension = command.output.extension().string();
-        if (extension != ".png" && extension != ".pfm" && extension != ".PNG" &&
-            extension != ".PFM") {
+        if (!imageFileKind(command.output)) {
             throw UsageError("--output " + output + ": the file name must end in .png or .pfm");
         }
         command.verbose = verbose;
@@ -514,7 +553,7 @@ int runCli(int argc, char** argv) {
     }
     ViewCommand command;
     command.device = toDeviceOptions(viewDevice);
-    command.scene = toSceneOptions(viewScene, true);
+    command.scene = toSceneOptions(viewScene, true, 0);
     command.size = parseSize("--size", viewSize);
     command.vsync = !noVsync;
     command.stdinCommands = stdinCommands;

@@ -1,5 +1,7 @@
 #include "io/image_files.hpp"
 
+#include <cctype>
+
 #include <bit>
 #include <cerrno>
 #include <cstdint>
@@ -13,6 +15,20 @@
 #include "util/errors.hpp"
 
 namespace shadelab {
+
+std::optional<ImageFileKind> imageFileKind(const std::filesystem::path& path) {
+    std::string extension = path.extension().string();
+    for (char& c : extension) {
+        c = char(std::tolower(static_cast<unsigned char>(c)));
+    }
+    if (extension == ".png") {
+        return ImageFileKind::Png;
+    }
+    if (extension == ".pfm") {
+        return ImageFileKind::Pfm;
+    }
+    return std::nullopt;
+}
 
 namespace {
 

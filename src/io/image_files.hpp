@@ -2,9 +2,15 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <vector>
 
 namespace shadelab {
+
+// The image formats `render --output` writes, by the file name's extension in any case
+// (.png, .PFM); nullopt for any other name.
+enum class ImageFileKind { Png, Pfm };
+std::optional<ImageFileKind> imageFileKind(const std::filesystem::path& path);
 
 // Writes 8-bit RGBA pixels (top row first) as an RGB PNG. Throws UserError on failure.
 void writePng(const std::filesystem::path& path, std::uint32_t width, std::uint32_t height,

@@ -1,11 +1,14 @@
 #pragma once
 
+#include <cstddef>
 #include <optional>
 #include <span>
 
 #include <glm/glm.hpp>
 
 #include "shading/registry.hpp"
+#include "shading/tone_mapping.hpp"
+#include "shared/gpu_types.h"
 
 namespace shadelab {
 
@@ -13,6 +16,9 @@ namespace shadelab {
 // per-pixel comparisons and PFM output; 16-bit halves the bytes every pixel writes and reads,
 // which is what bounds simple scenes on fill-rate-limited GPUs.
 enum class HdrPrecision { Float32, Float16 };
+
+// The most lights a frame can have: the light buffer's size. The light rig never has more.
+inline constexpr std::size_t kMaxLights = SL_MAX_LIGHTS;
 
 struct PointLight {
     glm::vec3 position{0.0f};
@@ -32,6 +38,7 @@ struct FrameInput {
     float splitPosition = 0.5f;
     glm::vec3 background{0.0f};  // linear colour where no geometry is drawn
     bool lightMarkers = false;   // draw a dot in each active light's colour at its position
+    DisplaySettings display;     // the output pass's exposure and tone mapper
     // Image-based lighting (Renderer::setEnvironment gives the map): replaces the ambient.
     bool environmentLit = false;
     float environmentIntensity = 1.0f;

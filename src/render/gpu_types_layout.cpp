@@ -1,8 +1,11 @@
 // Compile-time proof that the C++ view of the shared GPU structs matches std140 (uniform
 // blocks) and std430 (storage buffers). Every member is a vec4, uvec4 or mat4, whose
-// std140/std430 alignment and size are 16 and 16/64 bytes; glm packs them the same way.
+// std140/std430 alignment and size are 16 and 16/64 bytes, or one of four 4-byte scalars that
+// fill such a slot; glm packs them the same way. tests/unit/test_gpu_layout.cpp compares the
+// offsets glslc gave the GLSL side.
 #include <cstddef>
 
+#include "shading/tone_mapping.hpp"
 #include "shared/gpu_types.h"
 
 namespace shadelab::gpu {
@@ -12,7 +15,8 @@ static_assert(sizeof(vec4) == 16 && sizeof(uvec4) == 16 && sizeof(mat4) == 64);
 static_assert(offsetof(FrameUniforms, viewProjection) == 0);
 static_assert(offsetof(FrameUniforms, cameraPosition) == 64);
 static_assert(offsetof(FrameUniforms, ambient) == 80);
-static_assert(offsetof(FrameUniforms, lightInfo) == 96);
+static_assert(offsetof(FrameUniforms, lightCount) == 96);
+static_assert(offsetof(FrameUniforms, reserved2) == 108);
 static_assert(offsetof(FrameUniforms, viewport) == 112);
 static_assert(offsetof(FrameUniforms, inverseViewProjection) == 128);
 static_assert(offsetof(FrameUniforms, environment) == 192);
@@ -28,9 +32,21 @@ static_assert(offsetof(GpuMaterial, diffuse) == 0);
 static_assert(offsetof(GpuMaterial, specular) == 16);
 static_assert(offsetof(GpuMaterial, emissive) == 32);
 static_assert(offsetof(GpuMaterial, params) == 48);
-static_assert(sizeof(GpuMaterial) == 64);
+static_assert(offsetof(GpuMaterial, alpha) == 64);
+static_assert(offsetof(GpuMaterial, slots) == 80);
+static_assert(sizeof(GpuTextureSlot) == 48);
+static_assert(offsetof(GpuTextureSlot, u) == 16);
+static_assert(offsetof(GpuTextureSlot, v) == 32);
+static_assert(sizeof(GpuMaterial) == 80 + 48 * SL_SLOT_COUNT);
 
 static_assert(sizeof(DrawConstants) == 4);
-static_assert(sizeof(OutputConstants) == 4);
+static_assert(offsetof(OutputConstants, dividerX) == 0);
+static_assert(offsetof(OutputConstants, toneMapper) == 4);
+static_assert(offsetof(OutputConstants, exposureScale) == 8);
+static_assert(sizeof(OutputConstants) == 12);
+static_assert(std::uint32_t(ToneMapper::Clamp) == SL_TONEMAP_CLAMP);
+static_assert(std::uint32_t(ToneMapper::Reinhard) == SL_TONEMAP_REINHARD);
+static_assert(std::uint32_t(ToneMapper::Aces) == SL_TONEMAP_ACES);
+static_assert(std::uint32_t(ToneMapper::PbrNeutral) == SL_TONEMAP_PBR_NEUTRAL);
 
 }  // namespace shadelab::gpu

@@ -8,9 +8,9 @@ namespace shadelab {
 
 HeadlessRenderer::HeadlessRenderer(const vk::Context& context, const Scene& scene,
                                    VkExtent2D extent, HdrPrecision precision,
-                                   const ShaderCode& code)
+                                   const ShaderCode& code, std::uint32_t samples)
     : context_(context),
-      renderer_(context, scene, OffscreenTarget::kFormat, precision, code),
+      renderer_(context, scene, OffscreenTarget::kFormat, precision, code, samples),
       target_(context, extent, precision),
       frames_(context) {}
 

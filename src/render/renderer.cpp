@@ -10,11 +10,14 @@
 #include <string>
 
 #include "render/frame_capture.hpp"
+#include "render/msaa.hpp"
+#include "render/vertex_layout.hpp"
 #include "scene/scene.hpp"
 #include "shared/gpu_types.h"
 #include "vk/barriers.hpp"
 #include "vk/check.hpp"
 #include "vk/context.hpp"
+#include "vk/formats.hpp"
 #include "vk/pipeline.hpp"
 
 namespace shadelab {
@@ -25,29 +28,29 @@ std::uint32_t u32(auto value) {
     return static_cast<std::uint32_t>(value);
 }
 
-bool isSrgb(VkFormat format) {
-    return format == VK_FORMAT_B8G8R8A8_SRGB || format == VK_FORMAT_R8G8B8A8_SRGB ||
-           format == VK_FORMAT_A8B8G8R8_SRGB_PACK32;
-}
-
 // The scene pass's shader modules of a model: the files its registry row names, with the
 // stage's extension (".vert" or ".frag").
-shaders::ShaderId sceneShader(ShadingModel model, std::string_view extension) {
+// The row of the model's shader FILE.`extension`, its variant compiled with `define`.
+shaders::ShaderId sceneShader(ShadingModel model, std::string_view extension,
+                              std::string_view define = {}) {
     const std::string file = std::string(rowOf(model).shader) + std::string(extension);
     for (std::uint32_t i = 0; i < shaders::kShaderModuleCount; ++i) {
-        if (shaders::kShaderModules[i].file == file) {
+        if (shaders::kShaderModules[i].file == file &&
+            shaders::kShaderModules[i].define == define) {
             return {i};
         }
     }
-    throw std::logic_error("no shader module " + file + " in the shader table");
+    throw std::logic_error("no shader module " + file + " " + std::string(define) +
+                           " in the shader table");
 }
 
 }  // namespace
 
 namespace {
-GpuScene timedUpload(const vk::Context& context, const Scene& scene, double& milliseconds) {
+GpuScene timedUpload(const vk::Context& context, const Scene& scene,
+                     const TextureCapacity& capacity, double& milliseconds) {
     const auto start = std::chrono::steady_clock::now();
-    GpuScene gpuScene = uploadScene(context, scene);
+    GpuScene gpuScene = uploadScene(context, scene, capacity);
     milliseconds =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return gpuScene;
@@ -55,15 +58,18 @@ GpuScene timedUpload(const vk::Context& context, const Scene& scene, double& mil
 }  // namespace
 
 Renderer::Renderer(const vk::Context& context, const Scene& scene, VkFormat outputFormat,
-                   HdrPrecision precision, const ShaderCode& code)
+                   HdrPrecision precision, const ShaderCode& code, std::uint32_t samples)
     : context_(context),
       outputFormat_(outputFormat),
       precision_(precision),
-      hdrFormat_(precision == HdrPrecision::Float16 ? VK_FORMAT_R16G16B16A16_SFLOAT
-                                                    : VK_FORMAT_R32G32B32A32_SFLOAT),
-      scene_(timedUpload(context, scene, uploadMs_)),
+      hdrFormat_(hdrFormatOf(precision)),
+      textureCapacity_(textureCapacity(context)),
+      sceneBindings_(sceneBindings(textureCapacity_)),
+      scene_(timedUpload(context, scene, textureCapacity_, uploadMs_)),
       timer_(context, kFramesInFlight),
       environment_(context, code) {
+    requireSampleCount(context, precision, kDepthFormat, samples);
+    samples_ = VkSampleCountFlagBits(samples);
     const VkDevice device = context.device();
     VkPipelineCacheCreateInfo cacheInfo{VK_STRUCTURE_TYPE_PIPELINE_CACHE_CREATE_INFO};
     VkPipelineCache cache = VK_NULL_HANDLE;
@@ -102,7 +108,7 @@ void Renderer::createOutputPipeline() {
     output.layout = outputPipelineLayout_;
     output.vertexShader = modules_[shaders::shaderId("fullscreen.vert").index];
     output.fragmentShader = modules_[shaders::shaderId("output.frag").index];
-    output.fragmentConstants = {isSrgb(outputFormat_) ? 0u : 1u};
+    output.fragmentConstants = {vk::isSrgb(outputFormat_) ? 0u : 1u};
     output.colorFormat = outputFormat_;
     outputPipeline_ =
         vk::createGraphicsPipeline(context_, pipelineCache_, output, "output pass pipeline");
@@ -115,6 +121,7 @@ void Renderer::createLightMarkerPipeline() {
     markers.fragmentShader = modules_[shaders::shaderId("light_marker.frag").index];
     markers.colorFormat = hdrFormat_;
     markers.depthFormat = kDepthFormat;
+    markers.samples = samples_;
     lightMarkerPipeline_ =
         vk::createGraphicsPipeline(context_, pipelineCache_, markers, "light marker pipeline");
 }
@@ -128,8 +135,24 @@ void Renderer::createSkyboxPipeline() {
     skybox.colorFormat = hdrFormat_;
     skybox.depthFormat = kDepthFormat;
     skybox.depthTest = false;
+    skybox.samples = samples_;
     skyboxPipeline_ =
         vk::createGraphicsPipeline(context_, pipelineCache_, skybox, "skybox pipeline");
+}
+
+void Renderer::setSampleCount(std::uint32_t samples) {
+    if (samples == std::uint32_t(samples_)) {
+        return;
+    }
+    requireSampleCount(context_, precision_, kDepthFormat, samples);
+    // Frames in flight still use the pipelines and targets of the old count.
+    context_.waitIdle();
+    samples_ = VkSampleCountFlagBits(samples);
+    scenePipelines_.clear();  // recreated on first use, for the new count
+    createLightMarkerPipeline();
+    createSkyboxPipeline();
+    // The targets follow in ensureTargets() at the next record(), whose check sees that
+    // their sample count differs.
 }
 
 Renderer::~Renderer() {
@@ -139,37 +162,9 @@ Renderer::~Renderer() {
 
 void Renderer::createLayouts() {
     const VkDevice device = context_.device();
-    // Set 0 of the scene pass. The frame uniforms are read by both stages (the vertex stage
-    // needs the view-projection matrix, the fragment stage the camera position); lights (read
-    // by the fragment stage, and by the vertex stage of the light markers) and
-    // materials live in storage buffers, because SL_MAX_LIGHTS lights exceed the 16 KiB
-    // uniform range every device guarantees, and all materials are indexed from one buffer.
-    const VkDescriptorSetLayoutBinding sceneBindings[] = {
-        {SL_BINDING_FRAME, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1,
-         VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
-        {SL_BINDING_LIGHTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1,
-         VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
-        {SL_BINDING_MATERIALS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT,
-         nullptr},
-        // Image-based lighting (EnvironmentResources): images that never change, only their
-        // contents, when the environment or a term choice does.
-        {SL_BINDING_ENVIRONMENT, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
-         VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
-        {SL_BINDING_IRRADIANCE, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
-         VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
-        {SL_BINDING_PREFILTERED, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, SL_NDF_COUNT,
-         VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
-        {SL_BINDING_ALBEDO_LUT, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
-         VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
-    };
-    VkDescriptorSetLayoutCreateInfo sceneSetInfo{
-        VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-    sceneSetInfo.bindingCount = std::uint32_t(std::size(sceneBindings));
-    sceneSetInfo.pBindings = sceneBindings;
-    VkDescriptorSetLayout sceneSet = VK_NULL_HANDLE;
-    VK_CHECK(vkCreateDescriptorSetLayout(device, &sceneSetInfo, nullptr, &sceneSet));
-    sceneSetLayout_ = {device, sceneSet};
-    context_.setName(sceneSet, "scene set layout");
+    // Set 0 of the scene pass: see sceneBindings() for what each binding holds and why.
+    sceneSetLayout_ = createSceneSetLayout(context_, sceneBindings_);
+    const VkDescriptorSetLayout sceneSet = sceneSetLayout_;
 
     // The material index changes per draw: a push constant, so no descriptor changes.
     const VkPushConstantRange drawConstants{VK_SHADER_STAGE_FRAGMENT_BIT, 0,
@@ -208,15 +203,12 @@ void Renderer::createLayouts() {
     outputPipelineLayout_ = {device, outputLayout};
     context_.setName(outputLayout, "output pipeline layout");
 
-    const VkDescriptorPoolSize sizes[] = {
-        {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kFramesInFlight},
-        {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 2 * kFramesInFlight},
-        {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1 + kFramesInFlight * (3 + SL_NDF_COUNT)},
-    };
+    std::vector<VkDescriptorPoolSize> sizes = {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1}};
+    addPoolSizes(sceneBindings_, kFramesInFlight, sizes);
     VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
     poolInfo.maxSets = kFramesInFlight + 1;
-    poolInfo.poolSizeCount = 3;
-    poolInfo.pPoolSizes = sizes;
+    poolInfo.poolSizeCount = u32(sizes.size());
+    poolInfo.pPoolSizes = sizes.data();
     VkDescriptorPool pool = VK_NULL_HANDLE;
     VK_CHECK(vkCreateDescriptorPool(device, &poolInfo, nullptr, &pool));
     descriptorPool_ = {device, pool};
@@ -231,7 +223,7 @@ void Renderer::createFrameSlots() {
         slot.uniforms = vk::createBuffer(context_, sizeof(gpu::FrameUniforms),
                                          VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
                                          vk::MemoryUse::HostUpload, "frame uniforms" + suffix);
-        slot.lights = vk::createBuffer(context_, SL_MAX_LIGHTS * sizeof(gpu::GpuLight),
+        slot.lights = vk::createBuffer(context_, kMaxLights * sizeof(gpu::GpuLight),
                                        VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
                                        vk::MemoryUse::HostUpload, "lights" + suffix);
         VkDescriptorSetLayout layout = sceneSetLayout_;
@@ -242,26 +234,7 @@ void Renderer::createFrameSlots() {
         VK_CHECK(vkAllocateDescriptorSets(device, &allocateInfo, &slot.set));
         context_.setName(slot.set, "scene set" + suffix);
 
-        const VkDescriptorBufferInfo uniformInfo{slot.uniforms.get(), 0, VK_WHOLE_SIZE};
-        const VkDescriptorBufferInfo lightInfo{slot.lights.get(), 0, VK_WHOLE_SIZE};
-        const VkDescriptorBufferInfo materialInfo{scene_.materials.get(), 0, VK_WHOLE_SIZE};
-        VkWriteDescriptorSet writes[3]{};
-        const VkDescriptorBufferInfo* infos[] = {&uniformInfo, &lightInfo, &materialInfo};
-        const VkDescriptorType types[] = {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
-                                          VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-                                          VK_DESCRIPTOR_TYPE_STORAGE_BUFFER};
-        const std::uint32_t bindings[] = {SL_BINDING_FRAME, SL_BINDING_LIGHTS,
-                                          SL_BINDING_MATERIALS};
-        for (int w = 0; w < 3; ++w) {
-            writes[w].sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
-            writes[w].dstSet = slot.set;
-            writes[w].dstBinding = bindings[w];
-            writes[w].descriptorCount = 1;
-            writes[w].descriptorType = types[w];
-            writes[w].pBufferInfo = infos[w];
-        }
-        vkUpdateDescriptorSets(device, 3, writes, 0, nullptr);
-        writeEnvironmentDescriptors(slot.set);
+        writeSceneSet(device, slot.set, sceneBindings_, sceneResources(slot), SceneSetWrite::All);
     }
 
     VkDescriptorSetLayout layout = outputSetLayout_;
@@ -273,30 +246,6 @@ void Renderer::createFrameSlots() {
     context_.setName(outputSet_, "output set");
 }
 
-void Renderer::writeEnvironmentDescriptors(VkDescriptorSet set) const {
-    const VkDescriptorImageInfo environment = environment_.environmentImage();
-    const VkDescriptorImageInfo irradiance = environment_.irradianceImage();
-    std::array<VkDescriptorImageInfo, SL_NDF_COUNT> prefiltered{};
-    for (std::uint32_t ndf = 0; ndf < SL_NDF_COUNT; ++ndf) {
-        prefiltered[ndf] = environment_.prefilteredImage(ndf);
-    }
-    const VkDescriptorImageInfo table = environment_.albedoTableImage();
-    const VkDescriptorImageInfo* infos[] = {&environment, &irradiance, prefiltered.data(), &table};
-    const std::uint32_t bindings[] = {SL_BINDING_ENVIRONMENT, SL_BINDING_IRRADIANCE,
-                                      SL_BINDING_PREFILTERED, SL_BINDING_ALBEDO_LUT};
-    const std::uint32_t counts[] = {1, 1, SL_NDF_COUNT, 1};
-    VkWriteDescriptorSet writes[4]{};
-    for (int w = 0; w < 4; ++w) {
-        writes[w].sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
-        writes[w].dstSet = set;
-        writes[w].dstBinding = bindings[w];
-        writes[w].descriptorCount = counts[w];
-        writes[w].descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-        writes[w].pImageInfo = infos[w];
-    }
-    vkUpdateDescriptorSets(context_.device(), 4, writes, 0, nullptr);
-}
-
 void Renderer::setEnvironment(const EnvironmentMap& map) {
     // Frames in flight may sample the current map.
     context_.waitIdle();
@@ -305,23 +254,23 @@ void Renderer::setEnvironment(const EnvironmentMap& map) {
 
 void Renderer::setScene(const Scene& scene) {
     // Upload first: if it fails (out of memory) the current scene stays intact.
-    GpuScene replacement = timedUpload(context_, scene, uploadMs_);
+    GpuScene replacement = timedUpload(context_, scene, textureCapacity_, uploadMs_);
     context_.waitIdle();
     scene_ = std::move(replacement);
     for (FrameSlot& slot : slots_) {
-        const VkDescriptorBufferInfo materialInfo{scene_.materials.get(), 0, VK_WHOLE_SIZE};
-        VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-        write.dstSet = slot.set;
-        write.dstBinding = SL_BINDING_MATERIALS;
-        write.descriptorCount = 1;
-        write.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-        write.pBufferInfo = &materialInfo;
-        vkUpdateDescriptorSets(context_.device(), 1, &write, 0, nullptr);
+        writeSceneSet(context_.device(), slot.set, sceneBindings_, sceneResources(slot),
+                      SceneSetWrite::PerSceneOnly);
     }
 }
 
+SceneSetResources Renderer::sceneResources(const FrameSlot& slot) const {
+    return {slot.uniforms.get(), slot.lights.get(), scene_.materials.get(), &scene_.textures,
+            &environment_};
+}
+
 void Renderer::ensureTargets(VkExtent2D extent) {
-    if (hdr_.image && hdr_.extent.width == extent.width && hdr_.extent.height == extent.height) {
+    if (hdr_.image && hdr_.extent.width == extent.width && hdr_.extent.height == extent.height &&
+        targetSamples_ == samples_) {
         return;
     }
     // The old images may still be read by the frame in flight, and the output set is about
@@ -331,9 +280,19 @@ void Renderer::ensureTargets(VkExtent2D extent) {
                            VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT |
                                VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
                            VK_IMAGE_ASPECT_COLOR_BIT, "HDR scene image");
+    // With MSAA the samples live only during the scene pass: rendered, resolved into hdr_,
+    // then discarded (transient: tiled GPUs need not even back them with memory).
+    msaaColor_ =
+        samples_ == VK_SAMPLE_COUNT_1_BIT
+            ? vk::Image{}
+            : vk::createImage(
+                  context_, extent, hdrFormat_,
+                  VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT,
+                  VK_IMAGE_ASPECT_COLOR_BIT, "multisampled HDR scene image", 1, 1, samples_);
     depth_ =
         vk::createImage(context_, extent, kDepthFormat, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
-                        VK_IMAGE_ASPECT_DEPTH_BIT, "depth buffer");
+                        VK_IMAGE_ASPECT_DEPTH_BIT, "depth buffer", 1, 1, samples_);
+    targetSamples_ = samples_;
     const VkDescriptorImageInfo imageInfo{hdrSampler_, hdr_.view,
                                           VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
     VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
@@ -345,35 +304,44 @@ void Renderer::ensureTargets(VkExtent2D extent) {
     vkUpdateDescriptorSets(context_.device(), 1, &write, 0, nullptr);
 }
 
-VkPipeline Renderer::scenePipeline(const ShadingConfig& config) {
+VkPipeline Renderer::scenePipeline(const ShadingConfig& config, bool blended) {
     const PbrTerms terms = effectiveTerms(config.model, config.terms);
-    const PipelineKey key{config.model, config.view, terms.ndf, terms.masking, terms.diffuse};
+    const PipelineKey key{config.model,  config.view, terms.ndf, terms.masking,
+                          terms.diffuse, samples_,    blended};
     if (const auto found = scenePipelines_.find(key); found != scenePipelines_.end()) {
         return found->second;
     }
     vk::GraphicsPipelineDesc desc;
     desc.layout = scenePipelineLayout_;
     desc.vertexShader = modules_[sceneShader(config.model, ".vert").index];
-    desc.fragmentShader = modules_[sceneShader(config.model, ".frag").index];
+    desc.fragmentShader = modules_[sceneFragmentShader(config.model).index];
     // Term choices are specialization constants (SL_SPEC_VIEW, SL_SPEC_NDF, SL_SPEC_MASKING,
     // SL_SPEC_DIFFUSE) whose values are the registry's enumerators (shading_vocabulary.glsl is
     // generated from them): the compiler removes the unused variants, so no fragment branches
-    // on them.
+    // on them. SL_SPEC_TEXTURE_CAPACITY sizes the texture array.
     desc.fragmentConstants = {u32(config.view), u32(terms.ndf), u32(terms.masking),
-                              u32(terms.diffuse)};
-    desc.vertexBindings = {{0, sizeof(Vertex), VK_VERTEX_INPUT_RATE_VERTEX}};
-    desc.vertexAttributes = {
-        {SL_ATTRIBUTE_POSITION, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, position)},
-        {SL_ATTRIBUTE_NORMAL, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, normal)},
-    };
+                              u32(terms.diffuse), textureCapacity_.textures};
+    desc.vertexBindings = {{0, meshVertexStride(), VK_VERTEX_INPUT_RATE_VERTEX}};
+    desc.vertexAttributes = meshVertexAttributes();
+    desc.dynamicCullMode = true;
+    desc.alphaBlend = blended;
     desc.colorFormat = hdrFormat_;
     desc.depthFormat = kDepthFormat;
+    desc.samples = samples_;
     const std::string name = describeModel(config.model, terms) + " view " +
-                             std::string(rowOf(config.view).name) + " pipeline";
+                             std::string(rowOf(config.view).name) + (blended ? " blended" : "") +
+                             " pipeline";
     auto pipeline = vk::createGraphicsPipeline(context_, pipelineCache_, desc, name);
     const VkPipeline handle = pipeline;
     scenePipelines_.emplace(key, std::move(pipeline));
     return handle;
+}
+
+shaders::ShaderId Renderer::sceneFragmentShader(ShadingModel model) const {
+    // Devices that cannot index sampler arrays dynamically get the constant-index variant.
+    return sceneShader(
+        model, ".frag",
+        textureCapacity_.dynamicIndexing ? std::string_view{} : shaders::kConstantTextureIndices);
 }
 
 void Renderer::replaceShaders(
@@ -408,7 +376,7 @@ void Renderer::replaceShaders(
     for (auto entry = scenePipelines_.begin(); entry != scenePipelines_.end();) {
         const ShadingModel model = std::get<0>(entry->first);
         const std::uint32_t uses = sceneShader(model, ".vert").info().pipelines |
-                                   sceneShader(model, ".frag").info().pipelines;
+                                   sceneFragmentShader(model).info().pipelines;
         if (uses & affected) {
             retire(std::move(entry->second));
             entry = scenePipelines_.erase(entry);
@@ -438,8 +406,13 @@ void Renderer::writeFrameData(FrameSlot& slot, const FrameInput& input) const {
     uniforms.viewProjection = input.viewProjection;
     uniforms.cameraPosition = glm::vec4(input.cameraPosition, 1.0f);
     uniforms.ambient = glm::vec4(input.ambient, 0.0f);
-    const std::size_t lightCount = std::min<std::size_t>(input.lights.size(), SL_MAX_LIGHTS);
-    uniforms.lightInfo = glm::uvec4(u32(lightCount), 0, 0, 0);
+    // The session never has more lights than kMaxLights (its rig's limit); more would overrun
+    // the light buffer, so they are a bug of the caller, not something to clamp.
+    if (input.lights.size() > kMaxLights) {
+        throw std::logic_error("FrameInput has more than kMaxLights lights");
+    }
+    const std::size_t lightCount = input.lights.size();
+    uniforms.lightCount = u32(lightCount);
     const glm::vec2 size(float(hdr_.extent.width), float(hdr_.extent.height));
     uniforms.viewport = glm::vec4(size, 1.0f / size);
     uniforms.inverseViewProjection = glm::inverse(input.viewProjection);
@@ -471,20 +444,21 @@ void Renderer::record(VkCommandBuffer commands, std::uint32_t slotIndex, const F
     FrameSlot& slot = slots_[slotIndex];
     // Safe to overwrite: the caller waited for this slot's fence, so the GPU is done with it.
     writeFrameData(slot, input);
-    sortDrawsFrontToBack(input.cameraPosition);
+    sortDraws(input.cameraPosition);
     timer_.begin(commands, slotIndex);
     recordScenePass(commands, slot, input);
     timer_.mark(commands, slotIndex, GpuTimer::kScenePassEnd);
-    recordOutputPass(commands, target, input.splitRight ? splitColumn(input) : -1);
+    recordOutputPass(commands, target, input.splitRight ? splitColumn(input) : -1, input.display);
     timer_.mark(commands, slotIndex, GpuTimer::kOutputPassEnd);
 }
 
-// Nearer draws first, so that the depth test rejects hidden fragments before they are shaded
-// (the material test's ground would otherwise be shaded under every sphere). The order is
-// by distance to each draw's bounding-box centre (a large ground plane, whose box the camera
-// is nearly inside, still goes after the objects standing on it); it cannot change the
-// image, only the work.
-void Renderer::sortDrawsFrontToBack(const glm::vec3& camera) {
+// Opaque (and alpha-masked) draws first, nearer ones first, so that the depth test rejects
+// hidden fragments before they are shaded (the material test's ground would otherwise be
+// shaded under every sphere); that order cannot change the image, only the work. Blended
+// draws follow, farthest first, since each blends over what is behind it. Both orders are by
+// distance to each draw's bounding-box centre (a large ground plane, whose box the camera is
+// nearly inside, still goes after the objects standing on it).
+void Renderer::sortDraws(const glm::vec3& camera) {
     const std::size_t count = scene_.draws.size();
     drawOrder_.resize(count);  // no allocation after the first frame of a scene
     drawDistance_.resize(count);
@@ -494,9 +468,32 @@ void Renderer::sortDrawsFrontToBack(const glm::vec3& camera) {
         drawDistance_[d] = glm::dot(toCenter, toCenter);
         drawOrder_[d] = d;
     }
+    const auto blended = [&](std::uint32_t d) {
+        return scene_.materialStates[scene_.draws[d].materialIndex].alphaMode == AlphaMode::Blend;
+    };
     std::sort(drawOrder_.begin(), drawOrder_.end(), [&](std::uint32_t a, std::uint32_t b) {
-        return drawDistance_[a] < drawDistance_[b];
+        if (blended(a) != blended(b)) {
+            return !blended(a);
+        }
+        return blended(a) ? drawDistance_[a] > drawDistance_[b]
+                          : drawDistance_[a] < drawDistance_[b];
     });
+    opaqueDrawCount_ = std::size_t(std::find_if(drawOrder_.begin(), drawOrder_.end(), blended) -
+                                   drawOrder_.begin());
+}
+
+void Renderer::recordDraws(VkCommandBuffer commands, std::size_t begin, std::size_t end) const {
+    for (std::size_t i = begin; i < end; ++i) {
+        const DrawRange& draw = scene_.draws[drawOrder_[i]];
+        // Single-sided materials cull their back faces (counter-clockwise is front).
+        vkCmdSetCullMode(commands, scene_.materialStates[draw.materialIndex].doubleSided
+                                       ? VK_CULL_MODE_NONE
+                                       : VK_CULL_MODE_BACK_BIT);
+        const gpu::DrawConstants constants{draw.materialIndex};
+        vkCmdPushConstants(commands, scenePipelineLayout_, VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+                           sizeof(constants), &constants);
+        vkCmdDrawIndexed(commands, draw.indexCount, 1, draw.firstIndex, 0, 0);
+    }
 }
 
 int Renderer::splitColumn(const FrameInput& input) const {
@@ -509,7 +506,7 @@ void Renderer::recordScenePass(VkCommandBuffer commands, const FrameSlot& slot,
     // Each half of a split view draws the scene with its own pipeline inside its own scissor
     // rectangle, so neither half pays for the other's shading.
     struct Part {
-        VkPipeline pipeline;
+        const ShadingConfig* config;
         VkRect2D scissor;
     };
     std::array<Part, 2> parts{};
@@ -519,19 +516,32 @@ void Renderer::recordScenePass(VkCommandBuffer commands, const FrameSlot& slot,
     if (input.splitRight) {
         const auto column = std::uint32_t(splitColumn(input));
         if (column > 0) {
-            parts[partCount++] = {scenePipeline(input.shading), {{0, 0}, {column, height}}};
+            parts[partCount++] = {&input.shading, {{0, 0}, {column, height}}};
         }
         if (column < width) {
-            parts[partCount++] = {scenePipeline(*input.splitRight),
+            parts[partCount++] = {&*input.splitRight,
                                   {{std::int32_t(column), 0}, {width - column, height}}};
         }
     } else {
-        parts[partCount++] = {scenePipeline(input.shading), {{0, 0}, hdr_.extent}};
+        parts[partCount++] = {&input.shading, {{0, 0}, hdr_.extent}};
+    }
+    if (msaaColor_.image) {
+        // The previous frame's scene pass wrote (and resolved) these samples: its writes
+        // finish before this frame's clear. Old contents are discarded.
+        vk::barrier(
+            commands,
+            {{msaaColor_.get(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+              VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+              VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+              VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+              VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT}});
     }
     vk::barrier(
         commands,
         {// The previous frame's output pass (and any readback copy) read this image:
-         // wait for those reads before overwriting it. Old contents are discarded.
+         // wait for those reads before overwriting it (by the draws, or by the MSAA
+         // resolve, which also writes in the colour-attachment-output stage). Old contents
+         // are discarded.
          {hdr_.get(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
           VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_NONE,
           VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT},
@@ -550,6 +560,14 @@ void Renderer::recordScenePass(VkCommandBuffer commands, const FrameSlot& slot,
     color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
     color.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
     color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    if (msaaColor_.image) {
+        // Render the samples, average them into hdr_ at the end of the pass, keep only that.
+        color.imageView = msaaColor_.view;
+        color.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+        color.resolveMode = VK_RESOLVE_MODE_AVERAGE_BIT;
+        color.resolveImageView = hdr_.view;
+        color.resolveImageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    }
     // Alpha 0 marks pixels without geometry (tests use it as a coverage mask).
     color.clearValue.color = {{input.background.r, input.background.g, input.background.b, 0.0f}};
     VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
@@ -587,27 +605,26 @@ void Renderer::recordScenePass(VkCommandBuffer commands, const FrameSlot& slot,
     vkCmdBindIndexBuffer(commands, scene_.indices.get(), 0, VK_INDEX_TYPE_UINT32);
     for (std::size_t p = 0; p < partCount; ++p) {
         vkCmdSetScissor(commands, 0, 1, &parts[p].scissor);
-        vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, parts[p].pipeline);
-        for (const std::uint32_t d : drawOrder_) {
-            const DrawRange& draw = scene_.draws[d];
-            const gpu::DrawConstants constants{draw.materialIndex};
-            vkCmdPushConstants(commands, scenePipelineLayout_, VK_SHADER_STAGE_FRAGMENT_BIT, 0,
-                               sizeof(constants), &constants);
-            vkCmdDrawIndexed(commands, draw.indexCount, 1, draw.firstIndex, 0, 0);
+        vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS,
+                          scenePipeline(*parts[p].config, false));
+        recordDraws(commands, 0, opaqueDrawCount_);
+        if (opaqueDrawCount_ < drawOrder_.size()) {
+            vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS,
+                              scenePipeline(*parts[p].config, true));
+            recordDraws(commands, opaqueDrawCount_, drawOrder_.size());
         }
     }
     const VkRect2D fullScissor{{0, 0}, hdr_.extent};
     vkCmdSetScissor(commands, 0, 1, &fullScissor);
     if (input.lightMarkers && !input.lights.empty()) {
         vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, lightMarkerPipeline_);
-        vkCmdDraw(commands, 6, u32(std::min<std::size_t>(input.lights.size(), SL_MAX_LIGHTS)), 0,
-                  0);
+        vkCmdDraw(commands, 6, u32(input.lights.size()), 0, 0);
     }
     vkCmdEndRendering(commands);
 }
 
 void Renderer::recordOutputPass(VkCommandBuffer commands, const OutputTarget& target,
-                                int dividerColumn) {
+                                int dividerColumn, const DisplaySettings& display) {
     vk::barrier(
         commands,
         {// The scene pass's colour writes must be visible to the output pass's reads.
@@ -641,7 +658,8 @@ void Renderer::recordOutputPass(VkCommandBuffer commands, const OutputTarget& ta
     vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, outputPipeline_);
     vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, outputPipelineLayout_, 0, 1,
                             &outputSet_, 0, nullptr);
-    const gpu::OutputConstants constants{dividerColumn};
+    const gpu::OutputConstants constants{dividerColumn, std::uint32_t(display.toneMapper),
+                                         std::exp2(display.exposure)};
     vkCmdPushConstants(commands, outputPipelineLayout_, VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                        sizeof(constants), &constants);
     vkCmdDraw(commands, 3, 1, 0, 0);

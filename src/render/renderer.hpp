@@ -8,6 +8,7 @@
 #include "render/frame_input.hpp"
 #include "render/gpu_scene.hpp"
 #include "render/gpu_timer.hpp"
+#include "render/scene_descriptors.hpp"
 #include "render/shader_compiler.hpp"
 #include "vk/handles.hpp"
 #include "vk/memory.hpp"
@@ -32,16 +33,19 @@ struct OutputTarget {
 };
 
 // Records a frame: the scene pass renders linear radiance (or a debug view) into an HDR
-// float image, then the output pass encodes it into the target. Shared by the window and
+// float image (with MSAA: into a multisampled target resolved into it), then the output pass
+// exposes, tone maps and encodes it into the target. Shared by the window and
 // headless paths, which differ only in what the target image is and what happens after.
 class Renderer {
   public:
     static constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
 
     // `code`: the SPIR-V of every shader module (embedded, or compiled from --shader-dir).
+    // `samples`: MSAA samples per pixel of the scene pass; throws UserError if the device
+    // does not support the count (render/msaa.hpp).
     Renderer(const vk::Context& context, const Scene& scene, VkFormat outputFormat,
              HdrPrecision precision = HdrPrecision::Float32,
-             const ShaderCode& code = embeddedShaderCode());
+             const ShaderCode& code = embeddedShaderCode(), std::uint32_t samples = 1);
     ~Renderer();
     Renderer(const Renderer&) = delete;
     Renderer& operator=(const Renderer&) = delete;
@@ -71,8 +75,12 @@ class Renderer {
     std::optional<GpuFrameTimes> collectGpuTimes(std::uint32_t slot) {
         return timer_.collect(slot);
     }
-    bool gpuTimesAvailable() const { return timer_.available(); }
     double uploadMilliseconds() const { return uploadMs_; }
+
+    // Changes the MSAA sample count (throws UserError if unsupported, keeping the current
+    // one). Waits for the device, then the scene-pass pipelines and targets are recreated.
+    void setSampleCount(std::uint32_t samples);
+    std::uint32_t sampleCount() const { return std::uint32_t(samples_); }
 
     // The HDR image as a readback source (see frame_capture.hpp), after record(): the
     // output pass has sampled it.
@@ -81,8 +89,6 @@ class Renderer {
     VkExtent2D extent() const { return hdr_.extent; }
     HdrPrecision hdrPrecision() const { return precision_; }
     const GpuScene& gpuScene() const { return scene_; }
-    // Number of scene-pass pipelines created so far (they are created on first use).
-    std::size_t pipelineCount() const { return scenePipelines_.size(); }
 
   private:
     struct FrameSlot {
@@ -90,29 +96,38 @@ class Renderer {
         vk::Buffer lights;    // GpuLight[SL_MAX_LIGHTS]
         VkDescriptorSet set = VK_NULL_HANDLE;
     };
-    using PipelineKey = std::tuple<ShadingModel, View, Ndf, Masking, DiffuseTerm>;
+    // The last members: the sample count, and blended (alpha BLEND materials) or not. The
+    // cull mode is dynamic state (double-sided materials), so it needs no key.
+    using PipelineKey =
+        std::tuple<ShadingModel, View, Ndf, Masking, DiffuseTerm, VkSampleCountFlagBits, bool>;
 
-    void sortDrawsFrontToBack(const glm::vec3& camera);
+    void sortDraws(const glm::vec3& camera);
+    void recordDraws(VkCommandBuffer commands, std::size_t begin, std::size_t end) const;
+    SceneSetResources sceneResources(const FrameSlot& slot) const;
     void createLayouts();
     void createFrameSlots();
     void ensureTargets(VkExtent2D extent);
-    VkPipeline scenePipeline(const ShadingConfig& config);
-    void createOutputPipeline();
     void createLightMarkerPipeline();
     void createSkyboxPipeline();
+    VkPipeline scenePipeline(const ShadingConfig& config, bool blended);
+    shaders::ShaderId sceneFragmentShader(ShadingModel model) const;
+    void createOutputPipeline();
     void retire(vk::Unique<VkPipeline> pipeline);
     void releaseRetired(std::uint32_t slot);
     void writeFrameData(FrameSlot& slot, const FrameInput& input) const;
-    void writeEnvironmentDescriptors(VkDescriptorSet set) const;
     void recordScenePass(VkCommandBuffer commands, const FrameSlot& slot, const FrameInput& input);
-    void recordOutputPass(VkCommandBuffer commands, const OutputTarget& target, int dividerColumn);
+    void recordOutputPass(VkCommandBuffer commands, const OutputTarget& target, int dividerColumn,
+                          const DisplaySettings& display);
     int splitColumn(const FrameInput& input) const;
 
     const vk::Context& context_;
     VkFormat outputFormat_;
     HdrPrecision precision_;
     VkFormat hdrFormat_;
+    VkSampleCountFlagBits samples_ = VK_SAMPLE_COUNT_1_BIT;
     double uploadMs_ = 0.0;
+    TextureCapacity textureCapacity_;
+    std::vector<SceneBinding> sceneBindings_;
     GpuScene scene_;
     GpuTimer timer_;
     EnvironmentResources environment_;
@@ -137,10 +152,13 @@ class Renderer {
     std::vector<RetiredPipeline> retired_;
     std::vector<std::uint32_t> drawOrder_;  // this frame's order of scene_.draws
     std::vector<float> drawDistance_;
+    std::size_t opaqueDrawCount_ = 0;  // drawOrder_'s opaque and masked draws come first
     std::array<FrameSlot, kFramesInFlight> slots_;
     VkDescriptorSet outputSet_ = VK_NULL_HANDLE;
-    vk::Image hdr_;
-    vk::Image depth_;
+    vk::Image hdr_;        // single-sample: what the output pass and the readback read
+    vk::Image msaaColor_;  // with MSAA: the multisampled colour target resolved into hdr_
+    vk::Image depth_;      // as many samples as the colour target
+    VkSampleCountFlagBits targetSamples_ = VK_SAMPLE_COUNT_1_BIT;  // of msaaColor_, depth_
 };
 
 }  // namespace shadelab

@@ -150,8 +150,13 @@ ShaderCompilation compileShader(const std::filesystem::path& directory, shaders:
     const char* names = name.c_str();
     shader.setStringsWithLengthsAndNames(&text, &length, &names, 1);
     // glslc enables #include for every shader; so does this preamble, which is a string of
-    // its own and leaves the file's line numbers as they are.
-    shader.setPreamble("#extension GL_GOOGLE_include_directive : enable\n");
+    // its own and leaves the file's line numbers as they are. A variant row's macro is
+    // defined there too, as glslc -DNAME does.
+    std::string preamble = "#extension GL_GOOGLE_include_directive : enable\n";
+    if (!info.define.empty()) {
+        preamble += "#define " + std::string(info.define) + "\n";
+    }
+    shader.setPreamble(preamble.c_str());
     shader.setEnvInput(glslang::EShSourceGlsl, stage, glslang::EShClientVulkan, 100);
     shader.setEnvClient(glslang::EShClientVulkan, glslang::EShTargetVulkan_1_3);
     shader.setEnvTarget(glslang::EShTargetSpv, glslang::EShTargetSpv_1_6);

@@ -1,7 +1,9 @@
 #include "shading/registry.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cctype>
+#include <cmath>
 #include <stdexcept>
 
 #include "shading/models.hpp"
@@ -108,7 +110,7 @@ const std::array kViews{
             [](const ViewInputs& in) {
                 return reference::shade(in.model, in.material, in.terms, in.point, in.lighting);
             }},
-    ViewRow{View::Normal, "normal", "unit surface normal n (world space, red = x)", kEvery,
+    ViewRow{View::Normal, "normal", "unit shading normal n, after normal mapping (red = x)", kEvery,
             [](const ViewInputs& in) { return in.point.normal; }},
     ViewRow{View::ViewDir, "view-dir", "unit direction v towards the camera", kEvery,
             viewDirection},
@@ -124,9 +126,12 @@ const std::array kViews{
             }},
     ViewRow{View::Position, "position", "world-space position", kEvery,
             [](const ViewInputs& in) { return in.point.position; }},
-    ViewRow{View::Ambient, "ambient", "ambient term c_ambient * c_diff", kEvery,
-            termView<Term::Ambient>},
-    ViewRow{View::Emissive, "emissive", "emission c_emit", kEvery, termView<Term::Emissive>},
+    ViewRow{View::Ambient, "ambient",
+            "ambient term c_ambient * c_diff * occlusion, or the environment term (occlusion "
+            "multiplying its diffuse part)",
+            kEvery, termView<Term::Ambient>},
+    ViewRow{View::Emissive, "emissive", "emission c_emit (emissive map applied)", kEvery,
+            termView<Term::Emissive>},
     ViewRow{View::Diffuse, "diffuse", "diffuse part of light 0's contribution", kEvery,
             termView<Term::Diffuse>},
     ViewRow{View::Specular, "specular", "specular part of light 0's contribution", kEvery,
@@ -139,6 +144,30 @@ const std::array kViews{
     ViewRow{View::F, "F", "Fresnel F (Schlick) for light 0", kMicrofacet, termView<Term::F>},
     ViewRow{View::G, "G", "masking G(l, v) for light 0", kMicrofacet, termView<Term::G>},
     ViewRow{View::F0, "F0", "base reflectivity F0", kMicrofacet, termView<Term::F0>},
+    ViewRow{View::Uv, "uv", "texture coordinate (u, v, 0)", kEvery,
+            [](const ViewInputs& in) { return glm::dvec3(in.uv, 0.0); }},
+    ViewRow{View::BaseColor, "base-color",
+            "c_diff / c_mat: factor x base-colour map x vertex colour", kEvery,
+            [](const ViewInputs& in) { return in.material.diffuse; }},
+    ViewRow{View::Metalness, "metalness", "metalness M (map applied)", kEvery,
+            [](const ViewInputs& in) { return glm::dvec3(in.material.metalness); }},
+    ViewRow{View::Roughness, "roughness", "roughness a = sqrt(2 / (alpha_p + 2))", kEvery,
+            [](const ViewInputs& in) {
+                return glm::dvec3(std::max(std::sqrt(2.0 / (in.material.shininess + 2.0)), 1e-3));
+            }},
+    ViewRow{View::Shininess, "shininess", "shininess alpha_p (roughness map applied)", kEvery,
+            [](const ViewInputs& in) { return glm::dvec3(in.material.shininess); }},
+    ViewRow{View::Occlusion, "occlusion", "ambient occlusion factor 1 + strength (texel - 1)",
+            kEvery, [](const ViewInputs& in) { return glm::dvec3(in.material.occlusion); }},
+    ViewRow{View::Alpha, "alpha", "opacity (factor x base-colour alpha x opacity map)", kEvery,
+            [](const ViewInputs& in) { return glm::dvec3(in.alpha); }},
+    ViewRow{View::Tangent, "tangent", "unit tangent T of the normal-mapping frame", kEvery,
+            [](const ViewInputs& in) { return in.tangent; }},
+    ViewRow{View::Bitangent, "bitangent", "unit bitangent B (the normal map's +y)", kEvery,
+            [](const ViewInputs& in) { return in.bitangent; }},
+    ViewRow{View::GeometricNormal, "geometric-normal",
+            "unit interpolated vertex normal, before normal mapping", kEvery,
+            [](const ViewInputs& in) { return in.point.normal; }},
 };
 
 // Rows are looked up by their enumerator's value: each table must list them in order.

@@ -46,6 +46,17 @@ enum class View : std::uint32_t {
     F,
     G,
     F0,
+    // Inputs of textured materials (maps applied): README, "Textures, normal maps and alpha".
+    Uv,
+    BaseColor,
+    Metalness,
+    Roughness,
+    Shininess,
+    Occlusion,
+    Alpha,
+    Tangent,
+    Bitangent,
+    GeometricNormal,
 };
 
 // One choice of each PBR term. The defaults are pbr-custom's starting terms.
@@ -84,6 +95,12 @@ struct ViewInputs {
     const PbrTerms& terms;
     const ShadingPoint& point;
     const SceneLighting& lighting;
+    // The point's interpolated texture coordinate, tangent frame (zero where there is none)
+    // and opacity; `point.normal` is then also the interpolated vertex normal (no normal map).
+    glm::dvec2 uv{0.0};
+    glm::dvec3 tangent{0.0};
+    glm::dvec3 bitangent{0.0};
+    double alpha = 1.0;
 };
 }  // namespace reference
 

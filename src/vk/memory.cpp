@@ -74,17 +74,18 @@ Buffer createBuffer(const Context& context, VkDeviceSize size, VkBufferUsageFlag
 
 Image createImage(const Context& context, VkExtent2D extent, VkFormat format,
                   VkImageUsageFlags usage, VkImageAspectFlags aspect, const std::string& name,
-                  std::uint32_t mipLevels, std::uint32_t layers) {
+                  std::uint32_t mipLevels, std::uint32_t layers, VkSampleCountFlagBits samples) {
     Image result;
     result.format = format;
     result.extent = extent;
+    result.mipLevels = mipLevels;
     VkImageCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
     info.imageType = VK_IMAGE_TYPE_2D;
     info.format = format;
     info.extent = {extent.width, extent.height, 1};
     info.mipLevels = mipLevels;
     info.arrayLayers = layers;
-    info.samples = VK_SAMPLE_COUNT_1_BIT;
+    info.samples = samples;
     info.tiling = VK_IMAGE_TILING_OPTIMAL;
     info.usage = usage;
     info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;

@@ -29,6 +29,7 @@ struct Image {
     Unique<VkImageView> view;
     VkFormat format = VK_FORMAT_UNDEFINED;
     VkExtent2D extent{};
+    std::uint32_t mipLevels = 1;
 
     VkImage get() const { return image.get(); }
 };
@@ -42,10 +43,12 @@ enum class MemoryUse {
 Buffer createBuffer(const Context& context, VkDeviceSize size, VkBufferUsageFlags usage,
                     MemoryUse use, const std::string& name);
 
-// `mipLevels` and `layers` above 1 give a mip chain and a 2D-array view of every layer.
+// `mipLevels` and `layers` above 1 give a mip chain and a 2D-array view of every layer;
+// `samples` above 1 a multisampled image (one level, one layer).
 Image createImage(const Context& context, VkExtent2D extent, VkFormat format,
                   VkImageUsageFlags usage, VkImageAspectFlags aspect, const std::string& name,
-                  std::uint32_t mipLevels = 1, std::uint32_t layers = 1);
+                  std::uint32_t mipLevels = 1, std::uint32_t layers = 1,
+                  VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT);
 
 // Makes CPU writes to a non-coherent mapped range visible, or GPU writes readable
 // (both are no-ops on coherent memory, which is what HostUpload picks).

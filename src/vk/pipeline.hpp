@@ -27,9 +27,17 @@ struct GraphicsPipelineDesc {
     // generate their vertices (fullscreen triangles).
     std::vector<VkVertexInputBindingDescription> vertexBindings;
     std::vector<VkVertexInputAttributeDescription> vertexAttributes;
+    // Straight-alpha blending over the colour target (src a, 1 - src a), with depth test but
+    // no depth writes: for transparent surfaces drawn after the opaque ones.
+    bool alphaBlend = false;
+    // The cull mode is set per draw (vkCmdSetCullMode); else nothing is culled.
+    bool dynamicCullMode = false;
     VkFormat colorFormat = VK_FORMAT_UNDEFINED;
     VkFormat depthFormat = VK_FORMAT_UNDEFINED;  // UNDEFINED: no depth attachment
     bool depthTest = true;  // false: neither tests nor writes depth (a background pass)
+    // Samples per pixel of the attachments (MSAA). Shading stays once per pixel and
+    // primitive: no sample shading, so fully covered pixels shade exactly as without MSAA.
+    VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
 };
 
 // A pipeline for dynamic rendering with dynamic viewport and scissor.

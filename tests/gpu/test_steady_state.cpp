@@ -8,6 +8,7 @@
 // allocations. The same frames run under validation in every other GPU test.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cstdlib>
 #include <new>
@@ -15,6 +16,7 @@
 #include "app/session.hpp"
 #include "gpu_fixture.hpp"
 #include "render/headless.hpp"
+#include "render/msaa.hpp"
 #include "shared/gpu_types.h"
 
 namespace {
@@ -115,13 +117,15 @@ class SteadyState : public ::testing::Test {
 };
 
 // Renders warm-up frames, then counts what 100 frames allocate, write and create.
+// `cycleDisplay`: change tone mapper and exposure every frame, as the panel's slider does,
+// which must not create pipelines either.
 struct SteadyCounts {
     int allocations = -1;
     int writes = -1;
     int pipelines = -1;
 };
 
-SteadyCounts countSteadyFrames(HeadlessRenderer& renderer, Session& session) {
+SteadyCounts countSteadyFrames(HeadlessRenderer& renderer, Session& session, bool cycleDisplay) {
     constexpr int kWarmup = 10;
     constexpr int kMeasured = 100;
     int countedAllocations = -1;
@@ -142,24 +146,33 @@ SteadyCounts countSteadyFrames(HeadlessRenderer& renderer, Session& session) {
                 countedPipelines = pipelinesCreated;
             }
             session.advance(1.0 / 60.0);  // the animation runs, as in the viewer
+            if (cycleDisplay) {
+                session.display().toneMapper = ToneMapper(std::uint32_t(frame) % 4);
+                session.display().exposure = 0.25f * float(frame % 9) - 1.0f;
+            }
             return session.frameInput(1.5f);
         },
         kWarmup + kMeasured + 1);
     return {countedAllocations, countedWrites, countedPipelines};
 }
 
-TEST_F(SteadyState, FramesAllocateNothingWriteNoDescriptorsCreateNoPipelines) {
-    SceneOptions options;
-    options.lightCount = 9;
-    options.lightMarkers = true;
-    Session session(options);  // the built-in scene, animated lights
-    HeadlessRenderer renderer(context(), session.scene(), {96, 64});
-    const SteadyCounts counts = countSteadyFrames(renderer, session);
+void expectNoneCounted(const SteadyCounts& counts) {
     if (kCountingAllocations) {
         EXPECT_EQ(counts.allocations, 0);
     }
     EXPECT_EQ(counts.writes, 0);
     EXPECT_EQ(counts.pipelines, 0);
+}
+
+// `samples`: MSAA samples per pixel.
+void expectSteadyFrames(const vk::Context& context, std::uint32_t samples, bool cycleDisplay) {
+    SceneOptions options;
+    options.lightCount = 9;
+    options.lightMarkers = true;
+    Session session(options);  // the built-in scene, animated lights
+    HeadlessRenderer renderer(context, session.scene(), {96, 64}, HdrPrecision::Float32,
+                              embeddedShaderCode(), samples);
+    expectNoneCounted(countSteadyFrames(renderer, session, cycleDisplay));
     // The counters work: an allocation is counted, and so is a pipeline for a new view.
     allocations = 0;
     countAllocations = true;
@@ -178,6 +191,19 @@ TEST_F(SteadyState, FramesAllocateNothingWriteNoDescriptorsCreateNoPipelines) {
     EXPECT_EQ(pipelinesCreated, 1);
 }
 
+TEST_F(SteadyState, FramesAllocateNothingWriteNoDescriptorsCreateNoPipelines) {
+    expectSteadyFrames(context(), 1, false);
+}
+
+TEST_F(SteadyState, HoldsWithMsaaAndChangingToneMapping) {
+    const auto counts =
+        supportedSampleCounts(context(), HdrPrecision::Float32, Renderer::kDepthFormat);
+    if (std::find(counts.begin(), counts.end(), 4u) == counts.end()) {
+        GTEST_SKIP() << "the device has no 4x MSAA for the HDR target";
+    }
+    expectSteadyFrames(context(), 4, true);
+}
+
 // With an environment and its skybox the same holds: its tables are computed in the first
 // frames, and its descriptors were written when the renderer was made.
 TEST_F(SteadyState, EnvironmentFramesAllocateNothingWriteNoDescriptorsCreateNoPipelines) {
@@ -188,12 +214,7 @@ TEST_F(SteadyState, EnvironmentFramesAllocateNothingWriteNoDescriptorsCreateNoPi
     Session session(options);
     HeadlessRenderer renderer(context(), session.scene(), {96, 64});
     renderer.renderer().setEnvironment(buildEnvironmentMap(session.environment()));
-    const SteadyCounts counts = countSteadyFrames(renderer, session);
-    if (kCountingAllocations) {
-        EXPECT_EQ(counts.allocations, 0);
-    }
-    EXPECT_EQ(counts.writes, 0);
-    EXPECT_EQ(counts.pipelines, 0);
+    expectNoneCounted(countSteadyFrames(renderer, session, false));
 }
 
 }  // namespace

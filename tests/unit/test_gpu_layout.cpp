@@ -126,9 +126,15 @@ class SpirvLayout {
 };
 
 std::vector<std::uint32_t> cppFrameUniforms() {
-    return {offsetof(FrameUniforms, viewProjection), offsetof(FrameUniforms, cameraPosition),
-            offsetof(FrameUniforms, ambient),        offsetof(FrameUniforms, lightInfo),
-            offsetof(FrameUniforms, viewport),       offsetof(FrameUniforms, inverseViewProjection),
+    return {offsetof(FrameUniforms, viewProjection),
+            offsetof(FrameUniforms, cameraPosition),
+            offsetof(FrameUniforms, ambient),
+            offsetof(FrameUniforms, lightCount),
+            offsetof(FrameUniforms, reserved0),
+            offsetof(FrameUniforms, reserved1),
+            offsetof(FrameUniforms, reserved2),
+            offsetof(FrameUniforms, viewport),
+            offsetof(FrameUniforms, inverseViewProjection),
             offsetof(FrameUniforms, environment)};
 }
 
@@ -154,10 +160,13 @@ TEST(GpuLayout, GlslStorageStructsMatchTheCppStructs) {
     const auto material = layout.blockMemberStruct(0, SL_BINDING_MATERIALS, true);
     ASSERT_TRUE(material) << "no GpuMaterial[] at binding " << SL_BINDING_MATERIALS;
     EXPECT_EQ(layout.lastStride(), sizeof(GpuMaterial));
-    EXPECT_EQ(layout.offsets(*material),
-              (std::vector<std::uint32_t>{
-                  offsetof(GpuMaterial, diffuse), offsetof(GpuMaterial, specular),
-                  offsetof(GpuMaterial, emissive), offsetof(GpuMaterial, params)}));
+    EXPECT_EQ(
+        layout.offsets(*material),
+        (std::vector<std::uint32_t>{offsetof(GpuMaterial, diffuse), offsetof(GpuMaterial, specular),
+                                    offsetof(GpuMaterial, emissive), offsetof(GpuMaterial, params),
+                                    offsetof(GpuMaterial, alpha), offsetof(GpuMaterial, slots)}));
+    EXPECT_EQ(sizeof(GpuTextureSlot), 48u);
+    EXPECT_EQ(sizeof(GpuMaterial), 80u + 48u * SL_SLOT_COUNT);
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <utility>
 
 #include <spirv-tools/libspirv.hpp>
 
@@ -45,6 +46,13 @@ std::filesystem::path copyOfShaders() {
     return folder;
 }
 
+// The 1-based number of the line of `text` that starts with `start`.
+int lineStarting(const std::string& text, const std::string& start) {
+    const std::size_t at = text.find("\n" + start);
+    EXPECT_NE(at, std::string::npos) << start;
+    return int(std::count(text.begin(), text.begin() + at + 1, '\n')) + 1;
+}
+
 // `text` with `line` inserted before its 1-based line `number`.
 std::string insertLine(const std::string& text, int number, const std::string& line) {
     std::size_t position = 0;
@@ -63,8 +71,14 @@ TEST(ShaderTable, ListsEveryShaderOfTheFolderOnce) {
         }
     }
     std::set<std::string> rows;
+    std::set<std::pair<std::string, std::string>> variants;
     for (const auto& row : kShaderModules) {
-        EXPECT_TRUE(rows.insert(std::string(row.file)).second) << row.file << " twice";
+        // A file has one row per variant (the macro it is compiled with, or none).
+        EXPECT_TRUE(variants.insert({std::string(row.file), std::string(row.define)}).second)
+            << row.file << " " << row.define << " twice";
+        EXPECT_TRUE(row.define.empty() || rows.contains(std::string(row.file)))
+            << row.file << ": a variant row needs the plain row above it";
+        rows.insert(std::string(row.file));
         const shaders::ShaderStage stage =
             row.file.ends_with(".vert")   ? shaders::ShaderStage::Vertex
             : row.file.ends_with(".frag") ? shaders::ShaderStage::Fragment
@@ -112,15 +126,17 @@ TEST(ShaderCompiler, ListsTheIncludedFilesAsSources) {
 
 TEST(ShaderCompiler, NamesFileAndLineOfAnError) {
     const auto folder = copyOfShaders();
-    writeText(folder / "PBR.frag",
-              insertLine(readText(folder / "PBR.frag"), 14, "float broken = ;"));
+    const std::string source = readText(folder / "PBR.frag");
+    const int line = lineStarting(source, "void main()");  // a line outside any function
+    writeText(folder / "PBR.frag", insertLine(source, line, "float broken = ;"));
     const ShaderCompilation compilation = compileShader(folder, shaderId("PBR.frag"));
     ASSERT_FALSE(compilation.ok());
     EXPECT_TRUE(compilation.spirv.empty());
     const ShaderDiagnostic& error = compilation.errors.front();
     EXPECT_EQ(error.file, (folder / "PBR.frag").lexically_normal().string());
-    EXPECT_EQ(error.line, 14);
-    EXPECT_EQ(error.text().rfind(error.file + ":14: error: ", 0), 0u) << error.text();
+    EXPECT_EQ(error.line, line);
+    EXPECT_EQ(error.text().rfind(error.file + ":" + std::to_string(line) + ": error: ", 0), 0u)
+        << error.text();
     // Other modules are unaffected.
     EXPECT_TRUE(compileShader(folder, shaderId("BlinnPhong.frag")).ok());
 }
@@ -139,8 +155,15 @@ TEST(ShaderCompiler, ReportsAMissingIncludeAndAMissingSource) {
     std::filesystem::remove(folder / "brdf.glsl");
     const ShaderCompilation include = compileShader(folder, shaderId("PBR.frag"));
     ASSERT_FALSE(include.ok());
-    EXPECT_EQ(include.errors.front().file, (folder / "PBR.frag").lexically_normal().string());
-    EXPECT_GT(include.errors.front().line, 0);
+    // Named where the #include is: that line of that file includes brdf.glsl.
+    const ShaderDiagnostic& error = include.errors.front();
+    ASSERT_GT(error.line, 0);
+    std::istringstream lines(readText(error.file));
+    std::string line;
+    for (int i = 0; i < error.line; ++i) {
+        std::getline(lines, line);
+    }
+    EXPECT_NE(line.find("#include \"brdf.glsl\""), std::string::npos) << error.text();
     std::filesystem::remove(folder / "output.frag");
     const ShaderCompilation source = compileShader(folder, shaderId("output.frag"));
     ASSERT_FALSE(source.ok());
@@ -173,9 +196,13 @@ TEST(ShaderReloader, RecompilesTheModulesOfASavedFile) {
     ASSERT_TRUE(update);
     EXPECT_TRUE(update->errors.empty());
     EXPECT_EQ(update->files, std::vector<std::string>{"PBR.frag"});
-    ASSERT_EQ(update->replacements.size(), 1u);
+    // Both rows of the file: the plain one and its constant-texture-index variant.
+    ASSERT_EQ(update->replacements.size(), 2u);
     EXPECT_EQ(update->replacements[0].first, shaderId("PBR.frag"));
+    EXPECT_EQ(update->replacements[1].first,
+              shaderId("PBR.frag", shaders::kConstantTextureIndices));
     EXPECT_FALSE(update->replacements[0].second.empty());
+    EXPECT_NE(update->replacements[0].second, update->replacements[1].second);
     EXPECT_FALSE(reloader.poll(later()));
 
     // An included file belongs to every module that includes it.
@@ -193,12 +220,14 @@ TEST(ShaderReloader, KeepsTheLastGoodCodeUntilTheErrorIsFixed) {
     auto now = ShaderReloader::Clock::now();
     const auto later = [&] { return now += std::chrono::seconds(1); };
     const std::string good = readText(folder / "PBR.frag");
-    writeText(folder / "PBR.frag", insertLine(good, 14, "float broken = ;"));
+    const int line = lineStarting(good, "void main()");
+    writeText(folder / "PBR.frag", insertLine(good, line, "float broken = ;"));
     auto update = reloader.poll(later());
     ASSERT_TRUE(update);
     EXPECT_TRUE(update->replacements.empty());
     ASSERT_FALSE(update->errors.empty());
-    EXPECT_NE(update->errors.front().find("PBR.frag:14: error: "), std::string::npos);
+    EXPECT_NE(update->errors.front().find("PBR.frag:" + std::to_string(line) + ": error: "),
+              std::string::npos);
     EXPECT_EQ(reloader.errors(), update->errors);
 
     // Polls are rate-limited: no check before kPollInterval has passed.
@@ -207,7 +236,7 @@ TEST(ShaderReloader, KeepsTheLastGoodCodeUntilTheErrorIsFixed) {
     update = reloader.poll(later());
     ASSERT_TRUE(update);
     EXPECT_TRUE(update->errors.empty());
-    EXPECT_EQ(update->replacements.size(), 1u);
+    EXPECT_EQ(update->replacements.size(), 2u);  // PBR.frag's two rows
     EXPECT_TRUE(reloader.errors().empty());
 }
 

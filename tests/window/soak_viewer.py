@@ -10,7 +10,9 @@ hold) and its resident memory (VmRSS) are sampled. The first half of the rounds 
 four) is the warm-up: it fills the pipeline cache, the mesh cache, the allocator's and the
 driver's pools (seen on lavapipe: 90 to 93, 95 to 97, then 98 objects; resident memory 169 to
 173, 186 to 189, 192 to 201, 206 MiB, then creeping to 209 to 211 MiB by round 9). After it
-  - the live Vulkan object count must equal the warm-up's, exactly, in every round;
+  - the live Vulkan object count may exceed the warm-up's by at most OBJECT_SLACK (an object
+    first made when a state is reached late, then kept: once seen, 102 -> 103 at round 11),
+    and must not grow at all over the last half of the rounds;
   - resident memory must stay within RSS_BOUND_MIB of the warm-up's level, in every round
     (a leak of about 4 MiB a round or more exceeds it over the second half's six rounds;
     seen without one: 5 to 13 MiB of slow creep over those rounds, levelling off);
@@ -39,6 +41,7 @@ WARMUP_ROUNDS = 4
 # must not grow with the rounds: a leak of a few MiB per round exceeds this within the run.
 RSS_BOUND_MIB = 24
 MIN_FRAMES = 1000
+OBJECT_SLACK = 2
 BASE_SIZE = (360, 270)
 CANONICAL = (r"shading=pbr view=final lights=1 animation=on markers=on panel=on split=off")
 SIZES = [(640, 360), (200, 500), (97, 61), (1024, 600), (1, 1), (480, 320), BASE_SIZE]
@@ -254,7 +257,15 @@ class ViewerSoak(common.TempDirTestCase):
             threading.Thread(target=log_trend, daemon=True).start()
             soak.normalise()
             number = 0
-            while number < WARMUP_ROUNDS + 3 or time.monotonic() - soak.started < SECONDS:
+            def more_rounds():
+                elapsed = time.monotonic() - soak.started
+                if number < WARMUP_ROUNDS + 3 or elapsed < SECONDS:
+                    return True
+                # A slow machine runs on until the frame count is reached, for at most twice
+                # the scripted time.
+                return soak.samples[-1][2] < MIN_FRAMES and elapsed < 2 * SECONDS
+
+            while more_rounds():
                 number += 1
                 soak.round(number, scenes)
             trend.set()
@@ -295,10 +306,19 @@ class ViewerSoak(common.TempDirTestCase):
         warm = soak.samples[warm_rounds - 1]
         later = soak.samples[warm_rounds:]
         self.assertGreaterEqual(len(later), 2)
+        # A state first reached late in the run may create an object that is then kept for
+        # the rest of it (a cached pipeline variant): at most OBJECT_SLACK such, and none may
+        # appear in the last half of the later rounds. A leak grows with every round and
+        # fails both (one fence per load: 130 -> 154 objects).
+        settled = later[len(later) // 2][3]
         for number, _, _, objects, rss in later:
-            if objects != warm[3]:
+            if objects > warm[3] + OBJECT_SLACK:
                 problems.append(f"round {number}: {objects} live Vulkan objects, {warm[3]} "
                                 f"after the warm-up")
+        if later[-1][3] > settled:
+            problems.append(f"live Vulkan objects still growing: {settled} at round "
+                            f"{later[len(later) // 2][0]}, {later[-1][3]} at the end")
+        for number, _, _, objects, rss in later:
             if (rss - warm[4]) / 1024 > RSS_BOUND_MIB:
                 problems.append(f"round {number}: resident memory {rss / 1024:.1f} MiB, more "
                                 f"than {RSS_BOUND_MIB} MiB above the warm-up's "

@@ -6,14 +6,11 @@
 #include <imgui_impl_glfw.h>
 
 #include "app/window.hpp"
+#include "vk/formats.hpp"
 
 namespace shadelab {
 
 namespace {
-
-bool isSrgb(VkFormat format) {
-    return format == VK_FORMAT_B8G8R8A8_SRGB || format == VK_FORMAT_R8G8B8A8_SRGB;
-}
 
 float srgbToLinear(float value) {
     return value <= 0.04045f ? value / 12.92f : std::pow((value + 0.055f) / 1.055f, 2.4f);
@@ -27,7 +24,7 @@ UiLayer::UiLayer(Window& window, const vk::Context& context, const Swapchain& sw
     ImGuiIO& io = ImGui::GetIO();
     io.IniFilename = nullptr;  // no imgui.ini left in the user's working directory
     ImGui::StyleColorsDark();
-    if (isSrgb(swapchain.format())) {
+    if (vk::isSrgb(swapchain.format())) {
         // ImGui's colours are sRGB-encoded values; an *_SRGB swapchain would encode them
         // again and wash the panel out. Decode them once so they display as designed.
         for (ImVec4& color : ImGui::GetStyle().Colors) {
