@@ -414,5 +414,75 @@ TEST_F(EnvironmentLighting, UnlitFramesKeepTheConstantAmbient) {
     EXPECT_EQ(before.linear, after.linear);
 }
 
+// ---- Textured materials ------------------------------------------------------------------
+
+// A quad facing the camera whose base colour comes from a 1 x 1 map (linear texel), and, if
+// `occluded`, its occlusion from another (strength 1).
+Scene texturedQuad(const Material& material, bool occluded) {
+    Scene scene;
+    scene.name = "textured quad";
+    Material m = material;
+    m.baseColor.texture = addTexture(scene, makeImage(1, 1, {{64, 128, 255, 255}}, "base colour"),
+                                     false, nearestSampler());
+    if (occluded) {
+        m.occlusionMap.texture = addTexture(scene, makeImage(1, 1, {{128, 0, 0, 255}}, "occlusion"),
+                                            false, nearestSampler());
+        m.occlusionStrength = 1.0f;
+    }
+    scene.materials = {m};
+    addQuad(scene, {});
+    return scene;
+}
+
+// The environment term shades the material inputs after texturing, and the occlusion map
+// multiplies its diffuse part (as it does the constant ambient), not its specular part.
+TEST_F(EnvironmentLighting, TexturedInputsLightAndOcclusionDimsOnlyTheDiffusePart) {
+    camera_ = makeCamera({0.0f, 0.0f, 3.2f}, {0.0f, 0.0f, 0.0f}, 45.0f);
+    const glm::dvec3 texel = glm::dvec3(64.0, 128.0, 255.0) / 255.0;
+    const double occlusion = 128.0 / 255.0;  // 1 + strength (texel - 1)
+    const auto render = [&](const Material& material, bool occluded, ShadingModel model) {
+        scene_ = texturedQuad(material, occluded);
+        renderer_ = std::make_unique<HeadlessRenderer>(context(), scene_, VkExtent2D{kSize, kSize});
+        std::vector<Pixel> pixels =
+            EnvironmentLighting::render(uniformMap(1.0f), {model, View::Final, {}});
+        EXPECT_GT(pixels.size(), kSize * kSize / 4);
+        return pixels;
+    };
+    // Blinn-Phong without specular colour: o c_diff times the irradiance, which is 1.
+    Material matte = whiteMaterial("matte", 0.0f, 32.0f);
+    matte.specular = glm::vec3(0.0f);
+    for (const bool occluded : {false, true}) {
+        const glm::dvec3 want = texel * (occluded ? occlusion : 1.0);
+        for (const Pixel& p : render(matte, occluded, ShadingModel::BlinnPhong)) {
+            for (int ch = 0; ch < 3; ++ch) {
+                ASSERT_NEAR(p.radiance[ch], want[ch], 1e-3)
+                    << "pixel " << p.x << "," << p.y << (occluded ? " occluded" : "");
+            }
+        }
+    }
+    // A metal (pbr, M = 1) has no diffuse part: its occlusion map changes nothing. Its F0 is
+    // the texel, so the blue channel reflects more than the red.
+    const Material metal = whiteMaterial("metal", 1.0f, 32.0f);
+    const std::vector<Pixel> open = render(metal, false, ShadingModel::Pbr);
+    const std::vector<Pixel> occludedMetal = render(metal, true, ShadingModel::Pbr);
+    ASSERT_EQ(open.size(), occludedMetal.size());
+    for (std::size_t i = 0; i < open.size(); ++i) {
+        EXPECT_GT(open[i].radiance.b, open[i].radiance.r + 0.2);
+        for (int ch = 0; ch < 3; ++ch) {
+            ASSERT_NEAR(occludedMetal[i].radiance[ch], open[i].radiance[ch], 1e-6)
+                << "pixel " << open[i].x << "," << open[i].y;
+        }
+    }
+    // A dielectric's diffuse part is dimmed: less light, but more than its specular alone.
+    const Material plastic = whiteMaterial("plastic", 0.0f, 32.0f);
+    const std::vector<Pixel> lit = render(plastic, false, ShadingModel::Pbr);
+    const std::vector<Pixel> dimmed = render(plastic, true, ShadingModel::Pbr);
+    ASSERT_EQ(lit.size(), dimmed.size());
+    for (std::size_t i = 0; i < lit.size(); ++i) {
+        EXPECT_LT(dimmed[i].radiance.b, lit[i].radiance.b - 0.1);
+        EXPECT_GT(dimmed[i].radiance.b, occlusion * lit[i].radiance.b);
+    }
+}
+
 }  // namespace
 }  // namespace shadelab::testing
