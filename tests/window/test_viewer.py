@@ -180,7 +180,9 @@ class ViewerWindow(common.TempDirTestCase):
             time.sleep(1.0)  # let frames render
             for width, height in ((640, 360), (200, 500), (1024, 768), (97, 61), (480, 320)):
                 viewer.xdotool("windowsize", "--sync", window, str(width), str(height))
-                time.sleep(0.4)
+                # Long enough for a frame at each size: a textured-material frame on lavapipe
+                # takes up to a second at 1024x768, and resizes within one frame coalesce.
+                time.sleep(2.0)
             viewer.key(window, "m")
             viewer.wait_for_line(r"state shading=pbr-custom \(ggx, cook-torrance, lambert\) "
                                  r"view=final")
