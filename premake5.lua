@@ -66,7 +66,8 @@ if generating then
     end
     if os.istarget("linux") and os.ishost("linux") then
         local debian = { { "glfw", "libglfw3-dev" }, { "tinyobjloader", "libtinyobjloader-dev" },
-                         { "meshoptimizer", "libmeshoptimizer-dev" }, { "stb", "libstb-dev" } }
+                         { "meshoptimizer", "libmeshoptimizer-dev" }, { "stb", "libstb-dev" },
+                         { "tinyexr", "libtinyexr-dev" } }
         for _, dependency in ipairs(debian) do
             if not os.findlib(dependency[1]) then
                 error(("shadelab: lib%s not found; apt-get install %s"):format(table.unpack(dependency)), 0)
@@ -145,13 +146,13 @@ local function link_shadelab_core()
     shadelab_core_defines()
     links { "shadelab_core", "shadelab_shaders", "imgui_backends", "volk" }
     filter "system:not windows"
-        links { "imgui", "glfw", "tinyobjloader", "meshoptimizer", "stb",
+        links { "imgui", "glfw", "tinyobjloader", "meshoptimizer", "tinyexr", "stb",
               -- the run-time GLSL compiler (cmake/Dependencies.cmake), in link order
               "SPIRV", "glslang-default-resource-limits", "glslang", "MachineIndependent",
               "OSDependent", "HLSL", "OGLCompiler", "GenericCodeGen", "SPVRemapper",
               "SPIRV-Tools-opt", "SPIRV-Tools", "dl", "pthread" }
     filter "system:windows"
-        links { "imgui", "glfw3", "tinyobjloader", "meshoptimizer", "SPIRV",
+        links { "imgui", "glfw3", "tinyobjloader", "meshoptimizer", "tinyexr", "SPIRV",
                 "glslang-default-resource-limits", "glslang", "MachineIndependent", "OSDependent",
                 "GenericCodeGen", "SPIRV-Tools-opt", "SPIRV-Tools" }
         libdirs { vulkan_sdk .. "/Lib" } -- the Vulkan SDK's glslang and SPIRV-Tools libraries
@@ -197,7 +198,7 @@ end
 
 -- The sources shadelab_core includes or compiles that the build generates, in a project of its
 -- own that is finished before shadelab_core starts (make -j included): git_commit.cpp, and every
--- shader of the table compiled to a C initializer list with CMake's glslc flags
+-- shader of the table (.vert, .frag and .comp) compiled to a C initializer list with CMake's glslc flags
 -- (cmake/Shaders.cmake). The depfile is written as CMake's is, but premake's generators do not
 -- read depfiles: every shader lists every included file as an input instead.
 project "generated"
@@ -206,7 +207,7 @@ project "generated"
     prebuildcommands { '"' .. _PREMAKE_COMMAND .. '" --file="' .. _MAIN_SCRIPT .. '" shadelab-git-commit' }
     files(shader_files)
 
-    filter "files:**.vert or **.frag"
+    filter "files:**.vert or **.frag or **.comp"
         buildmessage "glslc %{file.name}"
         buildcommands {
             '{MKDIR} "' .. generated .. '"',

@@ -3,6 +3,7 @@
 // L_o = c_emit + c_ambient c_diff o (o: the occlusion map's factor)
 //       + sum over lights (c_diff / pi + (alpha_p + 2) / 8 (n.h)+^alpha_p c_spec) (n.l)+ c_light
 #include "fragment_common.glsl"
+#include "environment.glsl"
 
 // Light i's contribution to L_o, split into the parts the debug views show.
 struct LightTerms {
@@ -34,7 +35,11 @@ void main() {
     Surface s = f.surface;
     MaterialInputs m = f.material;
     vec3 emissive = m.emissive;
-    vec3 ambient = frame.ambient.rgb * m.baseColor * m.occlusion;
+    // c_ambient c_diff o, or the environment's light when one is set (o multiplies its
+    // diffuse part).
+    vec3 ambient = environmentLit() ? environmentBlinnPhong(s.n, s.v, m.baseColor, m.specular,
+                                                            m.shininess, m.occlusion)
+                                    : frame.ambient.rgb * m.baseColor * m.occlusion;
     uint lightCount = frame.lightCount;
 
     if (kView == SL_VIEW_FINAL) {

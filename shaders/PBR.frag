@@ -7,6 +7,7 @@
 // compiled with only its own terms and no fragment branches on the choice.
 #include "fragment_common.glsl"
 #include "generated/pbr_terms.glsl"
+#include "environment.glsl"
 
 // Light i's contribution to L_o, and the terms the debug views show.
 struct LightTerms {
@@ -59,8 +60,12 @@ void main() {
     Surface s = f.surface;
     MaterialInputs m = f.material;
     vec3 emissive = m.emissive;
-    // L_ambient = c_ambient c_mat, times the occlusion map's factor.
-    vec3 ambient = frame.ambient.rgb * m.baseColor * m.occlusion;
+    // L_ambient = c_ambient c_mat, or the environment's light when one is set; the occlusion
+    // map's factor multiplies either's diffuse part.
+    vec3 ambient = environmentLit()
+                       ? environmentPbr(s.n, s.v, m.baseColor, m.metalness, m.shininess,
+                                        m.occlusion, kNdf, kMasking, kDiffuse)
+                       : frame.ambient.rgb * m.baseColor * m.occlusion;
     uint lightCount = frame.lightCount;
 
     if (kView == SL_VIEW_FINAL) {

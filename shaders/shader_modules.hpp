@@ -8,7 +8,7 @@
 
 namespace shadelab::shaders {
 
-enum class ShaderStage : std::uint8_t { Vertex, Fragment };
+enum class ShaderStage : std::uint8_t { Vertex, Fragment, Compute };
 
 // The pipelines built from a shader module: when its source, or a file it includes, changes
 // while the viewer runs, these are rebuilt.
@@ -17,6 +17,10 @@ enum PipelineUse : std::uint32_t {
     kPbrScenePipelines = 1u << 1,         // pbr and pbr-custom, every view and term choice
     kOutputPipeline = 1u << 2,            // clamps and encodes the HDR image into the target
     kLightMarkerPipeline = 1u << 3,       // a dot at each light
+    kSkyboxPipeline = 1u << 4,            // the environment behind the scene
+    // The compute pipelines that precompute the environment's split-sum tables
+    // (EnvironmentResources); rebuilt, and the tables recomputed, on a change.
+    kEnvironmentPipelines = 1u << 5,
 };
 
 struct ShaderModuleInfo {
@@ -46,10 +50,14 @@ inline constexpr std::array kShaderModules = {
     ShaderModuleInfo{"PBR.vert", ShaderStage::Vertex, kPbrScenePipelines},
     ShaderModuleInfo{"PBR.frag", ShaderStage::Fragment, kPbrScenePipelines},
     ShaderModuleInfo{"PBR.frag", ShaderStage::Fragment, kPbrScenePipelines, "SL_CONSTANT_TEXTURE_INDICES"},
-    ShaderModuleInfo{"fullscreen.vert", ShaderStage::Vertex, kOutputPipeline},
+    ShaderModuleInfo{"fullscreen.vert", ShaderStage::Vertex, kOutputPipeline | kSkyboxPipeline},
     ShaderModuleInfo{"output.frag", ShaderStage::Fragment, kOutputPipeline},
     ShaderModuleInfo{"light_marker.vert", ShaderStage::Vertex, kLightMarkerPipeline},
     ShaderModuleInfo{"light_marker.frag", ShaderStage::Fragment, kLightMarkerPipeline},
+    ShaderModuleInfo{"skybox.frag", ShaderStage::Fragment, kSkyboxPipeline},
+    ShaderModuleInfo{"environment_prefilter.comp", ShaderStage::Compute, kEnvironmentPipelines},
+    ShaderModuleInfo{"environment_irradiance.comp", ShaderStage::Compute, kEnvironmentPipelines},
+    ShaderModuleInfo{"albedo_lut.comp", ShaderStage::Compute, kEnvironmentPipelines},
 };
 // clang-format on
 

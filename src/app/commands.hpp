@@ -9,6 +9,7 @@
 #include <glm/glm.hpp>
 
 #include "render/frame_input.hpp"
+#include "scene/environment.hpp"
 #include "scene/scene.hpp"
 #include "shading/registry.hpp"
 
@@ -50,7 +51,8 @@ struct SceneOptions {
     // --msaa: samples per pixel; 0 (the viewer's default): 4, or the most the device
     // supports below 4.
     std::uint32_t msaa = 1;
-    DisplaySettings display;  // --exposure, --tonemap
+    DisplaySettings display;          // --exposure, --tonemap
+    EnvironmentSettings environment;  // --environment and its options
 };
 
 struct ViewCommand {

@@ -134,6 +134,9 @@ void view(const ViewCommand& command, const std::shared_ptr<vk::ValidationLog>& 
         context, [&] { return window.framebufferSize(); }, command.vsync);
     Renderer renderer(context, session.scene(), swapchain.format(), command.scene.hdrPrecision,
                       reloader ? reloader->initialCode() : embeddedShaderCode(), session.msaa());
+    if (session.environment().kind != EnvironmentKind::None) {
+        renderer.setEnvironment(buildEnvironmentMap(session.environment()));
+    }
     FrameLoop frames(context);
     PanelState panel;
     panel.shaderDir = command.scene.shaderDir.string();
@@ -229,6 +232,16 @@ void view(const ViewCommand& command, const std::shared_ptr<vk::ValidationLog>& 
                              printableLine(error.what()).c_str());
             }
             std::fflush(stdout);
+        }
+        if (requests.rebuildEnvironment) {
+            try {
+                renderer.setEnvironment(buildEnvironmentMap(session.environment()));
+                panel.environmentError.clear();
+            } catch (const std::exception& error) {
+                session.environment().kind = EnvironmentKind::None;
+                panel.environmentError = error.what();
+                std::fprintf(stderr, "shadelab: environment not changed: %s\n", error.what());
+            }
         }
         std::optional<std::string> toLoad = requests.loadScene;
         if (auto dropped = input.consumeDrop()) {

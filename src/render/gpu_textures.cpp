@@ -21,9 +21,18 @@ namespace {
 // Upper bound of the array, whatever the device allows: enough for large scenes (Sponza
 // has about 70 textures), and few enough that writing every element at scene load is cheap.
 constexpr std::uint32_t kMaxTextureCapacity = 1024;
+// The environment's combined image samplers in the same stage and set (map, irradiance, one
+// prefiltered map per NDF, directional-albedo tables: src/render/scene_descriptors.cpp).
+constexpr std::uint32_t kEnvironmentSamplers = 3 + SL_NDF_COUNT;
 // Scene-pass resources besides the textures that count against maxPerStageResources: the
-// frame, light and material buffers and the colour attachment, with room to spare.
-constexpr std::uint32_t kOtherStageResources = 8;
+// frame, light and material buffers, the environment's samplers and the colour attachment,
+// with room to spare.
+constexpr std::uint32_t kOtherStageResources = 8 + kEnvironmentSamplers;
+
+// `limit` less the environment's samplers, at least 1.
+std::uint32_t lessEnvironment(std::uint32_t limit) {
+    return limit > kEnvironmentSamplers ? limit - kEnvironmentSamplers : 1;
+}
 
 double srgbToLinear(double encoded) {
     return encoded <= 0.04045 ? encoded / 12.92 : std::pow((encoded + 0.055) / 1.055, 2.4);
@@ -262,17 +271,21 @@ TextureCapacity textureCapacity(const vk::Context& context) {
                                         ? limits.maxPerStageResources - kOtherStageResources
                                         : 1;
     if (!capacity.dynamicIndexing) {
-        // Each material's set holds its SL_SLOT_COUNT textures (every device allows 16
-        // samplers per stage), however many the scene has.
+        // Each material's set holds its SL_SLOT_COUNT textures, however many the scene has;
+        // with the environment's samplers and set 0's one array element that is 16 per stage,
+        // which every device allows.
         capacity.textures = 1;
         capacity.sceneTextures = kMaxTextureCapacity;
         return capacity;
     }
-    // Combined image samplers count against both the sampler and the sampled-image limits.
+    // Combined image samplers count against both the sampler and the sampled-image limits,
+    // which the environment's samplers share.
     capacity.textures = std::max(
-        1u, std::min({kMaxTextureCapacity, limits.maxPerStageDescriptorSampledImages,
-                      limits.maxPerStageDescriptorSamplers, limits.maxDescriptorSetSampledImages,
-                      limits.maxDescriptorSetSamplers, resources}));
+        1u,
+        std::min({kMaxTextureCapacity, lessEnvironment(limits.maxPerStageDescriptorSampledImages),
+                  lessEnvironment(limits.maxPerStageDescriptorSamplers),
+                  lessEnvironment(limits.maxDescriptorSetSampledImages),
+                  lessEnvironment(limits.maxDescriptorSetSamplers), resources}));
     capacity.sceneTextures = capacity.textures;
     return capacity;
 }

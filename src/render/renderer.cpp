@@ -66,7 +66,8 @@ Renderer::Renderer(const vk::Context& context, const Scene& scene, VkFormat outp
       textureCapacity_(textureCapacity(context)),
       sceneBindings_(sceneBindings(textureCapacity_)),
       scene_(timedUpload(context, scene, textureCapacity_, uploadMs_)),
-      timer_(context, kFramesInFlight) {
+      timer_(context, kFramesInFlight),
+      environment_(context, code) {
     requireSampleCount(context, precision, kDepthFormat, samples);
     samples_ = VkSampleCountFlagBits(samples);
     const VkDevice device = context.device();
@@ -75,9 +76,12 @@ Renderer::Renderer(const vk::Context& context, const Scene& scene, VkFormat outp
     VK_CHECK(vkCreatePipelineCache(device, &cacheInfo, nullptr, &cache));
     pipelineCache_ = {device, cache};
 
+    // The graphics rows; the compute rows are EnvironmentResources' own.
     for (std::uint32_t i = 0; i < shaders::kShaderModuleCount; ++i) {
-        modules_[i] =
-            vk::createShaderModule(context, code[i], std::string(shaders::kShaderModules[i].file));
+        if (shaders::kShaderModules[i].stage != shaders::ShaderStage::Compute) {
+            modules_[i] = vk::createShaderModule(context, code[i],
+                                                 std::string(shaders::kShaderModules[i].file));
+        }
     }
 
     VkSamplerCreateInfo samplerInfo{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
@@ -99,6 +103,7 @@ Renderer::Renderer(const vk::Context& context, const Scene& scene, VkFormat outp
 
     createOutputPipeline();
     createLightMarkerPipeline();
+    createSkyboxPipeline();
 }
 
 void Renderer::createOutputPipeline() {
@@ -124,6 +129,20 @@ void Renderer::createLightMarkerPipeline() {
         vk::createGraphicsPipeline(context_, pipelineCache_, markers, "light marker pipeline");
 }
 
+void Renderer::createSkyboxPipeline() {
+    // The skybox is drawn first, behind everything: it neither tests nor writes depth.
+    vk::GraphicsPipelineDesc skybox;
+    skybox.layout = scenePipelineLayout_;
+    skybox.vertexShader = modules_[shaders::shaderId("fullscreen.vert").index];
+    skybox.fragmentShader = modules_[shaders::shaderId("skybox.frag").index];
+    skybox.colorFormat = hdrFormat_;
+    skybox.depthFormat = kDepthFormat;
+    skybox.depthTest = false;
+    skybox.samples = samples_;
+    skyboxPipeline_ =
+        vk::createGraphicsPipeline(context_, pipelineCache_, skybox, "skybox pipeline");
+}
+
 void Renderer::setSampleCount(std::uint32_t samples) {
     if (samples == std::uint32_t(samples_)) {
         return;
@@ -134,6 +153,7 @@ void Renderer::setSampleCount(std::uint32_t samples) {
     samples_ = VkSampleCountFlagBits(samples);
     scenePipelines_.clear();  // recreated on first use, for the new count
     createLightMarkerPipeline();
+    createSkyboxPipeline();
     // The targets follow in ensureTargets() at the next record(), whose check sees that
     // their sample count differs.
 }
@@ -233,6 +253,12 @@ void Renderer::createFrameSlots() {
     context_.setName(outputSet_, "output set");
 }
 
+void Renderer::setEnvironment(const EnvironmentMap& map) {
+    // Frames in flight may sample the current map.
+    context_.waitIdle();
+    environment_.setMap(map);
+}
+
 void Renderer::setScene(const Scene& scene) {
     // Upload first: if it fails (out of memory) the current scene stays intact.
     GpuScene replacement = timedUpload(context_, scene, textureCapacity_, uploadMs_);
@@ -248,7 +274,8 @@ void Renderer::setScene(const Scene& scene) {
 }
 
 SceneSetResources Renderer::sceneResources(const FrameSlot& slot) const {
-    return {slot.uniforms.get(), slot.lights.get(), scene_.materials.get(), &scene_.textures};
+    return {slot.uniforms.get(), slot.lights.get(), scene_.materials.get(), &scene_.textures,
+            &environment_};
 }
 
 void Renderer::ensureTargets(VkExtent2D extent) {
@@ -271,10 +298,10 @@ void Renderer::ensureTargets(VkExtent2D extent) {
             : vk::createImage(
                   context_, extent, hdrFormat_,
                   VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT,
-                  VK_IMAGE_ASPECT_COLOR_BIT, "multisampled HDR scene image", 1, samples_);
+                  VK_IMAGE_ASPECT_COLOR_BIT, "multisampled HDR scene image", 1, 1, samples_);
     depth_ =
         vk::createImage(context_, extent, kDepthFormat, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
-                        VK_IMAGE_ASPECT_DEPTH_BIT, "depth buffer", 1, samples_);
+                        VK_IMAGE_ASPECT_DEPTH_BIT, "depth buffer", 1, 1, samples_);
     targetSamples_ = samples_;
     const VkDescriptorImageInfo imageInfo{hdrSampler_, hdr_.view,
                                           VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
@@ -333,7 +360,10 @@ void Renderer::replaceShaders(
     // no reference to the module it was created from, so the old modules can go at once.
     std::uint32_t affected = 0;
     for (const auto& [id, spirv] : replacements) {
-        modules_[id.index] = vk::createShaderModule(context_, spirv, std::string(id.info().file));
+        if (id.info().stage != shaders::ShaderStage::Compute) {
+            modules_[id.index] =
+                vk::createShaderModule(context_, spirv, std::string(id.info().file));
+        }
         affected |= id.info().pipelines;
     }
     if (affected & shaders::kOutputPipeline) {
@@ -343,6 +373,13 @@ void Renderer::replaceShaders(
     if (affected & shaders::kLightMarkerPipeline) {
         retire(std::move(lightMarkerPipeline_));
         createLightMarkerPipeline();
+    }
+    if (affected & shaders::kSkyboxPipeline) {
+        retire(std::move(skyboxPipeline_));
+        createSkyboxPipeline();
+    }
+    if (affected & shaders::kEnvironmentPipelines) {
+        environment_.replaceShaders(replacements);
     }
     // Scene pipelines are created on first use, as at start-up: the next record() builds
     // the ones it needs from the new modules.
@@ -388,6 +425,12 @@ void Renderer::writeFrameData(FrameSlot& slot, const FrameInput& input) const {
     uniforms.lightCount = u32(lightCount);
     const glm::vec2 size(float(hdr_.extent.width), float(hdr_.extent.height));
     uniforms.viewport = glm::vec4(size, 1.0f / size);
+    uniforms.inverseViewProjection = glm::inverse(input.viewProjection);
+    // The shaders turn world directions by -rotation into the map's frame.
+    const float angle = -glm::radians(input.environmentRotationDegrees);
+    const bool lit = input.environmentLit && environment_.hasMap();
+    uniforms.environment =
+        glm::vec4(lit ? 1.0f : 0.0f, input.environmentIntensity, std::cos(angle), std::sin(angle));
     std::memcpy(slot.uniforms.mapped, &uniforms, sizeof(uniforms));
 
     auto* lights = static_cast<gpu::GpuLight*>(slot.lights.mapped);
@@ -401,6 +444,13 @@ void Renderer::record(VkCommandBuffer commands, std::uint32_t slotIndex, const F
                       const OutputTarget& target) {
     releaseRetired(slotIndex);
     ensureTargets(target.extent);
+    if (input.environmentLit) {
+        // The first frame with a term choice computes its tables (cached afterwards).
+        environment_.prepare(input.shading);
+        if (input.splitRight) {
+            environment_.prepare(*input.splitRight);
+        }
+    }
     FrameSlot& slot = slots_[slotIndex];
     // Safe to overwrite: the caller waited for this slot's fence, so the GPU is done with it.
     writeFrameData(slot, input);
@@ -560,6 +610,13 @@ void Renderer::recordScenePass(VkCommandBuffer commands, const FrameSlot& slot,
     vkCmdSetViewport(commands, 0, 1, &viewport);
     vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, scenePipelineLayout_, 0, 1,
                             &slot.set, 0, nullptr);
+    if (input.skybox && input.environmentLit && environment_.hasMap() &&
+        input.shading.view == View::Final) {
+        const VkRect2D everything{{0, 0}, hdr_.extent};
+        vkCmdSetScissor(commands, 0, 1, &everything);
+        vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, skyboxPipeline_);
+        vkCmdDraw(commands, 3, 1, 0, 0);
+    }
     const VkDeviceSize offset = 0;
     const VkBuffer vertexBuffer = scene_.vertices.get();
     vkCmdBindVertexBuffers(commands, 0, 1, &vertexBuffer, &offset);

@@ -4,6 +4,7 @@
 #include <map>
 #include <tuple>
 
+#include "render/environment_resources.hpp"
 #include "render/frame_input.hpp"
 #include "render/gpu_scene.hpp"
 #include "render/gpu_timer.hpp"
@@ -66,6 +67,10 @@ class Renderer {
     // in flight still read the old buffers.
     void setScene(const Scene& scene);
 
+    // Sets the environment that lights frames whose input asks for it. Waits for the device.
+    void setEnvironment(const EnvironmentMap& map);
+    EnvironmentResources& environment() { return environment_; }
+
     // GPU times of the frame last recorded in `slot`; call after waiting for its fence.
     std::optional<GpuFrameTimes> collectGpuTimes(std::uint32_t slot) {
         return timer_.collect(slot);
@@ -103,6 +108,7 @@ class Renderer {
     void createFrameSlots();
     void ensureTargets(VkExtent2D extent);
     void createLightMarkerPipeline();
+    void createSkyboxPipeline();
     VkPipeline scenePipeline(const ShadingConfig& config, bool blended);
     shaders::ShaderId sceneFragmentShader(ShadingModel model) const;
     void createOutputPipeline();
@@ -124,6 +130,7 @@ class Renderer {
     std::vector<SceneBinding> sceneBindings_;
     GpuScene scene_;
     GpuTimer timer_;
+    EnvironmentResources environment_;
     vk::Unique<VkPipelineCache> pipelineCache_;
     vk::Unique<VkDescriptorSetLayout> sceneSetLayout_;
     // Set 1, only on devices without dynamic indexing of sampler arrays (TextureCapacity).
@@ -134,9 +141,11 @@ class Renderer {
     vk::Unique<VkPipelineLayout> outputPipelineLayout_;
     vk::Unique<VkDescriptorPool> descriptorPool_;
     vk::Unique<VkSampler> hdrSampler_;
+    // By kShaderModules row; null for the compute rows (EnvironmentResources has those).
     std::array<vk::Unique<VkShaderModule>, shaders::kShaderModuleCount> modules_;
     vk::Unique<VkPipeline> outputPipeline_;
     vk::Unique<VkPipeline> lightMarkerPipeline_;
+    vk::Unique<VkPipeline> skyboxPipeline_;
     std::map<PipelineKey, vk::Unique<VkPipeline>> scenePipelines_;
     // Pipelines replaced by replaceShaders(), kept while a frame in flight may use them.
     struct RetiredPipeline {

@@ -3,6 +3,7 @@
 #include <deque>
 #include <stdexcept>
 
+#include "render/environment_resources.hpp"
 #include "shared/gpu_types.h"
 #include "vk/check.hpp"
 #include "vk/context.hpp"
@@ -22,6 +23,19 @@ std::vector<SceneBinding> sceneBindings(const TextureCapacity& capacity) {
         {SL_BINDING_TEXTURES, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, capacity.textures,
          VK_SHADER_STAGE_FRAGMENT_BIT, true,
          "every (image, sampler) pair of the scene, indexed through the material"},
+        // Image-based lighting (EnvironmentResources): images that never change, only their
+        // contents, when the environment or a term choice does; written once per frame slot.
+        {SL_BINDING_ENVIRONMENT, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
+         VK_SHADER_STAGE_FRAGMENT_BIT, false,
+         "the environment's radiance, for the skybox (and mirror-like lobes)"},
+        {SL_BINDING_IRRADIANCE, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
+         VK_SHADER_STAGE_FRAGMENT_BIT, false, "the diffuse lobes' environment light"},
+        {SL_BINDING_PREFILTERED, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, SL_NDF_COUNT,
+         VK_SHADER_STAGE_FRAGMENT_BIT, false,
+         "the specular lobes' environment light, one mip chain per NDF"},
+        {SL_BINDING_ALBEDO_LUT, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
+         VK_SHADER_STAGE_FRAGMENT_BIT, false,
+         "the split-sum directional-albedo tables, one layer per model and term choice"},
     };
 }
 
@@ -89,6 +103,26 @@ void writeSceneSet(VkDevice device, VkDescriptorSet set, const std::vector<Scene
                 write.pImageInfo = infos.data();
                 break;
             }
+            case SL_BINDING_ENVIRONMENT:
+                imageInfos.push_back({resources.environment->environmentImage()});
+                write.pImageInfo = imageInfos.back().data();
+                break;
+            case SL_BINDING_IRRADIANCE:
+                imageInfos.push_back({resources.environment->irradianceImage()});
+                write.pImageInfo = imageInfos.back().data();
+                break;
+            case SL_BINDING_PREFILTERED: {
+                auto& infos = imageInfos.emplace_back(b.count);
+                for (std::uint32_t ndf = 0; ndf < b.count; ++ndf) {
+                    infos[ndf] = resources.environment->prefilteredImage(ndf);
+                }
+                write.pImageInfo = infos.data();
+                break;
+            }
+            case SL_BINDING_ALBEDO_LUT:
+                imageInfos.push_back({resources.environment->albedoTableImage()});
+                write.pImageInfo = imageInfos.back().data();
+                break;
             default:
                 throw std::logic_error("scene binding without a write");
         }

@@ -14,6 +14,7 @@ namespace shadelab {
 namespace vk {
 class Context;
 }
+class EnvironmentResources;
 
 // Descriptor set 0 of the scene pass, declared in one table (sceneBindings): the set layout,
 // the pool sizes and every write of the set come from it, so a binding is added in one place.
@@ -44,6 +45,8 @@ struct SceneSetResources {
     VkBuffer materials = VK_NULL_HANDLE;      // the scene's
     const GpuTextures* textures = nullptr;    // the scene's; array elements past its own
                                               // repeat the first one
+    // The renderer's image-based lighting.
+    const EnvironmentResources* environment = nullptr;
 };
 
 enum class SceneSetWrite { All, PerSceneOnly };

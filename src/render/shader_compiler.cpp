@@ -140,8 +140,9 @@ ShaderCompilation compileShader(const std::filesystem::path& directory, shaders:
         return compilation;
     }
     initializeGlslang();
-    const EShLanguage stage =
-        info.stage == shaders::ShaderStage::Vertex ? EShLangVertex : EShLangFragment;
+    const EShLanguage stage = info.stage == shaders::ShaderStage::Vertex     ? EShLangVertex
+                              : info.stage == shaders::ShaderStage::Fragment ? EShLangFragment
+                                                                             : EShLangCompute;
     glslang::TShader shader(stage);
     const char* text = source->c_str();
     const int length = int(source->size());

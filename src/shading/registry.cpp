@@ -126,8 +126,10 @@ const std::array kViews{
             }},
     ViewRow{View::Position, "position", "world-space position", kEvery,
             [](const ViewInputs& in) { return in.point.position; }},
-    ViewRow{View::Ambient, "ambient", "ambient term c_ambient * c_diff * occlusion", kEvery,
-            termView<Term::Ambient>},
+    ViewRow{View::Ambient, "ambient",
+            "ambient term c_ambient * c_diff * occlusion, or the environment term (occlusion "
+            "multiplying its diffuse part)",
+            kEvery, termView<Term::Ambient>},
     ViewRow{View::Emissive, "emissive", "emission c_emit (emissive map applied)", kEvery,
             termView<Term::Emissive>},
     ViewRow{View::Diffuse, "diffuse", "diffuse part of light 0's contribution", kEvery,

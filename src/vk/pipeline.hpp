@@ -34,6 +34,7 @@ struct GraphicsPipelineDesc {
     bool dynamicCullMode = false;
     VkFormat colorFormat = VK_FORMAT_UNDEFINED;
     VkFormat depthFormat = VK_FORMAT_UNDEFINED;  // UNDEFINED: no depth attachment
+    bool depthTest = true;  // false: neither tests nor writes depth (a background pass)
     // Samples per pixel of the attachments (MSAA). Shading stays once per pixel and
     // primitive: no sample shading, so fully covered pixels shade exactly as without MSAA.
     VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;

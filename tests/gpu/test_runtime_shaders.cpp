@@ -1,6 +1,7 @@
 // Shaders compiled at run time (--shader-dir) on the GPU: the checkout's shaders render what
 // the embedded SPIR-V renders and match the reference; shaders replaced between frames,
-// with frames in flight, take effect at once and stay validation clean.
+// with frames in flight, take effect at once and stay validation clean, the environment's
+// compute shaders included (what they computed is computed again).
 #include <gtest/gtest.h>
 
 #include <array>
@@ -12,6 +13,7 @@
 #include "gpu_fixture.hpp"
 #include "reference_compare.hpp"
 #include "render/shader_compiler.hpp"
+#include "scene/environment.hpp"
 #include "shared/gpu_types.h"
 #include "test_scenes.hpp"
 
@@ -169,6 +171,73 @@ TEST_F(RuntimeShaders, ReplacedShadersTakeEffectBetweenFramesInFlight) {
 
     renderer.renderer().replaceShaders(original);
     EXPECT_EQ(renderer.render(pbr).linear, before.linear);
+}
+
+// A compute shader of the environment compiled from a copy of the checkout's shaders in
+// `folder`, with each of `stores` (the values it writes) replaced by black.
+std::vector<std::uint32_t> blackComputeShader(const std::filesystem::path& folder,
+                                              shaders::ShaderId id,
+                                              const std::vector<std::string>& stores) {
+    const std::string file(id.info().file);
+    std::string text = readText(kShaders / file);
+    for (const std::string& store : stores) {
+        const std::size_t at = text.find(store);
+        EXPECT_NE(at, std::string::npos) << file << ": " << store;
+        if (at != std::string::npos) {
+            text.replace(at, store.size(), "vec4(0.0, 0.0, 0.0, 1.0)");
+        }
+    }
+    std::filesystem::copy(kShaders, folder,
+                          std::filesystem::copy_options::recursive |
+                              std::filesystem::copy_options::overwrite_existing);
+    std::ofstream(folder / file, std::ios::binary | std::ios::trunc) << text;
+    ShaderCompilation compilation = compileShader(folder, id);
+    EXPECT_TRUE(compilation.ok());
+    return std::move(compilation.spirv);
+}
+
+TEST_F(RuntimeShaders, ReplacedEnvironmentShadersRecomputeTheirImages) {
+    const auto folder = std::filesystem::path(::testing::TempDir()) / "shadelab_compute_shaders";
+    std::filesystem::remove_all(folder);
+    const shaders::ShaderId irradiance = shaders::shaderId("environment_irradiance.comp");
+    const shaders::ShaderId prefilter = shaders::shaderId("environment_prefilter.comp");
+    const std::vector<std::uint32_t> blackIrradiance =
+        blackComputeShader(folder, irradiance, {"vec4(sum / weight, 1.0)"});
+    const std::vector<std::uint32_t> blackPrefilter =
+        blackComputeShader(folder, prefilter,
+                           {"vec4(textureLod(source, uv, float(pc.size.w)).rgb, 1.0)",
+                            "vec4(weight > 0.0 ? sum / weight : vec3(0.0), 1.0)"});
+
+    HeadlessRenderer renderer(context(), scene_, {kWidth, kHeight});
+    renderer.renderer().setEnvironment(makeSky(glm::normalize(glm::vec3(0.3f, 0.8f, 0.4f))));
+    // Lit by the environment only: with its irradiance and prefiltered radiance black, every
+    // surface is black.
+    FrameInput lit =
+        makeInput(camera_, float(kWidth) / kHeight, {}, {ShadingModel::Pbr, View::Final, {}});
+    lit.environmentLit = true;
+    const FrameImages before = renderer.render(lit);
+    const auto brightness = [](const FrameImages& images) {
+        double sum = 0.0;
+        for (std::uint32_t y = 0; y < kHeight; ++y) {
+            for (std::uint32_t x = 0; x < kWidth; ++x) {
+                if (covered(images, x, y)) {
+                    const glm::vec4 value = linearAt(images, x, y);
+                    sum += double(value.r) + value.g + value.b;
+                }
+            }
+        }
+        return sum;
+    };
+    ASSERT_GT(brightness(before), 1.0);
+
+    renderer.renderer().replaceShaders(
+        {{irradiance, blackIrradiance}, {prefilter, blackPrefilter}});
+    EXPECT_EQ(brightness(renderer.render(lit)), 0.0);
+
+    const ShaderCode embedded = embeddedShaderCode();
+    renderer.renderer().replaceShaders(
+        {{irradiance, embedded[irradiance.index]}, {prefilter, embedded[prefilter.index]}});
+    EXPECT_EQ(renderer.render(lit).linear, before.linear);
 }
 
 }  // namespace

@@ -116,15 +116,16 @@ class SteadyState : public ::testing::Test {
     std::unique_ptr<vk::Context> context_;
 };
 
-// `samples`: MSAA samples per pixel; `cycleDisplay`: change tone mapper and exposure every
-// frame, as the panel's slider does, which must not create pipelines either.
-void expectSteadyFrames(const vk::Context& context, std::uint32_t samples, bool cycleDisplay) {
-    SceneOptions options;
-    options.lightCount = 9;
-    options.lightMarkers = true;
-    Session session(options);  // the built-in scene, animated lights
-    HeadlessRenderer renderer(context, session.scene(), {96, 64}, HdrPrecision::Float32,
-                              embeddedShaderCode(), samples);
+// Renders warm-up frames, then counts what 100 frames allocate, write and create.
+// `cycleDisplay`: change tone mapper and exposure every frame, as the panel's slider does,
+// which must not create pipelines either.
+struct SteadyCounts {
+    int allocations = -1;
+    int writes = -1;
+    int pipelines = -1;
+};
+
+SteadyCounts countSteadyFrames(HeadlessRenderer& renderer, Session& session, bool cycleDisplay) {
     constexpr int kWarmup = 10;
     constexpr int kMeasured = 100;
     int countedAllocations = -1;
@@ -152,11 +153,26 @@ void expectSteadyFrames(const vk::Context& context, std::uint32_t samples, bool 
             return session.frameInput(1.5f);
         },
         kWarmup + kMeasured + 1);
+    return {countedAllocations, countedWrites, countedPipelines};
+}
+
+void expectNoneCounted(const SteadyCounts& counts) {
     if (kCountingAllocations) {
-        EXPECT_EQ(countedAllocations, 0);
+        EXPECT_EQ(counts.allocations, 0);
     }
-    EXPECT_EQ(countedWrites, 0);
-    EXPECT_EQ(countedPipelines, 0);
+    EXPECT_EQ(counts.writes, 0);
+    EXPECT_EQ(counts.pipelines, 0);
+}
+
+// `samples`: MSAA samples per pixel.
+void expectSteadyFrames(const vk::Context& context, std::uint32_t samples, bool cycleDisplay) {
+    SceneOptions options;
+    options.lightCount = 9;
+    options.lightMarkers = true;
+    Session session(options);  // the built-in scene, animated lights
+    HeadlessRenderer renderer(context, session.scene(), {96, 64}, HdrPrecision::Float32,
+                              embeddedShaderCode(), samples);
+    expectNoneCounted(countSteadyFrames(renderer, session, cycleDisplay));
     // The counters work: an allocation is counted, and so is a pipeline for a new view.
     allocations = 0;
     countAllocations = true;
@@ -186,6 +202,19 @@ TEST_F(SteadyState, HoldsWithMsaaAndChangingToneMapping) {
         GTEST_SKIP() << "the device has no 4x MSAA for the HDR target";
     }
     expectSteadyFrames(context(), 4, true);
+}
+
+// With an environment and its skybox the same holds: its tables are computed in the first
+// frames, and its descriptors were written when the renderer was made.
+TEST_F(SteadyState, EnvironmentFramesAllocateNothingWriteNoDescriptorsCreateNoPipelines) {
+    SceneOptions options;
+    options.lightCount = 3;
+    options.environment.kind = EnvironmentKind::Sky;
+    options.splitRight = ShadingConfig{ShadingModel::BlinnPhong, View::Final, {}};
+    Session session(options);
+    HeadlessRenderer renderer(context(), session.scene(), {96, 64});
+    renderer.renderer().setEnvironment(buildEnvironmentMap(session.environment()));
+    expectNoneCounted(countSteadyFrames(renderer, session, false));
 }
 
 }  // namespace

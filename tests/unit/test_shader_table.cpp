@@ -66,7 +66,7 @@ TEST(ShaderTable, ListsEveryShaderOfTheFolderOnce) {
     std::set<std::string> files;
     for (const auto& entry : std::filesystem::directory_iterator(kShaders)) {
         const std::string extension = entry.path().extension().string();
-        if (extension == ".vert" || extension == ".frag") {
+        if (extension == ".vert" || extension == ".frag" || extension == ".comp") {
             files.insert(entry.path().filename().string());
         }
     }
@@ -79,12 +79,15 @@ TEST(ShaderTable, ListsEveryShaderOfTheFolderOnce) {
         EXPECT_TRUE(row.define.empty() || rows.contains(std::string(row.file)))
             << row.file << ": a variant row needs the plain row above it";
         rows.insert(std::string(row.file));
-        const bool vertex = row.file.ends_with(".vert");
-        EXPECT_EQ(row.stage, vertex ? shaders::ShaderStage::Vertex : shaders::ShaderStage::Fragment)
-            << row.file;
+        const shaders::ShaderStage stage =
+            row.file.ends_with(".vert")   ? shaders::ShaderStage::Vertex
+            : row.file.ends_with(".frag") ? shaders::ShaderStage::Fragment
+                                          : shaders::ShaderStage::Compute;
+        EXPECT_EQ(row.stage, stage) << row.file;
         EXPECT_NE(row.pipelines, 0u) << row.file << " is used by no pipeline";
     }
-    EXPECT_EQ(rows, files) << "every shaders/*.vert and *.frag needs a row in shader_modules.hpp";
+    EXPECT_EQ(rows, files)
+        << "every shaders/*.vert, *.frag and *.comp needs a row in shader_modules.hpp";
 }
 
 TEST(ShaderTable, EmbedsTheSpirvOfEachRow) {
@@ -206,7 +209,9 @@ TEST(ShaderReloader, RecompilesTheModulesOfASavedFile) {
     writeText(folder / "brdf.glsl", readText(folder / "brdf.glsl") + "// edited\n");
     update = reloader.poll(later());
     ASSERT_TRUE(update);
-    EXPECT_EQ(update->files, (std::vector<std::string>{"BlinnPhong.frag", "PBR.frag"}));
+    EXPECT_EQ(update->files,
+              (std::vector<std::string>{"BlinnPhong.frag", "PBR.frag", "skybox.frag",
+                                        "environment_prefilter.comp", "albedo_lut.comp"}));
 }
 
 TEST(ShaderReloader, KeepsTheLastGoodCodeUntilTheErrorIsFixed) {

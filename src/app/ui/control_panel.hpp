@@ -21,6 +21,7 @@ struct ViewerStats {
 // What the panel asks the viewer to do that the session cannot do itself.
 struct PanelRequests {
     std::optional<std::string> loadScene;  // a path typed into the panel
+    bool rebuildEnvironment = false;       // its kind, colour or sun changed
 };
 
 struct PanelState {
@@ -28,6 +29,7 @@ struct PanelState {
     bool help = false;
     char loadPath[1024] = {};
     std::string loadError;                  // shown in red until the next successful load
+    std::string environmentError;           // why the last environment change failed
     std::string shaderDir;                  // --shader-dir, empty without it
     std::vector<std::string> shaderErrors;  // of the last shader compile that failed
     // The MSAA sample counts the device supports (the viewer fills it in).
