@@ -23,7 +23,7 @@ void main() {
         return;
     }
     vec2 uv = (vec2(texel) + 0.5) / vec2(pc.size.xy);
-    float a = pc.params.x;
+    float a = pc.roughness;
     if (a == 0.0) {
         // A mirror: the source itself, at the mip level of this level's resolution.
         imageStore(level, ivec2(texel), vec4(textureLod(source, uv, float(pc.size.w)).rgb, 1.0));
@@ -45,7 +45,7 @@ void main() {
         // pdf of l: D (n.h) / (4 v.h), = D / 4 with v = n.
         float pdf = max(evaluateNdf(kNdf, cosTheta, a) * 0.25, 1e-30);
         float sampleSolidAngle = 1.0 / (float(count) * pdf);
-        float lod = max(0.5 * (log2(sampleSolidAngle) - pc.params.y) + 1.0, 0.0);
+        float lod = max(0.5 * (log2(sampleSolidAngle) - pc.log2TexelSolidAngle) + 1.0, 0.0);
         sum += textureLod(source, equirectUv(l), lod).rgb * nDotL;
         weight += nDotL;
     }

@@ -446,10 +446,9 @@ double EnvironmentResources::prefilter(Ndf ndf) {
             gpu::PrecomputeConstants constants{};
             constants.size = {width, width / 2, kPrefilterSamples, kMirrorSourceLevel};
             // Roughness of the level, and log2 of a level-0 texel's mean solid angle.
-            constants.params = {float(t * t),
-                                float(std::log2(4.0 * std::numbers::pi /
-                                                (double(kEnvironmentWidth) * kEnvironmentHeight))),
-                                0.0f, 0.0f};
+            constants.roughness = float(t * t);
+            constants.log2TexelSolidAngle = float(std::log2(
+                4.0 * std::numbers::pi / (double(kEnvironmentWidth) * kEnvironmentHeight)));
             vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_COMPUTE, precomputeLayout_, 0,
                                     1, &prefilterSets_[index][level], 0, nullptr);
             vkCmdPushConstants(commands, precomputeLayout_, VK_SHADER_STAGE_COMPUTE_BIT, 0,

@@ -21,7 +21,8 @@ static_assert(offsetof(FrameUniforms, viewport) == 112);
 static_assert(offsetof(FrameUniforms, inverseViewProjection) == 128);
 static_assert(offsetof(FrameUniforms, environment) == 192);
 static_assert(sizeof(FrameUniforms) == 208);
-static_assert(offsetof(PrecomputeConstants, params) == 16);
+static_assert(offsetof(PrecomputeConstants, roughness) == 16);
+static_assert(offsetof(PrecomputeConstants, log2TexelSolidAngle) == 20);
 static_assert(sizeof(PrecomputeConstants) == 32);
 
 static_assert(offsetof(GpuLight, position) == 0);

@@ -228,7 +228,7 @@ std::vector<FurnaceCase> furnaceCases() {
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryModelAndTerm, WhiteFurnace, ::testing::ValuesIn(furnaceCases()),
-                         [](const auto& info) { return std::string(info.param.name); });
+                         [](const auto& testCase) { return std::string(testCase.param.name); });
 
 // ---- Ground truth: the full integral ------------------------------------------------------
 
@@ -355,7 +355,7 @@ const GroundTruthCase kGroundTruthCases[] = {
 };
 
 INSTANTIATE_TEST_SUITE_P(SkyAndStudio, SplitSumError, ::testing::ValuesIn(kGroundTruthCases),
-                         [](const auto& info) { return std::string(info.param.name); });
+                         [](const auto& testCase) { return std::string(testCase.param.name); });
 
 // ---- Skybox and the default ----------------------------------------------------------------
 
