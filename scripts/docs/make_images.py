@@ -125,6 +125,18 @@ copy(render("lights9", "--lights", "9", "--light-markers", "--camera-pos", "0,22
             "--camera-target", "0,3,0", size="1280x720"), "lights_9.png")
 
 # ---- The viewer with its panel, under a virtual display (Xvfb + xdotool) -------------------
+# ---- Textures and environment lighting (README "Textures, normal maps and alpha" and
+# "Environment lighting") --------------------------------------------------------------------
+texturetest = os.path.join(WORK, "texturetest")
+shadelab("generate-texturetest", texturetest)
+copy(render("texturetest_sky", os.path.join(texturetest, "texturetest.obj"), "--environment", "sky",
+            "--lights", "3"), "texturetest_sky.png")
+copy(render("materialtest_sky", "--shading", "pbr-custom", "--environment", "sky"),
+     "materialtest_sky.png")
+copy(render("furnace", "--shading", "pbr-custom", "--environment", "uniform:1,1,1", "--no-skybox"),
+     "furnace.png")
+
+
 def viewer_screenshot():
     read_fd, write_fd = os.pipe()
     xvfb = subprocess.Popen(["Xvfb", "-displayfd", str(write_fd), "-screen", "0", "1600x1000x24",
