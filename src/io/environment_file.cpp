@@ -171,6 +171,8 @@ FloatImage decodeExr(const std::vector<unsigned char>& bytes, const std::string&
     const char* error = nullptr;
     if (ParseEXRHeaderFromMemory(&header, &version, bytes.data(), bytes.size(), &error) !=
         TINYEXR_SUCCESS) {
+        // A header that fails half way holds what was parsed before the failure.
+        FreeEXRHeader(&header);
         throw UserError(label + ": malformed OpenEXR header: " + exrMessage(error));
     }
     const long long width = (long long)header.data_window.max_x - header.data_window.min_x + 1;

@@ -32,13 +32,14 @@ function(shadelab_add_fuzzer name)
         PARENT_SCOPE)
 endfunction()
 
-# src/scene (the OBJ/MTL loader, the mesh cache) and the utilities it uses (the input-file
-# opener among them), nothing of Vulkan.
+# src/scene (the OBJ/MTL loader, the mesh cache, the environment maps) and the utilities it
+# uses (the input-file opener and the environment-file reader among them), nothing of Vulkan.
 file(GLOB_RECURSE scene_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/scene/*.cpp)
 set(scene_support ${PROJECT_SOURCE_DIR}/src/util/format.cpp ${PROJECT_SOURCE_DIR}/src/util/hash.cpp
     ${PROJECT_SOURCE_DIR}/src/io/input_file.cpp
     ${PROJECT_SOURCE_DIR}/src/io/image_decode.cpp ${PROJECT_SOURCE_DIR}/src/io/image_files.cpp
     ${PROJECT_SOURCE_DIR}/src/io/replacing_file.cpp
+    ${PROJECT_SOURCE_DIR}/src/io/environment_file.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/stb_image_instrumented.c)
 # stb_image's own code has harmless undefined behaviour in the letter of C for a PNG whose first
 # IDAT chunk is empty (`z->idata + 0` and memcpy(dst, NULL, 0) with a null idata, in
@@ -50,8 +51,8 @@ function(shadelab_scene_fuzzer_settings target)
     target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/src)
     target_compile_definitions(${target} PRIVATE GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS)
     target_link_libraries(${target} PRIVATE glm::glm tinyobjloader::tinyobjloader
-                                            meshoptimizer::meshoptimizer PkgConfig::STB
-                                            Threads::Threads)
+                                            meshoptimizer::meshoptimizer tinyexr::tinyexr
+                                            PkgConfig::STB Threads::Threads)
 endfunction()
 
 # The OBJ/MTL loader.
