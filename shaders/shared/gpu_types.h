@@ -154,7 +154,7 @@ struct DrawConstants {
 
 // Environment precomputation push constants (one struct for the three compute shaders).
 struct PrecomputeConstants {
-    uvec4 size;   // xy: output size in texels, z: sample count, w: source mip level
+    uvec4 size;                 // xy: output size in texels, z: sample count, w: source mip level
     float roughness;            // a of the prefiltered level
     float log2TexelSolidAngle;  // log2 of the source's mean texel solid angle at level 0
     float reserved0;            // the struct's size stays a multiple of 16 bytes

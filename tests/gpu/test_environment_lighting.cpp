@@ -408,8 +408,8 @@ TEST_F(EnvironmentLighting, UnlitFramesKeepTheConstantAmbient) {
     makeScene(32.0f);
     // The input refers to the lights: they must outlive it.
     const std::vector<PointLight> lights = {{{2.0f, 4.0f, 3.0f}, {1.0f, 0.9f, 0.8f}}};
-    FrameInput input = makeInput(camera_, 1.0f, lights, {ShadingModel::Pbr, View::Final, {}},
-                                 glm::vec3(0.05f));
+    FrameInput input =
+        makeInput(camera_, 1.0f, lights, {ShadingModel::Pbr, View::Final, {}}, glm::vec3(0.05f));
     const FrameImages before = renderer_->render(input);
     renderer_->renderer().setEnvironment(highContrastMap());
     const FrameImages after = renderer_->render(input);
