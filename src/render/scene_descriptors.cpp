@@ -39,19 +39,29 @@ std::vector<SceneBinding> sceneBindings(const TextureCapacity& capacity) {
     };
 }
 
+namespace {
+
+vk::Unique<VkDescriptorSetLayout> createSetLayout(
+    const vk::Context& context, const std::vector<VkDescriptorSetLayoutBinding>& bindings,
+    const char* name) {
+    VkDescriptorSetLayoutCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+    info.bindingCount = std::uint32_t(bindings.size());
+    info.pBindings = bindings.data();
+    VkDescriptorSetLayout layout = VK_NULL_HANDLE;
+    VK_CHECK(vkCreateDescriptorSetLayout(context.device(), &info, nullptr, &layout));
+    context.setName(layout, name);
+    return {context.device(), layout};
+}
+
+}  // namespace
+
 vk::Unique<VkDescriptorSetLayout> createSceneSetLayout(const vk::Context& context,
                                                        const std::vector<SceneBinding>& bindings) {
     std::vector<VkDescriptorSetLayoutBinding> layoutBindings;
     for (const SceneBinding& b : bindings) {
         layoutBindings.push_back({b.binding, b.type, b.count, b.stages, nullptr});
     }
-    VkDescriptorSetLayoutCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-    info.bindingCount = std::uint32_t(layoutBindings.size());
-    info.pBindings = layoutBindings.data();
-    VkDescriptorSetLayout layout = VK_NULL_HANDLE;
-    VK_CHECK(vkCreateDescriptorSetLayout(context.device(), &info, nullptr, &layout));
-    context.setName(layout, "scene set layout");
-    return {context.device(), layout};
+    return createSetLayout(context, layoutBindings, "scene set layout");
 }
 
 void addPoolSizes(const std::vector<SceneBinding>& bindings, std::uint32_t setCount,
@@ -132,16 +142,11 @@ void writeSceneSet(VkDevice device, VkDescriptorSet set, const std::vector<Scene
 }
 
 vk::Unique<VkDescriptorSetLayout> createMaterialSetLayout(const vk::Context& context) {
-    const VkDescriptorSetLayoutBinding binding{
-        SL_BINDING_MATERIAL_TEXTURES, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, SL_SLOT_COUNT,
-        VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
-    VkDescriptorSetLayoutCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-    info.bindingCount = 1;
-    info.pBindings = &binding;
-    VkDescriptorSetLayout layout = VK_NULL_HANDLE;
-    VK_CHECK(vkCreateDescriptorSetLayout(context.device(), &info, nullptr, &layout));
-    context.setName(layout, "material set layout");
-    return {context.device(), layout};
+    return createSetLayout(
+        context,
+        {{SL_BINDING_MATERIAL_TEXTURES, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, SL_SLOT_COUNT,
+          VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}},
+        "material set layout");
 }
 
 MaterialSets createMaterialSets(const vk::Context& context, VkDescriptorSetLayout layout,
