@@ -88,7 +88,14 @@ void writeJson(ReplacingFile& file, const BenchCommand& command, const vk::Conte
     out << "  \"load\": {\"cache_hit\": " << (scene.load.cacheHit ? "true" : "false")
         << ", \"read_ms\": " << scene.load.readMs << ", \"process_ms\": " << scene.load.processMs
         << ", \"texture_decode_ms\": " << scene.load.textureMs
-        << ", \"upload_ms\": " << renderer.uploadMilliseconds() << "},\n";
+        << ", \"upload_ms\": " << renderer.uploadMilliseconds()
+        << ", \"texture_staging_ms\": " << renderer.gpuScene().textures.timings.stagingMs
+        << ", \"texture_copy_ms\": " << renderer.gpuScene().textures.timings.copyMs
+        << ", \"texture_mip_ms\": "
+        << (renderer.gpuScene().textures.timings.gpuMips
+                ? renderer.gpuScene().textures.timings.gpuMipMs
+                : renderer.gpuScene().textures.timings.cpuMipMs)
+        << "},\n";
     out << "  \"gpu_ms\": ";
     if (results.gpuTimes) {
         out << "{\"scene_pass\": " << jsonSummary(results.gpuScene)
@@ -220,6 +227,11 @@ void bench(const BenchCommand& command, const std::shared_ptr<vk::ValidationLog>
                 scene.load.cacheHit ? "cache read" : "parse", scene.load.readMs,
                 scene.load.processMs, scene.load.textureMs,
                 headless.renderer().uploadMilliseconds());
+    const TextureUploadTimings& textures = headless.renderer().gpuScene().textures.timings;
+    std::printf("textures: staging %.1f ms, copies %.1f ms, mip chains %.1f ms (%s)\n",
+                textures.stagingMs, textures.copyMs,
+                textures.gpuMips ? textures.gpuMipMs : textures.cpuMipMs,
+                textures.gpuMips ? "GPU blits" : "CPU box filter");
     if (!command.json.empty()) {
         writeJson(*jsonFile, command, context, session, headless.renderer(), results);
         std::printf("wrote %s\n", command.json.string().c_str());

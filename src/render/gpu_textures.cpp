@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <map>
@@ -17,6 +18,11 @@
 namespace shadelab {
 
 namespace {
+
+double millisecondsSince(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+        .count();
+}
 
 // Upper bound of the array, whatever the device allows: enough for large scenes (Sponza
 // has about 70 textures), and few enough that writing every element at scene load is cheap.
@@ -197,17 +203,15 @@ void imageBarrier(VkCommandBuffer commands, VkImage image, std::uint32_t firstLe
     vkCmdPipelineBarrier2(commands, &dependency);
 }
 
-// Records level 0's copy (or every level's) and the blits of the rest of the chain; leaves
-// every level in SHADER_READ_ONLY_OPTIMAL, visible to fragment-shader sampling.
-void recordImageUpload(VkCommandBuffer commands, VkBuffer staging, const PendingImage& pending,
+// Records the copies of the staged levels (level 0 only, or every level); leaves every level
+// in TRANSFER_DST_OPTIMAL.
+void recordImageCopies(VkCommandBuffer commands, VkBuffer staging, const PendingImage& pending,
                        const vk::Image& image) {
     const VkImage handle = image.get();
-    const std::uint32_t levels = image.mipLevels;
     // Nothing was in the image before: no prior access to wait for.
-    imageBarrier(commands, handle, 0, levels, VK_IMAGE_LAYOUT_UNDEFINED,
+    imageBarrier(commands, handle, 0, image.mipLevels, VK_IMAGE_LAYOUT_UNDEFINED,
                  VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE,
-                 VK_PIPELINE_STAGE_2_COPY_BIT | VK_PIPELINE_STAGE_2_BLIT_BIT,
-                 VK_ACCESS_2_TRANSFER_WRITE_BIT);
+                 VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
     for (std::size_t l = 0; l < pending.levels.size(); ++l) {
         VkBufferImageCopy region{};
         region.bufferOffset = pending.offsets[l];
@@ -216,6 +220,14 @@ void recordImageUpload(VkCommandBuffer commands, VkBuffer staging, const Pending
         vkCmdCopyBufferToImage(commands, staging, handle, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1,
                                &region);
     }
+}
+
+// Records the blits of the rest of the chain after recordImageCopies (submitted earlier on
+// the same queue: a barrier's first scope covers it); leaves every level in
+// SHADER_READ_ONLY_OPTIMAL, visible to fragment-shader sampling.
+void recordMipChain(VkCommandBuffer commands, const PendingImage& pending, const vk::Image& image) {
+    const VkImage handle = image.get();
+    const std::uint32_t levels = image.mipLevels;
     if (pending.gpuMips) {
         std::int32_t width = std::int32_t(image.extent.width);
         std::int32_t height = std::int32_t(image.extent.height);
@@ -373,6 +385,7 @@ GpuTextures uploadTextures(const vk::Context& context, const Scene& scene,
     }
 
     VkDeviceSize stagingBytes = 0;
+    double cpuMipMs = 0.0;
     for (PendingImage& p : pending) {
         const VkFormatFeatureFlags sampled =
             VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT | VK_FORMAT_FEATURE_TRANSFER_DST_BIT;
@@ -384,9 +397,11 @@ GpuTextures uploadTextures(const vk::Context& context, const Scene& scene,
                                   VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT);
         const std::uint32_t levels = mipLevelCount(p.levels[0].width, p.levels[0].height);
         if (!p.gpuMips) {
+            const auto start = std::chrono::steady_clock::now();
             while (p.levels.size() < levels) {
                 p.levels.push_back(halve(p.levels.back(), p.format));
             }
+            cpuMipMs += millisecondsSince(start);
         }
         for (const Level& level : p.levels) {
             // Copies from a buffer need offsets that are multiples of the texel size.
@@ -396,6 +411,8 @@ GpuTextures uploadTextures(const vk::Context& context, const Scene& scene,
         }
     }
 
+    result.timings.cpuMipMs = cpuMipMs;
+    const auto stagingStart = std::chrono::steady_clock::now();
     const vk::Buffer staging =
         vk::createBuffer(context, stagingBytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
                          vk::MemoryUse::HostUpload, scene.name + " texture staging");
@@ -418,11 +435,23 @@ GpuTextures uploadTextures(const vk::Context& context, const Scene& scene,
         result.samplers.push_back(createSampler(context, samplerSettings[s],
                                                 scene.name + " sampler " + std::to_string(s)));
     }
+    result.timings.stagingMs = millisecondsSince(stagingStart);
+    // Two submissions, so that the load report can tell the copies from the mip chains.
+    const auto copyStart = std::chrono::steady_clock::now();
     vk::submitAndWait(context, [&](VkCommandBuffer commands) {
         for (std::size_t i = 0; i < pending.size(); ++i) {
-            recordImageUpload(commands, staging.get(), pending[i], result.images[i]);
+            recordImageCopies(commands, staging.get(), pending[i], result.images[i]);
         }
     });
+    result.timings.copyMs = millisecondsSince(copyStart);
+    const auto mipStart = std::chrono::steady_clock::now();
+    vk::submitAndWait(context, [&](VkCommandBuffer commands) {
+        for (std::size_t i = 0; i < pending.size(); ++i) {
+            recordMipChain(commands, pending[i], result.images[i]);
+            result.timings.gpuMips = result.timings.gpuMips || pending[i].gpuMips;
+        }
+    });
+    result.timings.gpuMipMs = millisecondsSince(mipStart);
     return result;
 }
 

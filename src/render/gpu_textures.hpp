@@ -37,7 +37,17 @@ struct GpuTextureRef {
 // (image, colour space) pair, one sampler per distinct SamplerSettings, one array element per
 // distinct pair of both. Never empty: a scene without textures gets one 1x1 placeholder, so
 // that every array element can be written (nothing samples it).
+// Where uploadTextures spent its time (wall clock, milliseconds).
+struct TextureUploadTimings {
+    double cpuMipMs = 0.0;   // CPU box filtering, for formats the device cannot blit
+    double stagingMs = 0.0;  // staging buffer, images and samplers created, texels copied in
+    double copyMs = 0.0;     // the buffer-to-image copies, submitted and waited for
+    double gpuMipMs = 0.0;   // the mip-chain blits (and final layout changes), likewise
+    bool gpuMips = false;    // whether any chain was blitted
+};
+
 struct GpuTextures {
+    TextureUploadTimings timings;
     std::vector<vk::Image> images;
     std::vector<vk::Unique<VkSampler>> samplers;
     std::vector<GpuTextureRef> elements;  // the texture array's used elements
