@@ -8,11 +8,16 @@
 #include "fragment_common.glsl"
 #include "generated/pbr_terms.glsl"
 #include "environment.glsl"
+#include "multiscatter.glsl"
+
+// pbr-custom's multiple-scattering compensation (multiscatter.glsl): 1 adds its lobe.
+layout(constant_id = SL_SPEC_MULTISCATTER) const uint kMultiscatter = 0u;
+const uint kAlbedoLayer = SL_ALBEDO_LUT_LAYER(kNdf, kMasking, kDiffuse);
 
 // Light i's contribution to L_o, and the terms the debug views show.
 struct LightTerms {
     vec3 diffuse;   // L_diffuse c_light (n.l)+
-    vec3 specular;  // D F G / (4 (n.v)+ (n.l)+) c_light (n.l)+
+    vec3 specular;  // (D F G / (4 (n.v)+ (n.l)+) [+ f_ms F_ms]) c_light (n.l)+
     float d;
     vec3 f;
     float g;
@@ -49,6 +54,10 @@ LightTerms evaluateLight(Surface s, MaterialInputs m, uint index) {
     // denormal n.v (flushed to zero by some GPUs) from dividing zero by zero.
     t.specular = (nDotL > 0.0 && nDotV > 1e-20) ? t.d * t.f * t.g / (4.0 * nDotV) * cLight
                                                  : vec3(0.0);
+    if (kMultiscatter != 0u) {
+        vec3 f0 = baseReflectivity(cMat, metalness);
+        t.specular += multiScatterLobe(kAlbedoLayer, f0, nDotV, nDotL, a) * cLight * t.nDotL;
+    }
     return t;
 }
 
@@ -66,6 +75,11 @@ void main() {
                        ? environmentPbr(s.n, s.v, m.baseColor, m.metalness, m.shininess,
                                         m.occlusion, kNdf, kMasking, kDiffuse)
                        : frame.ambient.rgb * m.baseColor * m.occlusion;
+    if (kMultiscatter != 0u && environmentLit()) {
+        ambient += multiScatterEnvironment(kAlbedoLayer, s.n, s.v,
+                                           baseReflectivity(m.baseColor, m.metalness),
+                                           roughnessFromShininess(m.shininess));
+    }
     uint lightCount = frame.lightCount;
 
     if (kView == SL_VIEW_FINAL) {

@@ -7,6 +7,10 @@
 // diffuse lobe's factor: Lambert (1 / pi) integral (1 - Fc) (n.l) dl, to be multiplied by
 // c_mat (1 - M)(1 - F0); Burley the mean of its two Schlick-like factors. For the Blinn-Phong
 // model, A is its lobe's albedo, integral (alpha_p + 2) / 8 (n.h)^alpha_p (n.l) dl, B = 0, C = 1.
+// The alpha channel of column 0 (n.v = 0) holds the PBR models' cosine-weighted average
+// E_avg = 2 integral_0^1 E(mu) mu dmu of the single-scattering albedo E = A + B (F = 1) at
+// that row's a, which multiple-scattering compensation needs (multiscatter.glsl); the other
+// columns hold 1.
 #include "shared/gpu_types.h"
 #include "importance_sampling.glsl"
 
@@ -31,6 +35,44 @@ float masking(float nDotH, float nDotV, float nDotL, float vDotH, float a) {
     return maskingCookTorrance(nDotH, nDotV, nDotL, vDotH);
 }
 
+// (A, B) of the PBR models' specular lobe at (n.v, a), from `count` samples of the NDF.
+vec2 specularTerms(uint ndf, float nDotV, float a, uint count) {
+    const vec3 n = vec3(0.0, 0.0, 1.0);
+    vec3 v = vec3(sqrt(1.0 - nDotV * nDotV), 0.0, nDotV);
+    float scale = 0.0;
+    float bias = 0.0;
+    for (uint i = 0u; i < count; ++i) {
+        vec2 xi = hammersley(i, count);
+        float nDotH = sampleNdfCosTheta(ndf, a, xi.x);
+        vec3 h = aroundNormal(n, nDotH, xi.y);
+        float vDotH = dot(v, h);
+        vec3 l = 2.0 * vDotH * h - v;
+        float nDotL = l.z;
+        if (nDotL <= 0.0 || vDotH <= 0.0) {
+            continue;
+        }
+        float weight = masking(nDotH, nDotV, nDotL, vDotH, a) * vDotH / (nDotH * nDotV);
+        float m = 1.0 - vDotH;
+        float fc = m * m * m * m * m;
+        scale += (1.0 - fc) * weight;
+        bias += fc * weight;
+    }
+    return vec2(scale, bias) / float(count);
+}
+
+// E_avg = 2 integral_0^1 E(mu) mu dmu by the midpoint rule over kAverageNodes values of mu.
+float averageAlbedo(uint ndf, float a, uint count) {
+    const uint kAverageNodes = 32u;
+    uint perNode = max(count / 4u, 64u);
+    float sum = 0.0;
+    for (uint k = 0u; k < kAverageNodes; ++k) {
+        float mu = (float(k) + 0.5) / float(kAverageNodes);
+        vec2 terms = specularTerms(ndf, mu, a, perNode);
+        sum += 2.0 * mu * (terms.x + terms.y);
+    }
+    return sum / float(kAverageNodes);
+}
+
 void main() {
     uvec2 texel = gl_GlobalInvocationID.xy;
     if (any(greaterThanEqual(texel, pc.size.xy))) {
@@ -48,25 +90,26 @@ void main() {
 
     float scale = 0.0;
     float bias = 0.0;
-    for (uint i = 0u; i < count; ++i) {
-        vec2 xi = hammersley(i, count);
-        float nDotH = sampleNdfCosTheta(ndf, a, xi.x);
-        vec3 h = aroundNormal(n, nDotH, xi.y);
-        float vDotH = dot(v, h);
-        vec3 l = 2.0 * vDotH * h - v;
-        float nDotL = l.z;
-        if (nDotL <= 0.0 || vDotH <= 0.0) {
-            continue;
+    float average = 1.0;
+    if (kPbr == 0u) {
+        for (uint i = 0u; i < count; ++i) {
+            vec2 xi = hammersley(i, count);
+            float nDotH = sampleNdfCosTheta(ndf, a, xi.x);
+            vec3 h = aroundNormal(n, nDotH, xi.y);
+            float vDotH = dot(v, h);
+            float nDotL = 2.0 * vDotH * nDotH - nDotV;
+            if (nDotL > 0.0 && vDotH > 0.0) {
+                scale += PI * nDotL * vDotH / nDotH;
+            }
         }
-        if (kPbr == 0u) {
-            scale += PI * nDotL * vDotH / nDotH;
-            continue;
+        scale /= float(count);
+    } else {
+        vec2 terms = specularTerms(ndf, nDotV, a, count);
+        scale = terms.x;
+        bias = terms.y;
+        if (texel.x == 0u) {
+            average = averageAlbedo(ndf, a, count);
         }
-        float weight = masking(nDotH, nDotV, nDotL, vDotH, a) * vDotH / (nDotH * nDotV);
-        float m = 1.0 - vDotH;
-        float fc = m * m * m * m * m;
-        scale += (1.0 - fc) * weight;
-        bias += fc * weight;
     }
 
     float diffuse = 1.0;
@@ -92,5 +135,5 @@ void main() {
         diffuse /= float(count);
     }
     imageStore(table, ivec3(texel, int(pc.size.w)),
-               vec4(scale / float(count), bias / float(count), diffuse, 1.0));
+               vec4(scale, bias, diffuse, average));
 }

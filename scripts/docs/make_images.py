@@ -210,4 +210,26 @@ axes[0].legend(fontsize=8)
 figure.tight_layout()
 figure.savefig(os.path.join(OUT, "albedo.png"), dpi=110)
 plt.close(figure)
+
+# Multiple-scattering compensation: the same white metals without and with it.
+ms_panels = []
+for ndf, masking in (("ggx", "smith-ggx"), ("beckmann", "cook-torrance")):
+    terms = ["--shading", "pbr-custom", "--ndf", ndf, "--masking", masking, "--metalness", "1"]
+    ms_panels.append(("%s, %s, white metal" % (ndf, masking), albedo_curves(*terms)))
+    ms_panels.append(("... with --multiscatter on",
+                      albedo_curves(*terms, "--multiscatter", "on")))
+figure, axes = plt.subplots(1, len(ms_panels), figsize=(4.0 * len(ms_panels), 3.6), sharey=True)
+for axis, (title, curves) in zip(axes, ms_panels):
+    for shininess, points in sorted(curves.items()):
+        axis.plot([p[0] for p in points], [p[1] for p in points], label="shininess %g" % shininess)
+    axis.axhline(1.0, color="black", linewidth=0.8, linestyle="--")
+    axis.set_title(title, fontsize=10)
+    axis.set_xlabel("n . v (cosine of the view angle)")
+    axis.set_ylim(0.0, 1.1)
+    axis.grid(alpha=0.3)
+axes[0].set_ylabel("directional albedo")
+axes[0].legend(fontsize=8)
+figure.tight_layout()
+figure.savefig(os.path.join(OUT, "albedo_multiscatter.png"), dpi=110)
+plt.close(figure)
 print("wrote images to", OUT)

@@ -58,6 +58,7 @@ using mat4 = glm::mat4;
 // indexing. Shaders built with SL_CONSTANT_TEXTURE_INDICES (for devices that cannot index
 // sampler arrays dynamically at all) read each material's textures from set 1 instead.
 #define SL_SPEC_TEXTURE_CAPACITY 4
+#define SL_SPEC_MULTISCATTER 5  // PBR: 1 adds the multiple-scattering lobe (multiscatter.glsl)
 #define SL_SPEC_ENCODE_SRGB 0  // output pass: 1 when the target format is UNORM, not SRGB
 
 // Their values (SL_VIEW_*, SL_NDF_*, SL_MASKING_*, SL_DIFFUSE_*) are generated from the

@@ -15,6 +15,7 @@ enum class KeyCommand {
     CycleNdf,
     CycleMasking,
     CycleDiffuse,
+    ToggleMultiscatter,
     SetLightCount,  // 1 ... 9: the key's digit
     ToggleAnimation,
     ToggleMarkers,

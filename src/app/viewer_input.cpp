@@ -203,6 +203,17 @@ void ViewerInput::onKey(int key, int action, int mods) {
         case KeyCommand::CycleDiffuse:
             cycleTerm(&PbrTerms::diffuse, diffuses(), step);
             break;
+        case KeyCommand::ToggleMultiscatter: {
+            ShadingConfig shading = session_.shading();
+            if (!takesChosenTerms(shading.model)) {
+                shading.model = ShadingModel::PbrCustom;  // as the term keys do
+            } else {
+                shading.terms.multiscatter = !shading.terms.multiscatter;
+            }
+            session_.setShading(shading);
+            changed();
+            break;
+        }
         case KeyCommand::ToggleAnimation:
             session_.setAnimating(!session_.animating());
             changed();

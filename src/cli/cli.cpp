@@ -37,6 +37,7 @@ struct TermTexts {
     std::string ndf;
     std::string masking;
     std::string diffuse;
+    std::string multiscatter;
 };
 
 struct SceneTexts {
@@ -121,6 +122,9 @@ void addTermOptions(CLI::App* command, TermTexts& texts) {
     command->add_option("--diffuse", texts.diffuse,
                         "pbr-custom's diffuse term: " + joinNames(diffuseChoices()) + " (default " +
                             std::string(rowOf(PbrTerms{}.diffuse).name) + ")");
+    command->add_option("--multiscatter", texts.multiscatter,
+                        "pbr-custom's multiple-scattering energy compensation (Kulla-Conty): "
+                        "off|on (default off)");
 }
 
 std::uint32_t parseName(const char* option, const std::string& text,
@@ -135,10 +139,11 @@ std::uint32_t parseName(const char* option, const std::string& text,
 
 PbrTerms toTerms(const TermTexts& texts, ShadingModel model) {
     PbrTerms terms;
-    const bool chosen = !texts.ndf.empty() || !texts.masking.empty() || !texts.diffuse.empty();
+    const bool chosen = !texts.ndf.empty() || !texts.masking.empty() || !texts.diffuse.empty() ||
+                        !texts.multiscatter.empty();
     if (chosen && !takesChosenTerms(model)) {
         throw UsageError(
-            "--ndf, --masking and --diffuse choose pbr-custom's terms; add "
+            "--ndf, --masking, --diffuse and --multiscatter choose pbr-custom's terms; add "
             "--shading pbr-custom");
     }
     if (!texts.ndf.empty()) {
@@ -149,6 +154,12 @@ PbrTerms toTerms(const TermTexts& texts, ShadingModel model) {
     }
     if (!texts.diffuse.empty()) {
         terms.diffuse = DiffuseTerm(parseName("--diffuse", texts.diffuse, diffuseChoices()));
+    }
+    if (!texts.multiscatter.empty()) {
+        if (texts.multiscatter != "on" && texts.multiscatter != "off") {
+            throw UsageError("--multiscatter " + texts.multiscatter + ": expected off or on");
+        }
+        terms.multiscatter = texts.multiscatter == "on";
     }
     return terms;
 }
@@ -225,10 +236,11 @@ void addSceneOptions(CLI::App* command, SceneTexts& texts) {
                       "draw the environment behind the scene (the default with an environment)");
     command->add_flag("--no-skybox", texts.noSkybox,
                       "show --background behind the scene even with an environment");
-    command->add_option("--split", texts.split,
-                        "A/B split view A,B: the left part shaded with A, the right with B; "
-                        "each MODEL[:NDF[:MASKING[:DIFFUSE]]], terms for pbr-custom, e.g. "
-                        "pbr,pbr-custom:beckmann:smith-ggx");
+    command->add_option(
+        "--split", texts.split,
+        "A/B split view A,B: the left part shaded with A, the right with B; "
+        "each MODEL[:NDF[:MASKING[:DIFFUSE[:MULTISCATTER]]]], terms for pbr-custom, e.g. "
+        "pbr,pbr-custom:beckmann:smith-ggx");
     command->add_option("--split-at", texts.splitAt,
                         "where the split view divides, as a fraction of the width");
     command->add_option("--hdr-format", texts.hdrFormat,
@@ -273,7 +285,7 @@ EnvironmentSettings toEnvironmentSettings(const SceneTexts& texts) {
     return settings;
 }
 
-// "MODEL[:NDF[:MASKING[:DIFFUSE]]]" of --split.
+// "MODEL[:NDF[:MASKING[:DIFFUSE[:MULTISCATTER]]]]" of --split.
 ShadingConfig parseSplitPart(const std::string& whole, const std::string& part, View view) {
     std::vector<std::string> fields;
     std::size_t start = 0;
@@ -285,8 +297,9 @@ ShadingConfig parseSplitPart(const std::string& whole, const std::string& part, 
         }
         start = colon + 1;
     }
-    if (fields.size() > 4) {
-        throw UsageError("--split " + whole + ": expected MODEL[:NDF[:MASKING[:DIFFUSE]]]");
+    if (fields.size() > 5) {
+        throw UsageError("--split " + whole +
+                         ": expected MODEL[:NDF[:MASKING[:DIFFUSE[:MULTISCATTER]]]]");
     }
     ShadingConfig config;
     config.model = toModel(fields[0]);
@@ -294,6 +307,7 @@ ShadingConfig parseSplitPart(const std::string& whole, const std::string& part, 
     terms.ndf = fields.size() > 1 ? fields[1] : "";
     terms.masking = fields.size() > 2 ? fields[2] : "";
     terms.diffuse = fields.size() > 3 ? fields[3] : "";
+    terms.multiscatter = fields.size() > 4 ? fields[4] : "";
     config.terms = toTerms(terms, config.model);
     if (!Session::viewFits(view, config, std::nullopt)) {
         throw UsageError("--split " + whole + ": the view needs a PBR model on both sides");

@@ -490,16 +490,16 @@ double EnvironmentResources::computeAlbedoTable(ShadingModel model, const PbrTer
     return millisecondsSince(start);
 }
 
-double EnvironmentResources::prepare(const ShadingConfig& config) {
-    if (!hasMap_) {
-        return 0.0;
-    }
+double EnvironmentResources::prepare(const ShadingConfig& config, bool environmentLit) {
+    const bool lit = environmentLit && hasMap_;
+    const bool multiscatter =
+        rowOf(config.model).microfacet && effectiveTerms(config.model, config.terms).multiscatter;
     double milliseconds = 0.0;
     const Ndf ndf = ndfOf(config.model, config.terms);
-    if (!prefiltered_[std::uint32_t(ndf)]) {
+    if (lit && !prefiltered_[std::uint32_t(ndf)]) {
         milliseconds += prefilter(ndf);
     }
-    if (!tableReady_[albedoTableLayer(config.model, config.terms)]) {
+    if ((lit || multiscatter) && !tableReady_[albedoTableLayer(config.model, config.terms)]) {
         milliseconds += computeAlbedoTable(config.model, config.terms);
     }
     return milliseconds;

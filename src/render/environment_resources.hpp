@@ -42,7 +42,9 @@ class EnvironmentResources {
         const std::vector<std::pair<shaders::ShaderId, std::vector<std::uint32_t>>>& replacements);
 
     // Computes what shading with `config` reads, if missing; returns the milliseconds spent.
-    double prepare(const ShadingConfig& config);
+    // With `environmentLit` (and a map), the NDF's prefiltered maps and the table; without,
+    // the table only, and only where multiple-scattering compensation reads it.
+    double prepare(const ShadingConfig& config, bool environmentLit);
     // The two parts of prepare(), for benchmarks: one NDF's prefiltered chain, one table.
     double prefilter(Ndf ndf);
     double computeAlbedoTable(ShadingModel model, const PbrTerms& terms);

@@ -316,8 +316,8 @@ void Renderer::ensureTargets(VkExtent2D extent) {
 
 VkPipeline Renderer::scenePipeline(const ShadingConfig& config, bool blended) {
     const PbrTerms terms = effectiveTerms(config.model, config.terms);
-    const PipelineKey key{config.model,  config.view, terms.ndf, terms.masking,
-                          terms.diffuse, samples_,    blended};
+    const PipelineKey key{config.model,  config.view,        terms.ndf, terms.masking,
+                          terms.diffuse, terms.multiscatter, samples_,  blended};
     if (const auto found = scenePipelines_.find(key); found != scenePipelines_.end()) {
         return found->second;
     }
@@ -326,11 +326,13 @@ VkPipeline Renderer::scenePipeline(const ShadingConfig& config, bool blended) {
     desc.vertexShader = modules_[sceneShader(config.model, ".vert").index];
     desc.fragmentShader = modules_[sceneFragmentShader(config.model).index];
     // Term choices are specialization constants (SL_SPEC_VIEW, SL_SPEC_NDF, SL_SPEC_MASKING,
-    // SL_SPEC_DIFFUSE) whose values are the registry's enumerators (shading_vocabulary.glsl is
-    // generated from them): the compiler removes the unused variants, so no fragment branches
-    // on them. SL_SPEC_TEXTURE_CAPACITY sizes the texture array.
-    desc.fragmentConstants = {u32(config.view), u32(terms.ndf), u32(terms.masking),
-                              u32(terms.diffuse), textureCapacity_.textures};
+    // SL_SPEC_DIFFUSE, SL_SPEC_MULTISCATTER) whose values are the registry's enumerators
+    // (shading_vocabulary.glsl is generated from them): the compiler removes the unused
+    // variants, so no fragment branches on them. SL_SPEC_TEXTURE_CAPACITY sizes the texture
+    // array.
+    desc.fragmentConstants = {u32(config.view),          u32(terms.ndf),
+                              u32(terms.masking),        u32(terms.diffuse),
+                              textureCapacity_.textures, terms.multiscatter ? 1u : 0u};
     desc.vertexBindings = {{0, meshVertexStride(), VK_VERTEX_INPUT_RATE_VERTEX}};
     desc.vertexAttributes = meshVertexAttributes();
     desc.dynamicCullMode = true;
@@ -444,12 +446,10 @@ void Renderer::record(VkCommandBuffer commands, std::uint32_t slotIndex, const F
                       const OutputTarget& target) {
     releaseRetired(slotIndex);
     ensureTargets(target.extent);
-    if (input.environmentLit) {
-        // The first frame with a term choice computes its tables (cached afterwards).
-        environment_.prepare(input.shading);
-        if (input.splitRight) {
-            environment_.prepare(*input.splitRight);
-        }
+    // The first frame with a term choice computes its tables (cached afterwards).
+    environment_.prepare(input.shading, input.environmentLit);
+    if (input.splitRight) {
+        environment_.prepare(*input.splitRight, input.environmentLit);
     }
     FrameSlot& slot = slots_[slotIndex];
     // Safe to overwrite: the caller waited for this slot's fence, so the GPU is done with it.

@@ -98,8 +98,8 @@ class Renderer {
     };
     // The last members: the sample count, and blended (alpha BLEND materials) or not. The
     // cull mode is dynamic state (double-sided materials), so it needs no key.
-    using PipelineKey =
-        std::tuple<ShadingModel, View, Ndf, Masking, DiffuseTerm, VkSampleCountFlagBits, bool>;
+    using PipelineKey = std::tuple<ShadingModel, View, Ndf, Masking, DiffuseTerm, bool,
+                                   VkSampleCountFlagBits, bool>;
 
     void sortDraws(const glm::vec3& camera);
     void recordDraws(VkCommandBuffer commands, std::size_t begin, std::size_t end) const;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "shading/brdf.hpp"
+#include "shading/multiscatter.hpp"
 #include "shading/quadrature.hpp"
 #include "shading/terms.hpp"
 
@@ -202,8 +203,16 @@ Albedo directionalAlbedo(ShadingModel model, const MaterialParams& material, con
         throw std::invalid_argument("directional albedo needs n.v in [0, 1]");
     }
     const glm::dvec3 v{std::sqrt(1.0 - nDotV * nDotV), 0.0, nDotV};
-    return {diffuseAlbedo(model, material, terms, v, options),
-            specularAlbedo(model, material, terms, v, options)};
+    // The multiple-scattering lobe is smooth and depends on l only through n.l: it is
+    // integrated on its own, in n.l, rather than over the half vectors of the peak.
+    const PbrTerms effective = termsOfModel(model, terms);
+    PbrTerms single = terms;
+    single.multiscatter = false;
+    glm::dvec3 specular = specularAlbedo(model, material, single, v, options);
+    if (model != ShadingModel::BlinnPhong && effective.multiscatter) {
+        specular += multiScatterAlbedo(material, effective, nDotV);
+    }
+    return {diffuseAlbedo(model, material, terms, v, options), specular};
 }
 
 std::vector<AlbedoSample> albedoTable(ShadingModel model, const MaterialParams& material,

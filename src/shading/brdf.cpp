@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "shading/geometry.hpp"
+#include "shading/multiscatter.hpp"
 #include "shading/terms.hpp"
 
 namespace shadelab::reference {
@@ -42,7 +43,8 @@ glm::dvec3 pbrSpecularBrdf(const MaterialParams& material, const PbrTerms& terms
     const double g = masking(terms.masking, dots, material.shininess);
     const glm::dvec3 f =
         fresnelSchlick(baseReflectivity(material.diffuse, material.metalness), dots.hDotV);
-    return d * g / denominator * f;
+    const glm::dvec3 single = d * g / denominator * f;
+    return terms.multiscatter ? single + multiScatterBrdf(material, terms, n, v, l) : single;
 }
 
 PbrTerms termsOfModel(ShadingModel model, const PbrTerms& chosen) {

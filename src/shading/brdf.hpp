@@ -24,7 +24,8 @@ glm::dvec3 blinnPhongSpecularBrdf(const MaterialParams& material, const glm::dve
 // L_diffuse: Lambert c_mat / pi (1 - F)(1 - M), or Burley's lobe times (1 - M).
 glm::dvec3 pbrDiffuseBrdf(const MaterialParams& material, const PbrTerms& terms,
                           const glm::dvec3& n, const glm::dvec3& v, const glm::dvec3& l);
-// D F G / (4 (n.v)+ (n.l)+), defined as 0 where (n.v)+ or (n.l)+ is 0 (0 / 0 there).
+// D F G / (4 (n.v)+ (n.l)+), defined as 0 where (n.v)+ or (n.l)+ is 0 (0 / 0 there); plus
+// the multiple-scattering lobe (multiscatter.hpp) where `terms.multiscatter`.
 glm::dvec3 pbrSpecularBrdf(const MaterialParams& material, const PbrTerms& terms,
                            const glm::dvec3& n, const glm::dvec3& v, const glm::dvec3& l);
 

@@ -338,7 +338,8 @@ std::string describeModel(ShadingModel model, const PbrTerms& terms) {
     if (takesChosenTerms(model)) {
         text += " (" + std::string(rowOf(terms.ndf).name) + ", " +
                 std::string(rowOf(terms.masking).name) + ", " +
-                std::string(rowOf(terms.diffuse).name) + ")";
+                std::string(rowOf(terms.diffuse).name) +
+                (terms.multiscatter ? ", multiscatter" : "") + ")";
     }
     return text;
 }

@@ -64,6 +64,10 @@ struct PbrTerms {
     Ndf ndf = Ndf::Ggx;
     Masking masking = Masking::CookTorrance;
     DiffuseTerm diffuse = DiffuseTerm::Lambert;
+    // Multiple-scattering energy compensation (Kulla and Conty 2017): a further lobe from the
+    // directional-albedo tables that returns the energy single scattering loses. README,
+    // "Multiple scattering".
+    bool multiscatter = false;
     bool operator==(const PbrTerms&) const = default;
 };
 

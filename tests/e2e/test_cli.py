@@ -42,6 +42,9 @@ class CommandLine(common.TempDirTestCase):
             ["render", "-o", out, "--shading", "pbr-custom", "--ndf", "phong"],
             ["render", "-o", out, "--shading", "pbr-custom", "--masking", "smith"],
             ["render", "-o", out, "--shading", "pbr-custom", "--diffuse", "oren-nayar"],
+            ["render", "-o", out, "--multiscatter", "on"],  # a term: needs pbr-custom
+            ["render", "-o", out, "--shading", "pbr-custom", "--multiscatter", "yes"],
+            ["render", "-o", out, "--split", "pbr-custom:ggx:smith-ggx:lambert:maybe,pbr"],
             ["render", "-o", out, "--split", "pbr"],
             ["render", "-o", out, "--split", "pbr,phong"],
             ["render", "-o", out, "--split", "pbr,pbr:ggx"],  # terms need pbr-custom
@@ -68,6 +71,20 @@ class CommandLine(common.TempDirTestCase):
         self.assertAlmostEqual(float(rows[0][1]), 1.2676, places=3)
         self.assertAlmostEqual(float(rows[1][1]), 1.4904, places=3)
         self.assertLess(float(rows[0][2]), 1.0005)
+
+    def test_multiscatter_brings_a_rough_white_metal_to_one(self):
+        args = ["albedo", "--shading", "pbr-custom", "--masking", "smith-ggx", "--metalness",
+                "1", "--shininess", "0", "--n-dot-v", "0.2,1"]
+        single = run(*args)
+        multiple = run(*args, "--multiscatter", "on")
+        self.assertEqual(single.returncode, 0, single.stderr)
+        self.assertEqual(multiple.returncode, 0, multiple.stderr)
+        single_row = [float(x) for x in single.stdout.splitlines()[2].split()[1:]]
+        multiple_row = [float(x) for x in multiple.stdout.splitlines()[2].split()[1:]]
+        # GGX with Smith masking at a = 1 loses a fifth of the light at normal incidence.
+        self.assertLess(single_row[1], 0.85)
+        for value in multiple_row:
+            self.assertAlmostEqual(value, 1.0, places=3)
 
     def test_every_view_of_every_model_renders_without_validation_messages(self):
         views = {"blinn-phong": ["final", "normal", "view-dir", "light-dir", "half-dir", "position",

@@ -151,6 +151,9 @@ TEST_P(WhiteFurnace, PixelsShowTheirDirectionalAlbedo) {
     ASSERT_GT(plane.size(), 500u);
     const ShadingModel model = c.model;
     const PbrTerms terms = c.terms;
+    PbrTerms singleScatterTerms = terms;
+    singleScatterTerms.multiscatter = false;
+    int restored = 0;  // white-metal channels the multiple-scattering lobe brought to 1
     double worst = 0.0;
     double worstNDotV = 0.0;
     double grazingDielectric = 0.0;
@@ -167,6 +170,12 @@ TEST_P(WhiteFurnace, PixelsShowTheirDirectionalAlbedo) {
             const glm::dvec3 want =
                 reference::directionalAlbedo(model, reference::toReference(material), terms, nDotV)
                     .total();
+            const glm::dvec3 singleScatter =
+                terms.multiscatter
+                    ? reference::directionalAlbedo(model, reference::toReference(material),
+                                                   singleScatterTerms, nDotV)
+                          .total()
+                    : want;
             for (int ch = 0; ch < 3; ++ch) {
                 const double error = std::abs(p.radiance[ch] - want[ch]);
                 if (error > worst) {
@@ -177,6 +186,17 @@ TEST_P(WhiteFurnace, PixelsShowTheirDirectionalAlbedo) {
                     << (p.sphere ? "metal" : "dielectric") << " pixel " << p.x << "," << p.y
                     << " n.v " << nDotV << " channel " << ch << ": gpu " << p.radiance[ch]
                     << ", directional albedo " << want[ch];
+                // With the multiple-scattering lobe, a white metal loses nothing: where single
+                // scattering reflects less than 1, the total is 1. (A masking term not
+                // matched to the NDF can make it reflect more, e.g. 1.44 for GTR1 with
+                // Schlick-GGX at grazing n.v; the lobe then restores nothing there, and the
+                // total elsewhere is no longer exactly 1. The cases below avoid that.)
+                if (terms.multiscatter && p.sphere && singleScatter[ch] < 1.0 - 1e-3) {
+                    EXPECT_NEAR(p.radiance[ch], 1.0, kFurnaceTolerance)
+                        << "white metal pixel " << p.x << "," << p.y << " n.v " << nDotV;
+                    EXPECT_NEAR(want[ch], 1.0, 1e-3) << "reference, n.v " << nDotV;
+                    ++restored;
+                }
             }
             if (!p.sphere && i == 0) {
                 grazingDielectric = p.radiance.x;
@@ -189,6 +209,9 @@ TEST_P(WhiteFurnace, PixelsShowTheirDirectionalAlbedo) {
         "most grazing pixel reflects %.3f\n",
         c.name, checked, worst, worstNDotV, grazingDielectric);
     RecordProperty("worst_error", std::to_string(worst));
+    if (terms.multiscatter) {
+        EXPECT_GT(restored, 30) << "too few white-metal pixels lose energy to single scattering";
+    }
     // The specification's dielectric gains energy at grazing view (README): the environment
     // lighting shows it too, rather than hiding it.
     if (c.model == ShadingModel::Pbr && c.shininess >= 32.0f) {
@@ -206,6 +229,27 @@ std::vector<FurnaceCase> furnaceCases() {
         {"pbr_shininess1000", ShadingModel::Pbr, 1000},
         {"custom_default_shininess1", ShadingModel::PbrCustom, 1},
         {"custom_default_shininess1000", ShadingModel::PbrCustom, 1000},
+        // Multiple-scattering compensation, from rough to fairly smooth, on every NDF.
+        {"multiscatter_ggx_smith_ggx_shininess0",
+         ShadingModel::PbrCustom,
+         0,
+         {Ndf::Ggx, Masking::SmithGgx, DiffuseTerm::Lambert, true}},
+        {"multiscatter_ggx_cook_torrance_shininess32",
+         ShadingModel::PbrCustom,
+         32,
+         {Ndf::Ggx, Masking::CookTorrance, DiffuseTerm::Lambert, true}},
+        {"multiscatter_beckmann_cook_torrance_burley_shininess1",
+         ShadingModel::PbrCustom,
+         1,
+         {Ndf::Beckmann, Masking::CookTorrance, DiffuseTerm::Burley, true}},
+        {"multiscatter_blinn_phong_cook_torrance_shininess8",
+         ShadingModel::PbrCustom,
+         8,
+         {Ndf::BlinnPhong, Masking::CookTorrance, DiffuseTerm::Lambert, true}},
+        {"multiscatter_gtr1_cook_torrance_shininess32",
+         ShadingModel::PbrCustom,
+         32,
+         {Ndf::Gtr1, Masking::CookTorrance, DiffuseTerm::Lambert, true}},
     };
     static const char* ndfs[] = {"blinn_phong", "beckmann", "ggx", "gtr1"};
     static const char* maskings[] = {"cook_torrance", "smith_ggx", "schlick_ggx"};
@@ -345,6 +389,10 @@ const GroundTruthCase kGroundTruthCases[] = {
      ShadingModel::PbrCustom,
      32,
      {Ndf::Ggx, Masking::SmithGgx, DiffuseTerm::Burley}},
+    {"custom_ggx_smith_multiscatter_shininess2_sky",
+     ShadingModel::PbrCustom,
+     2,
+     {Ndf::Ggx, Masking::SmithGgx, DiffuseTerm::Lambert, true}},
     {"pbr_shininess8_studio", ShadingModel::Pbr, 8, {}, false},
     {"pbr_shininess256_studio", ShadingModel::Pbr, 256, {}, false},
     {"custom_beckmann_schlick_shininess32_studio",

@@ -229,6 +229,30 @@ const ModelCase kModelCases[] = {
      3,
      false,
      {Ndf::Gtr1, Masking::CookTorrance, DiffuseTerm::Burley}},
+    // Multiple-scattering compensation: its lobe is largest on rough metals. It reads E(mu)
+    // from the renderer's Monte Carlo tables; the reference interpolates the same nodes
+    // computed exactly, and the two agree to 6e-4 relative on lavapipe.
+    {"multiscatter_metal_shininess1_3lights",
+     ShadingModel::PbrCustom,
+     1,
+     1,
+     3,
+     false,
+     {Ndf::Ggx, Masking::CookTorrance, DiffuseTerm::Lambert, true}},
+    {"multiscatter_half_metal_smith_ggx_shininess8_backlit",
+     ShadingModel::PbrCustom,
+     8,
+     0.5f,
+     1,
+     true,
+     {Ndf::Ggx, Masking::SmithGgx, DiffuseTerm::Burley, true}},
+    {"multiscatter_dielectric_beckmann_shininess32",
+     ShadingModel::PbrCustom,
+     32,
+     0,
+     1,
+     false,
+     {Ndf::Beckmann, Masking::CookTorrance, DiffuseTerm::Lambert, true}},
 };
 INSTANTIATE_TEST_SUITE_P(Cases, ShadingModels, ::testing::ValuesIn(kModelCases),
                          [](const auto& testInfo) { return std::string(testInfo.param.name); });

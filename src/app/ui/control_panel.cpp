@@ -59,6 +59,11 @@ bool shadingControls(const char* id, ShadingConfig& config) {
         config.terms.diffuse = DiffuseTerm(diffuse);
         changed = true;
     }
+    bool multiscatter = terms.multiscatter;
+    if (ImGui::Checkbox("multiple scattering", &multiscatter)) {
+        config.terms.multiscatter = multiscatter;
+        changed = true;
+    }
     ImGui::EndDisabled();
     if (const std::string note = maskingMismatchNote(effectiveTerms(config.model, config.terms));
         !note.empty()) {
