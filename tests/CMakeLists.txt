@@ -42,3 +42,8 @@ foreach(script IN LISTS e2e_scripts)
 endforeach()
 
 add_subdirectory(robustness)
+
+# Documentation tools built on the test support (not tests): the README's split-sum error
+# picture (scripts/make-docs runs it).
+add_executable(shadelab_split_sum_error_map ${CMAKE_CURRENT_SOURCE_DIR}/tools/split_sum_error_map.cpp)
+target_link_libraries(shadelab_split_sum_error_map PRIVATE shadelab_test_support)

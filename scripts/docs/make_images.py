@@ -232,4 +232,51 @@ axes[0].legend(fontsize=8)
 figure.tight_layout()
 figure.savefig(os.path.join(OUT, "albedo_multiscatter.png"), dpi=110)
 plt.close(figure)
+
+
+# ---- Split-sum error against the full environment integral ---------------------------------
+def read_pfm(path):
+    import numpy
+    with open(path, "rb") as f:
+        assert f.readline().strip() == b"PF"
+        width, height = map(int, f.readline().split())
+        scale = float(f.readline())
+        data = numpy.frombuffer(f.read(), dtype="<f4" if scale < 0 else ">f4")
+    return data.reshape(height, width, 3)[::-1]
+
+
+def split_sum_error_figure():
+    import numpy
+    tool = os.path.join(os.path.dirname(os.path.dirname(BINARY)), "tests",
+                        "shadelab_split_sum_error_map")
+    folder = os.path.join(WORK, "split-sum-error")
+    subprocess.run([tool, folder, "8"], check=True, stdout=subprocess.DEVNULL)
+    split_sum = read_pfm(os.path.join(folder, "split_sum.pfm"))
+    reference = read_pfm(os.path.join(folder, "reference.pfm"))
+    covered = reference.sum(axis=2) > 0
+    got, want = split_sum.mean(axis=2), reference.mean(axis=2)
+    # The SplitSumError test's measure: relative to the reference, or to 5% of the mean
+    # reference where a pixel is darker than that.
+    floor = 0.05 * want[covered].mean()
+    error = numpy.where(covered, (got - want) / numpy.maximum(want, floor), numpy.nan)
+    # Exposed so that 98% of the covered pixels are below white (the sun's highlight clips).
+    shown = max(float(numpy.percentile(reference[covered].max(axis=1), 98)), 1e-6)
+    figure, axes = plt.subplots(1, 3, figsize=(12.0, 3.4))
+    axes[0].imshow(numpy.clip(split_sum / shown, 0, 1) ** (1 / 2.2))
+    axes[0].set_title("split sum (GPU), pbr shininess 8", fontsize=10)
+    axes[1].imshow(numpy.clip(reference / shown, 0, 1) ** (1 / 2.2))
+    axes[1].set_title("full integral (CPU Monte Carlo)", fontsize=10)
+    image = axes[2].imshow(error, cmap="RdBu_r", vmin=-1.0, vmax=1.0)
+    axes[2].set_title("relative error (mean |e| %.3f, worst %.2f)"
+                      % (numpy.nanmean(numpy.abs(error)), numpy.nanmax(numpy.abs(error))),
+                      fontsize=10)
+    figure.colorbar(image, ax=axes[2], fraction=0.046)
+    for axis in axes:
+        axis.set_axis_off()
+    figure.tight_layout()
+    figure.savefig(os.path.join(OUT, "split_sum_error.png"), dpi=110)
+    plt.close(figure)
+
+
+split_sum_error_figure()
 print("wrote images to", OUT)
