@@ -2,6 +2,8 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <span>
+#include <string>
 #include <vector>
 
 namespace shadelab {
@@ -25,5 +27,12 @@ inline constexpr std::uint64_t kMaxEnvironmentFileBytes = std::uint64_t(1) << 30
 // problem, for anything else: missing, empty, truncated, malformed, too large, or holding
 // negative or non-finite texels.
 FloatImage readEnvironmentFile(const std::filesystem::path& path);
+
+enum class EnvironmentFileFormat { Hdr, Exr };
+
+// The decoding half of readEnvironmentFile, for bytes already in memory (the fuzzer's input):
+// the same checks and messages, `label` standing for the file's name.
+FloatImage decodeEnvironmentFile(std::span<const unsigned char> bytes, EnvironmentFileFormat format,
+                                 const std::string& label);
 
 }  // namespace shadelab

@@ -76,4 +76,10 @@ shadelab_add_fuzzer(image fuzz_image_decode.cpp gltf_fuzz_case.cpp obj_fuzz_case
 shadelab_scene_fuzzer_settings(fuzz_image)
 target_include_directories(fuzz_image PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
+# The environment-map reader (.hdr through stb_image, .exr through tinyexr); seeds are small
+# files of both formats, written by make_environment_seeds.py.
+shadelab_add_fuzzer(environment fuzz_environment_file.cpp environment_fuzz_case.cpp
+                    ${scene_sources} ${scene_support})
+shadelab_scene_fuzzer_settings(fuzz_environment)
+
 file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/fuzzers.txt CONTENT "${SHADELAB_FUZZER_LIST}")

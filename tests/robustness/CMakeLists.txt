@@ -5,7 +5,8 @@ file(GLOB robustness_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
 add_executable(shadelab_robustness_tests ${robustness_sources}
                ${PROJECT_SOURCE_DIR}/tests/fuzz/obj_fuzz_case.cpp
                ${PROJECT_SOURCE_DIR}/tests/fuzz/mesh_cache_fuzz_case.cpp
-               ${PROJECT_SOURCE_DIR}/tests/fuzz/gltf_fuzz_case.cpp)
+               ${PROJECT_SOURCE_DIR}/tests/fuzz/gltf_fuzz_case.cpp
+               ${PROJECT_SOURCE_DIR}/tests/fuzz/environment_fuzz_case.cpp)
 target_include_directories(shadelab_robustness_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/fuzz)
 target_compile_definitions(shadelab_robustness_tests PRIVATE
     SHADELAB_FUZZ_CORPUS_DIR="${PROJECT_SOURCE_DIR}/tests/fuzz/corpus")

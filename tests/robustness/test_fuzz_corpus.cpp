@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "environment_fuzz_case.hpp"
 #include "gltf_fuzz_case.hpp"
 #include "mesh_cache_fuzz_case.hpp"
 #include "obj_fuzz_case.hpp"
@@ -71,6 +72,23 @@ TEST(FuzzCorpus, EveryImageInputKeepsTheDecoderContract) {
     for (const auto& file : files) {
         SCOPED_TRACE(file.filename().string());
         EXPECT_EQ(fuzz::runImageFuzzCase(readBytes(file)), "");
+    }
+}
+
+TEST(FuzzCorpus, EveryEnvironmentInputKeepsTheReaderContract) {
+    const auto files = corpusFiles("environment");
+    ASSERT_GE(files.size(), 4u) << "the seed corpus went missing";
+    for (const auto& file : files) {
+        SCOPED_TRACE(file.filename().string());
+        fuzz::EnvironmentFuzzResult result;
+        ASSERT_NO_THROW(result = fuzz::runEnvironmentFuzzCase(readBytes(file)));
+        EXPECT_EQ(result.violation, "");
+        // The seeds' names say which are valid; a valid one that stopped loading would no
+        // longer lead the fuzzer into the pixel decoders.
+        const std::string name = file.filename().string();
+        const bool valid = name.starts_with("flat_") || name.starts_with("rle_") ||
+                           name.starts_with("float_") || name.starts_with("zip_");
+        EXPECT_EQ(result.loaded, valid) << result.error;
     }
 }
 
