@@ -231,8 +231,9 @@ std::array<int, 3> rgbChannels(const EXRHeader& header, const std::string& label
                             " channel");
         }
         if (header.requested_pixel_types[c] != TINYEXR_PIXELTYPE_FLOAT) {
-            throw UserError(label + ": OpenEXR channel " + header.channels[c].name +
-                            " holds integers, not radiance");
+            // Named by its role: the file's own names may hold any bytes.
+            const std::string role = header.num_channels == 1 ? "grey" : std::string(1, "RGB"[i]);
+            throw UserError(label + ": OpenEXR " + role + " channel holds integers, not radiance");
         }
     }
     return found;
