@@ -24,8 +24,11 @@ namespace {
 
 constexpr char kMagic[8] = {'S', 'H', 'L', 'B', 'M', 'E', 'S', 'H'};
 // 2: vertices carry uv, tangent and colour. 3: materials carry texture slots and alpha, and
-// the entry lists textures and where their images are (decoded again on every load).
-constexpr std::uint32_t kFormatVersion = 3;
+// the entry lists textures and where their images are (decoded again on every load). 4: each
+// draw says whether it is closed (DrawRange::closed), its fields written one by one.
+constexpr std::uint32_t kFormatVersion = 4;
+// A draw's bytes in an entry: first index, index count, material, closed.
+constexpr std::size_t kDrawBytes = 3 * sizeof(std::uint32_t) + 1;
 
 struct Header {
     char magic[8];
@@ -165,7 +168,10 @@ std::vector<char> metadataOf(const Scene& scene) {
     }
     out.put<std::uint64_t>(scene.draws.size());
     for (const auto& draw : scene.draws) {
-        out.put(draw);
+        out.put(draw.firstIndex);
+        out.put(draw.indexCount);
+        out.put(draw.materialIndex);
+        out.put<std::uint8_t>(draw.closed ? 1 : 0);
     }
     out.put(scene.bounds);
     return out.bytes();
@@ -242,9 +248,12 @@ void readMetadata(const std::vector<char>& bytes, Scene& scene) {
         source.bumpMap = in.get<std::uint8_t>() != 0;
         source.bumpScale = in.get<float>();
     }
-    scene.draws.resize(in.getCount(sizeof(DrawRange)));
+    scene.draws.resize(in.getCount(kDrawBytes));
     for (auto& draw : scene.draws) {
-        draw = in.get<DrawRange>();
+        draw.firstIndex = in.get<std::uint32_t>();
+        draw.indexCount = in.get<std::uint32_t>();
+        draw.materialIndex = in.get<std::uint32_t>();
+        draw.closed = in.get<std::uint8_t>() != 0;
     }
     scene.bounds = in.get<Bounds>();
     if (!in.atEnd()) {

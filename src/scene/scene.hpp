@@ -98,6 +98,10 @@ struct DrawRange {
     std::uint32_t firstIndex = 0;
     std::uint32_t indexCount = 0;
     std::uint32_t materialIndex = 0;
+    // Its triangles form closed, consistently oriented, outward-facing surfaces
+    // (markClosedDraws): from outside its bounds no back face can be seen, so the renderer may
+    // cull them even for double-sided materials.
+    bool closed = false;
 };
 
 struct Bounds {
@@ -111,9 +115,10 @@ struct Bounds {
 // Where the time of loading a scene went (shadelab bench reports it).
 struct LoadStats {
     bool cacheHit = false;
-    double readMs = 0.0;     // reading and parsing the OBJ/MTL text, or reading the cache
-    double processMs = 0.0;  // building the indexed mesh and optimising it (0 on a cache hit)
-    double textureMs = 0.0;  // reading and decoding texture images (on every load, hit or not)
+    double readMs = 0.0;         // reading and parsing the OBJ/MTL text, or reading the cache
+    double processMs = 0.0;      // building the indexed mesh and optimising it (0 on a cache hit)
+    double closedCheckMs = 0.0;  // of processMs: finding the closed draws (markClosedDraws)
+    double textureMs = 0.0;      // reading and decoding texture images (on every load, hit or not)
 };
 
 // Where an image's encoded bytes (PNG, JPEG) are: `length` bytes at `offset` of `file`

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <span>
 
+#include "scene/closed_surfaces.hpp"
 #include "scene/gltf/gltf_loader.hpp"
 #include "scene/materialtest.hpp"
 #include "scene/mesh_cache.hpp"
@@ -33,6 +34,10 @@ void optimizeTimed(Scene& scene, Clock::time_point start) {
     const double parsedMs = millisecondsSince(start);
     const auto optimizeStart = Clock::now();
     optimizeForGpu(scene);
+    // After the optimisation, which merges vertices: fewer to weld. Stored in the mesh cache.
+    const auto closedStart = Clock::now();
+    markClosedDraws(scene);
+    scene.load.closedCheckMs = millisecondsSince(closedStart);
     scene.load.readMs = parsedMs - scene.load.processMs;
     scene.load.processMs += millisecondsSince(optimizeStart);
 }

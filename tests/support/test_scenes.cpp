@@ -1,5 +1,8 @@
 #include "test_scenes.hpp"
 
+#include <array>
+#include <utility>
+
 #include <cmath>
 #include <numbers>
 
@@ -47,6 +50,31 @@ Scene makeSphereAndPlane(const SphereAndPlane& shape, const Material& sphereMate
     scene.draws.push_back({planeStart, 6, 1});
     computeBounds(scene);
     return scene;
+}
+
+void addCube(Scene& scene, glm::vec3 offset, float size) {
+    // Each face: its normal axis and sign; corners go counter-clockwise around the normal.
+    const std::array<std::pair<int, float>, 6> faces{
+        {{0, 1.0f}, {0, -1.0f}, {1, 1.0f}, {1, -1.0f}, {2, 1.0f}, {2, -1.0f}}};
+    for (const auto& [axis, sign] : faces) {
+        const int u = (axis + 1) % 3;
+        const int v = (axis + 2) % 3;
+        const auto first = std::uint32_t(scene.vertices.size());
+        const std::array<glm::vec2, 4> square{{{0, 0}, {1, 0}, {1, 1}, {0, 1}}};
+        for (const glm::vec2& corner : square) {
+            glm::vec3 p(0.0f);
+            p[axis] = sign > 0 ? 1.0f : 0.0f;
+            // Swapping u and v on the negative side keeps the winding outward.
+            p[u] = sign > 0 ? corner.x : corner.y;
+            p[v] = sign > 0 ? corner.y : corner.x;
+            glm::vec3 normal(0.0f);
+            normal[axis] = sign;
+            scene.vertices.push_back({offset + size * p, normal});
+        }
+        for (const std::uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u}) {
+            scene.indices.push_back(first + i);
+        }
+    }
 }
 
 void addQuad(Scene& scene, const Quad& quad) {

@@ -43,6 +43,11 @@ struct Quad {
 // Appends the quad's two triangles as one draw of `quad.material` and updates the bounds.
 void addQuad(Scene& scene, const Quad& quad);
 
+// Appends a cube of edge `size` with its lowest corner at `offset` (no draw), counter-clockwise
+// seen from outside, with four vertices of its own per face (split at the edges, as loaders
+// split them at normal seams): only the positions tell that the faces meet.
+void addCube(Scene& scene, glm::vec3 offset = glm::vec3(0.0f), float size = 1.0f);
+
 // NEAREST magnification and minification from level 0 only: the sampling the reference
 // comparisons of textured inputs use.
 SamplerSettings nearestSampler(TextureWrap wrap = TextureWrap::Repeat);
