@@ -1,5 +1,6 @@
 // `shadelab bench`: renders headless for a number of frames and reports GPU pass times from
 // timestamp queries, CPU times per frame and the load split, as a table and optionally JSON.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <memory>
@@ -59,6 +60,15 @@ std::string jsonSummary(const Summary& s) {
     return buffer;
 }
 
+const char* backfaceCullingName(BackfaceCulling culling) {
+    return culling == BackfaceCulling::Auto ? "auto" : "off";
+}
+
+std::size_t closedDrawCount(const Scene& scene) {
+    return std::size_t(std::count_if(scene.draws.begin(), scene.draws.end(),
+                                     [](const DrawRange& draw) { return draw.closed; }));
+}
+
 void writeJson(ReplacingFile& file, const BenchCommand& command, const vk::Context& context,
                const Session& session, const Renderer& renderer, const BenchResults& results) {
     const Scene& scene = session.scene();
@@ -78,7 +88,10 @@ void writeJson(ReplacingFile& file, const BenchCommand& command, const vk::Conte
         << ",\n  \"view\": " << jsonString(std::string(rowOf(session.shading().view).name))
         << ",\n  \"lights\": " << session.lights().size() << ",\n";
     out << "  \"msaa\": " << renderer.sampleCount()
-        << ",\n  \"hdr_format\": " << jsonString(hdrFormatName(renderer.hdrPrecision())) << ",\n";
+        << ",\n  \"hdr_format\": " << jsonString(hdrFormatName(renderer.hdrPrecision()))
+        << ",\n  \"backface_culling\": "
+        << jsonString(backfaceCullingName(session.backfaceCulling()))
+        << ",\n  \"closed_draws\": " << closedDrawCount(scene) << ",\n";
     out << "  \"scene\": {\"name\": " << jsonString(scene.name)
         << ", \"vertices\": " << scene.vertices.size()
         << ", \"triangles\": " << scene.triangleCount()
@@ -209,6 +222,9 @@ void bench(const BenchCommand& command, const std::shared_ptr<vk::ValidationLog>
                 scene.draws.size());
     std::printf("targets: MSAA %ux, HDR %s\n", headless.renderer().sampleCount(),
                 hdrFormatName(headless.renderer().hdrPrecision()));
+    std::printf("back-face culling: %s (%zu of %zu draws closed)\n",
+                backfaceCullingName(session.backfaceCulling()), closedDrawCount(scene),
+                scene.draws.size());
     std::printf("  %-20s %10s %10s\n", "", "median", "p95");
     if (results.gpuTimes) {
         printRow("GPU scene pass ms", results.gpuScene);
@@ -223,10 +239,11 @@ void bench(const BenchCommand& command, const std::shared_ptr<vk::ValidationLog>
     printRow("CPU record ms", results.cpuRecord);
     printRow("frame interval ms", results.frameInterval);
     std::printf("  %-20s %10.1f\n", "frames per second", results.fps);
-    std::printf("load: %s %.1f ms, process %.1f ms, texture decode %.1f ms, upload %.1f ms\n",
-                scene.load.cacheHit ? "cache read" : "parse", scene.load.readMs,
-                scene.load.processMs, scene.load.textureMs,
-                headless.renderer().uploadMilliseconds());
+    std::printf(
+        "load: %s %.1f ms, process %.1f ms (closed-mesh check %.1f ms), texture decode "
+        "%.1f ms, upload %.1f ms\n",
+        scene.load.cacheHit ? "cache read" : "parse", scene.load.readMs, scene.load.processMs,
+        scene.load.closedCheckMs, scene.load.textureMs, headless.renderer().uploadMilliseconds());
     const TextureUploadTimings& textures = headless.renderer().gpuScene().textures.timings;
     std::printf("textures: staging %.1f ms, copies %.1f ms, mip chains %.1f ms (%s)\n",
                 textures.stagingMs, textures.copyMs,

@@ -45,7 +45,8 @@ struct SceneOptions {
     int frames = 1;                         // --frames: headless frames to reach `time`
     bool animate = true;                    // false: lights stay at their start positions
     bool lightMarkers = false;              // draw a dot at each active light
-    HdrPrecision hdrPrecision = HdrPrecision::Float32;  // --hdr-format
+    HdrPrecision hdrPrecision = HdrPrecision::Float32;        // --hdr-format
+    BackfaceCulling backfaceCulling = BackfaceCulling::Auto;  // --backface-culling
     std::filesystem::path shaderDir;  // --shader-dir: GLSL compiled at run time; empty: built in
     glm::vec3 background{0.015f, 0.015f, 0.02f};
     // --msaa: samples per pixel; 0 (the viewer's default): 4, or the most the device

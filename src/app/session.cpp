@@ -32,6 +32,7 @@ Session::Session(const SceneOptions& options)
       lightMarkers_(options.lightMarkers),
       ambient_(options.ambient),
       background_(options.background),
+      backfaceCulling_(options.backfaceCulling),
       display_(options.display),
       msaa_(options.msaa) {
     environment_ = options.environment;
@@ -147,6 +148,7 @@ FrameInput Session::frameInput(float aspect) const {
     input.environmentRotationDegrees = environment_.rotationDegrees;
     input.skybox = environment_.skybox;
     input.display = display_;
+    input.backfaceCulling = backfaceCulling_;
     return input;
 }
 

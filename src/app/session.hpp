@@ -66,6 +66,7 @@ class Session {
     const EnvironmentSettings& environment() const { return environment_; }
 
     bool lightMarkers() const { return lightMarkers_; }
+    BackfaceCulling backfaceCulling() const { return backfaceCulling_; }
     void setLightMarkers(bool on) { lightMarkers_ = on; }
 
     // The output pass's exposure and tone mapper.
@@ -103,6 +104,7 @@ class Session {
     EnvironmentSettings environment_;
     glm::vec3 ambient_;
     glm::vec3 background_;
+    BackfaceCulling backfaceCulling_;
     DisplaySettings display_;
     std::uint32_t msaa_;
 };

@@ -59,6 +59,7 @@ struct SceneTexts {
     std::string split;
     std::string splitAt = "0.5";
     std::string hdrFormat = "rgba32f";
+    std::string backfaceCulling = "auto";
     std::string shaderDir;
     std::string msaa;  // empty: the command's default
     std::string exposure = "0";
@@ -234,6 +235,10 @@ void addSceneOptions(CLI::App* command, SceneTexts& texts) {
     command->add_option("--hdr-format", texts.hdrFormat,
                         "the scene pass's target: rgba32f (exact), or rgba16f (half the bytes "
                         "per pixel; PFM values rounded to half precision)");
+    command->add_option("--backface-culling", texts.backfaceCulling,
+                        "auto (default): also cull the back faces of closed meshes seen from "
+                        "outside, which cannot change the image; off: cull only those of "
+                        "single-sided glTF materials, for comparisons");
     command->add_option("--shader-dir", texts.shaderDir,
                         "compile the GLSL shaders of this folder at start (the viewer: again "
                         "whenever one is saved) instead of using the built-in SPIR-V");
@@ -365,6 +370,11 @@ SceneOptions toSceneOptions(const SceneTexts& texts, bool markersByDefault,
         options.hdrPrecision = HdrPrecision::Float16;
     } else if (texts.hdrFormat != "rgba32f") {
         throw UsageError("--hdr-format " + texts.hdrFormat + ": expected rgba32f or rgba16f");
+    }
+    if (texts.backfaceCulling == "off") {
+        options.backfaceCulling = BackfaceCulling::Off;
+    } else if (texts.backfaceCulling != "auto") {
+        throw UsageError("--backface-culling " + texts.backfaceCulling + ": expected auto or off");
     }
     options.msaa = parseMsaa(texts.msaa, msaaByDefault);
     options.display.exposure = float(parseNumber("--exposure", texts.exposure, -20.0, 20.0));

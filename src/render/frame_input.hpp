@@ -20,6 +20,11 @@ enum class HdrPrecision { Float32, Float16 };
 // The most lights a frame can have: the light buffer's size. The light rig never has more.
 inline constexpr std::size_t kMaxLights = SL_MAX_LIGHTS;
 
+// Which back faces the scene pass culls. Single-sided materials' always; Auto adds those of
+// closed meshes (DrawRange::closed) with opaque materials while the viewer is outside them,
+// which cannot change the image; Off draws those, for comparisons.
+enum class BackfaceCulling { Auto, Off };
+
 struct PointLight {
     glm::vec3 position{0.0f};
     glm::vec3 color{1.0f};
@@ -44,6 +49,7 @@ struct FrameInput {
     float environmentIntensity = 1.0f;
     float environmentRotationDegrees = 0.0f;  // about +Y
     bool skybox = false;  // draw the environment where no geometry is (final view only)
+    BackfaceCulling backfaceCulling = BackfaceCulling::Auto;
 };
 
 }  // namespace shadelab

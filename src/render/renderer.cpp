@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "render/cull_modes.hpp"
 #include "render/frame_capture.hpp"
 #include "render/msaa.hpp"
 #include "render/vertex_layout.hpp"
@@ -455,6 +456,7 @@ void Renderer::record(VkCommandBuffer commands, std::uint32_t slotIndex, const F
     // Safe to overwrite: the caller waited for this slot's fence, so the GPU is done with it.
     writeFrameData(slot, input);
     sortDraws(input.cameraPosition);
+    chooseCullModes(input);
     timer_.begin(commands, slotIndex);
     recordScenePass(commands, slot, input);
     timer_.mark(commands, slotIndex, GpuTimer::kScenePassEnd);
@@ -492,10 +494,21 @@ void Renderer::sortDraws(const glm::vec3& camera) {
                                    drawOrder_.begin());
 }
 
+void Renderer::chooseCullModes(const FrameInput& input) {
+    const Bounds nearRegion = nearRegionBounds(input.viewProjection, input.cameraPosition);
+    drawCullModes_.resize(scene_.draws.size());  // no allocation after the first frame
+    for (std::size_t d = 0; d < scene_.draws.size(); ++d) {
+        const DrawRange& draw = scene_.draws[d];
+        drawCullModes_[d] = cullModeFor(draw, scene_.materialStates[draw.materialIndex],
+                                        scene_.drawBounds[d], nearRegion, input.backfaceCulling);
+    }
+}
+
 void Renderer::recordDraws(VkCommandBuffer commands, std::size_t begin, std::size_t end) const {
     std::uint32_t boundMaterial = ~0u;
     for (std::size_t i = begin; i < end; ++i) {
-        const DrawRange& draw = scene_.draws[drawOrder_[i]];
+        const std::uint32_t d = drawOrder_[i];
+        const DrawRange& draw = scene_.draws[d];
         if (!materialSets_.sets.empty() && draw.materialIndex != boundMaterial) {
             // Devices without dynamic indexing: the material's own textures.
             vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, scenePipelineLayout_,
@@ -503,10 +516,8 @@ void Renderer::recordDraws(VkCommandBuffer commands, std::size_t begin, std::siz
                                     nullptr);
             boundMaterial = draw.materialIndex;
         }
-        // Single-sided materials cull their back faces (counter-clockwise is front).
-        vkCmdSetCullMode(commands, scene_.materialStates[draw.materialIndex].doubleSided
-                                       ? VK_CULL_MODE_NONE
-                                       : VK_CULL_MODE_BACK_BIT);
+        // Single-sided materials and closed meshes seen from outside (cullModeFor).
+        vkCmdSetCullMode(commands, drawCullModes_[d]);
         const gpu::DrawConstants constants{draw.materialIndex};
         vkCmdPushConstants(commands, scenePipelineLayout_, VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                            sizeof(constants), &constants);

@@ -102,6 +102,7 @@ class Renderer {
         std::tuple<ShadingModel, View, Ndf, Masking, DiffuseTerm, VkSampleCountFlagBits, bool>;
 
     void sortDraws(const glm::vec3& camera);
+    void chooseCullModes(const FrameInput& input);
     void recordDraws(VkCommandBuffer commands, std::size_t begin, std::size_t end) const;
     SceneSetResources sceneResources(const FrameSlot& slot) const;
     void createLayouts();
@@ -155,7 +156,8 @@ class Renderer {
     std::vector<RetiredPipeline> retired_;
     std::vector<std::uint32_t> drawOrder_;  // this frame's order of scene_.draws
     std::vector<float> drawDistance_;
-    std::size_t opaqueDrawCount_ = 0;  // drawOrder_'s opaque and masked draws come first
+    std::vector<VkCullModeFlags> drawCullModes_;  // this frame's, of each of scene_.draws
+    std::size_t opaqueDrawCount_ = 0;             // drawOrder_'s opaque and masked draws come first
     std::array<FrameSlot, kFramesInFlight> slots_;
     VkDescriptorSet outputSet_ = VK_NULL_HANDLE;
     vk::Image hdr_;        // single-sample: what the output pass and the readback read
