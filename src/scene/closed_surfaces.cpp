@@ -50,9 +50,16 @@ std::vector<std::uint32_t> weldByPosition(std::span<const Vertex> vertices) {
     return welded;
 }
 
-bool formsClosedOutwardSurfaces(std::span<const Vertex> vertices,
-                                std::span<const std::uint32_t> welded,
-                                std::span<const std::uint32_t> indices) {
+namespace {
+
+// formsClosedOutwardSurfaces with `localOf` (one entry per vertex, all kNoLocal) as scratch:
+// each draw's welded positions get numbers of their own through it, without a search, and are
+// reset afterwards, so one scratch array serves every draw of a scene.
+constexpr std::uint32_t kNoLocal = ~0u;
+
+bool closedWithScratch(std::span<const Vertex> vertices, std::span<const std::uint32_t> welded,
+                       std::span<const std::uint32_t> indices,
+                       std::vector<std::uint32_t>& localOf) {
     if (indices.empty() || indices.size() % 3 != 0) {
         return false;
     }
@@ -102,9 +109,10 @@ bool formsClosedOutwardSurfaces(std::span<const Vertex> vertices,
     }
     std::sort(used.begin(), used.end());
     used.erase(std::unique(used.begin(), used.end()), used.end());
-    const auto local = [&](std::uint32_t w) {
-        return std::uint32_t(std::lower_bound(used.begin(), used.end(), w) - used.begin());
-    };
+    for (std::uint32_t i = 0; i < used.size(); ++i) {
+        localOf[used[i]] = i;
+    }
+    const auto local = [&](std::uint32_t w) { return localOf[w]; };
     std::vector<std::uint32_t> parent(used.size());
     std::iota(parent.begin(), parent.end(), 0u);
     for (const std::uint64_t key : ascending) {
@@ -123,20 +131,30 @@ bool formsClosedOutwardSurfaces(std::span<const Vertex> vertices,
         const glm::dvec3 p2(vertices[welded[indices[3 * t + 2]]].position);
         volume[findRoot(parent, local(w0))] += glm::dot(p0, glm::cross(p1, p2)) / 6.0;
     }
+    bool outward = true;
     for (std::uint32_t v = 0; v < used.size(); ++v) {
-        if (parent[v] == v && !(volume[v] > 0.0)) {
-            return false;
-        }
+        outward = outward && !(parent[v] == v && !(volume[v] > 0.0));
+        localOf[used[v]] = kNoLocal;
     }
-    return true;
+    return outward;
+}
+
+}  // namespace
+
+bool formsClosedOutwardSurfaces(std::span<const Vertex> vertices,
+                                std::span<const std::uint32_t> welded,
+                                std::span<const std::uint32_t> indices) {
+    std::vector<std::uint32_t> localOf(vertices.size(), kNoLocal);
+    return closedWithScratch(vertices, welded, indices, localOf);
 }
 
 void markClosedDraws(Scene& scene) {
     const std::vector<std::uint32_t> welded = weldByPosition(scene.vertices);
+    std::vector<std::uint32_t> localOf(scene.vertices.size(), kNoLocal);
     const std::span<const std::uint32_t> indices(scene.indices);
     for (DrawRange& draw : scene.draws) {
-        draw.closed = formsClosedOutwardSurfaces(scene.vertices, welded,
-                                                 indices.subspan(draw.firstIndex, draw.indexCount));
+        draw.closed = closedWithScratch(scene.vertices, welded,
+                                        indices.subspan(draw.firstIndex, draw.indexCount), localOf);
     }
 }
 
