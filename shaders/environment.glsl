@@ -13,8 +13,12 @@ layout(set = 0, binding = SL_BINDING_IRRADIANCE) uniform sampler2D irradianceMap
 layout(set = 0, binding = SL_BINDING_PREFILTERED) uniform sampler2D prefilteredMaps[SL_NDF_COUNT];
 layout(set = 0, binding = SL_BINDING_ALBEDO_LUT) uniform sampler2DArray albedoLut;
 
+// Pipelines for frames without an environment are made with kEnvironment = 0, which removes
+// the environment term; the frame's flag still decides where the constant is 1 (the default).
+layout(constant_id = SL_SPEC_ENVIRONMENT) const uint kEnvironment = 1u;
+
 bool environmentLit() {
-    return frame.environment.x != 0.0;
+    return kEnvironment != 0u && frame.environment.x != 0.0;
 }
 
 // World direction -> the map's frame (the environment turned about +Y).

@@ -49,7 +49,7 @@ struct Fragment {
 };
 
 bool hasMap(uint slot, GpuMaterial m) {
-    return m.slots[slot].info.x != SL_NO_TEXTURE;
+    return (kTextureSlots & (1u << slot)) != 0u && m.slots[slot].info.x != SL_NO_TEXTURE;
 }
 
 // The slot's texture coordinate: offset + R S uv, as rows of an affine map.
@@ -78,10 +78,10 @@ vec4 textureAt(uint slot, uint index, vec2 uv) {
 // Slot `slot`'s texel, or `absent` without a map. The material index is uniform per draw,
 // so the branch is too and the implicit derivatives stay defined.
 vec4 sampleSlot(uint slot, GpuMaterial m, vec4 absent) {
-    GpuTextureSlot t = m.slots[slot];
-    if (t.info.x == SL_NO_TEXTURE) {
+    if (!hasMap(slot, m)) {
         return absent;
     }
+    GpuTextureSlot t = m.slots[slot];
     return textureAt(slot, t.info.x, slotUv(t));
 }
 
@@ -143,7 +143,14 @@ Fragment fragmentInputs() {
     vec3 face = cross(dpdx, dpdy);
     bool flip = m.doubleSided != 0u && dot(face, v) * dot(face, n) < 0.0;
 
-    tangentFrame(n, dpdx, dpdy, f.tangent, f.bitangent);
+    // The frame is needed by normal maps and the views of it only.
+    if ((kTextureSlots & (1u << SL_SLOT_NORMAL)) != 0u || kView == SL_VIEW_TANGENT ||
+        kView == SL_VIEW_BITANGENT) {
+        tangentFrame(n, dpdx, dpdy, f.tangent, f.bitangent);
+    } else {
+        f.tangent = vec3(0.0);
+        f.bitangent = vec3(0.0);
+    }
     vec3 shadingNormal = n;
     if (hasMap(SL_SLOT_NORMAL, m)) {
         vec3 t = normalTexel.xyz * 2.0 - 1.0;

@@ -35,5 +35,7 @@ layout(push_constant) uniform DrawBlock {
 };
 
 layout(constant_id = SL_SPEC_VIEW) const uint kView = SL_VIEW_FINAL;
+// The texture slots the pipeline's materials use (SL_SPEC_TEXTURE_SLOTS); all by default.
+layout(constant_id = SL_SPEC_TEXTURE_SLOTS) const uint kTextureSlots = 0xffu;
 
 #endif

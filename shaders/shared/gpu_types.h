@@ -59,6 +59,13 @@ using mat4 = glm::mat4;
 // sampler arrays dynamically at all) read each material's textures from set 1 instead.
 #define SL_SPEC_TEXTURE_CAPACITY 4
 #define SL_SPEC_MULTISCATTER 5  // PBR: 1 adds the multiple-scattering lobe (multiscatter.glsl)
+// Bit s set: the draw's material may have a map in slot s (SL_SLOT_*). Each pipeline is made
+// for the slots its materials use, so that a material without maps samples nothing: CPU
+// devices (lavapipe) run both sides of a branch and would pay for every slot's lookup.
+#define SL_SPEC_TEXTURE_SLOTS 6
+// 0: the frame has no environment, and the pipeline has no environment code (for the same
+// reason: CPU devices would evaluate its lookups for every fragment, lit or not).
+#define SL_SPEC_ENVIRONMENT 7
 #define SL_SPEC_ENCODE_SRGB 0  // output pass: 1 when the target format is UNORM, not SRGB
 
 // Their values (SL_VIEW_*, SL_NDF_*, SL_MASKING_*, SL_DIFFUSE_*) are generated from the

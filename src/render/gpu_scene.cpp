@@ -83,11 +83,15 @@ GpuScene uploadScene(const vk::Context& context, const Scene& scene,
     materials.reserve(scene.materials.size());
     for (const auto& material : scene.materials) {
         materials.push_back(toGpu(material, gpuScene.textures.textures));
-        gpuScene.materialStates.push_back({material.alphaMode, material.doubleSided});
+        GpuScene::DrawState& state =
+            gpuScene.materialStates.emplace_back(material.alphaMode, material.doubleSided);
         std::array<std::uint32_t, SL_SLOT_COUNT>& slotTextures =
             gpuScene.materialTextures.emplace_back();
         for (std::size_t slot = 0; slot < SL_SLOT_COUNT; ++slot) {
             slotTextures[slot] = materials.back().slots[slot].info.x;
+            if (slotTextures[slot] != SL_NO_TEXTURE) {
+                state.textureSlots |= 1u << slot;
+            }
         }
     }
     const VkDeviceSize vertexBytes = scene.vertices.size() * sizeof(Vertex);

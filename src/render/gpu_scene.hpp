@@ -28,6 +28,7 @@ struct GpuScene {
     struct DrawState {
         AlphaMode alphaMode = AlphaMode::Opaque;
         bool doubleSided = true;
+        std::uint32_t textureSlots = 0;  // bit s: slot s has a map (SL_SPEC_TEXTURE_SLOTS)
     };
     std::vector<DrawState> materialStates;
     // Each material's texture-array element per slot (SL_NO_TEXTURE: absent), for the

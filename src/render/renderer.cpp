@@ -315,10 +315,12 @@ void Renderer::ensureTargets(VkExtent2D extent) {
     vkUpdateDescriptorSets(context_.device(), 1, &write, 0, nullptr);
 }
 
-VkPipeline Renderer::scenePipeline(const ShadingConfig& config, bool blended) {
+VkPipeline Renderer::scenePipeline(const ShadingConfig& config, bool blended,
+                                   std::uint32_t textureSlots) {
     const PbrTerms terms = effectiveTerms(config.model, config.terms);
     const PipelineKey key{config.model,  config.view,        terms.ndf, terms.masking,
-                          terms.diffuse, terms.multiscatter, samples_,  blended};
+                          terms.diffuse, terms.multiscatter, samples_,  blended,
+                          textureSlots,  environmentLit_};
     if (const auto found = scenePipelines_.find(key); found != scenePipelines_.end()) {
         return found->second;
     }
@@ -330,10 +332,16 @@ VkPipeline Renderer::scenePipeline(const ShadingConfig& config, bool blended) {
     // SL_SPEC_DIFFUSE, SL_SPEC_MULTISCATTER) whose values are the registry's enumerators
     // (shading_vocabulary.glsl is generated from them): the compiler removes the unused
     // variants, so no fragment branches on them. SL_SPEC_TEXTURE_CAPACITY sizes the texture
-    // array.
-    desc.fragmentConstants = {u32(config.view),          u32(terms.ndf),
-                              u32(terms.masking),        u32(terms.diffuse),
-                              textureCapacity_.textures, terms.multiscatter ? 1u : 0u};
+    // array; SL_SPEC_TEXTURE_SLOTS removes the lookups of slots the draw's material lacks, and
+    // SL_SPEC_ENVIRONMENT the environment term of frames without one.
+    desc.fragmentConstants = {u32(config.view),
+                              u32(terms.ndf),
+                              u32(terms.masking),
+                              u32(terms.diffuse),
+                              textureCapacity_.textures,
+                              terms.multiscatter ? 1u : 0u,
+                              textureSlots,
+                              environmentLit_ ? 1u : 0u};
     desc.vertexBindings = {{0, meshVertexStride(), VK_VERTEX_INPUT_RATE_VERTEX}};
     desc.vertexAttributes = meshVertexAttributes();
     desc.dynamicCullMode = true;
@@ -343,7 +351,7 @@ VkPipeline Renderer::scenePipeline(const ShadingConfig& config, bool blended) {
     desc.samples = samples_;
     const std::string name = describeModel(config.model, terms) + " view " +
                              std::string(rowOf(config.view).name) + (blended ? " blended" : "") +
-                             " pipeline";
+                             " slots " + std::to_string(textureSlots) + " pipeline";
     auto pipeline = vk::createGraphicsPipeline(context_, pipelineCache_, desc, name);
     const VkPipeline handle = pipeline;
     scenePipelines_.emplace(key, std::move(pipeline));
@@ -457,6 +465,7 @@ void Renderer::record(VkCommandBuffer commands, std::uint32_t slotIndex, const F
     writeFrameData(slot, input);
     sortDraws(input.cameraPosition);
     chooseCullModes(input);
+    environmentLit_ = input.environmentLit && environment_.hasMap();
     timer_.begin(commands, slotIndex);
     recordScenePass(commands, slot, input);
     timer_.mark(commands, slotIndex, GpuTimer::kScenePassEnd);
@@ -504,11 +513,21 @@ void Renderer::chooseCullModes(const FrameInput& input) {
     }
 }
 
-void Renderer::recordDraws(VkCommandBuffer commands, std::size_t begin, std::size_t end) const {
+void Renderer::recordDraws(VkCommandBuffer commands, const ShadingConfig& config, bool blended,
+                           std::size_t begin, std::size_t end) {
     std::uint32_t boundMaterial = ~0u;
+    std::uint32_t boundSlots = ~0u;
     for (std::size_t i = begin; i < end; ++i) {
         const std::uint32_t d = drawOrder_[i];
         const DrawRange& draw = scene_.draws[d];
+        // Each pipeline samples only the slots its material has maps in (draws are ordered by
+        // distance, not by this, so textured scenes switch pipelines between draws).
+        const std::uint32_t slots = scene_.materialStates[draw.materialIndex].textureSlots;
+        if (slots != boundSlots) {
+            vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS,
+                              scenePipeline(config, blended, slots));
+            boundSlots = slots;
+        }
         if (!materialSets_.sets.empty() && draw.materialIndex != boundMaterial) {
             // Devices without dynamic indexing: the material's own textures.
             vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, scenePipelineLayout_,
@@ -634,13 +653,9 @@ void Renderer::recordScenePass(VkCommandBuffer commands, const FrameSlot& slot,
     vkCmdBindIndexBuffer(commands, scene_.indices.get(), 0, VK_INDEX_TYPE_UINT32);
     for (std::size_t p = 0; p < partCount; ++p) {
         vkCmdSetScissor(commands, 0, 1, &parts[p].scissor);
-        vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS,
-                          scenePipeline(*parts[p].config, false));
-        recordDraws(commands, 0, opaqueDrawCount_);
+        recordDraws(commands, *parts[p].config, false, 0, opaqueDrawCount_);
         if (opaqueDrawCount_ < drawOrder_.size()) {
-            vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS,
-                              scenePipeline(*parts[p].config, true));
-            recordDraws(commands, opaqueDrawCount_, drawOrder_.size());
+            recordDraws(commands, *parts[p].config, true, opaqueDrawCount_, drawOrder_.size());
         }
     }
     const VkRect2D fullScissor{{0, 0}, hdr_.extent};

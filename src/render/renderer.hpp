@@ -98,19 +98,21 @@ class Renderer {
     };
     // The last members: the sample count, and blended (alpha BLEND materials) or not. The
     // cull mode is dynamic state (double-sided materials), so it needs no key.
+    // Model, view, terms (with multiscatter), samples, blended, texture slots, environment.
     using PipelineKey = std::tuple<ShadingModel, View, Ndf, Masking, DiffuseTerm, bool,
-                                   VkSampleCountFlagBits, bool>;
+                                   VkSampleCountFlagBits, bool, std::uint32_t, bool>;
 
     void sortDraws(const glm::vec3& camera);
     void chooseCullModes(const FrameInput& input);
-    void recordDraws(VkCommandBuffer commands, std::size_t begin, std::size_t end) const;
+    void recordDraws(VkCommandBuffer commands, const ShadingConfig& config, bool blended,
+                     std::size_t begin, std::size_t end);
     SceneSetResources sceneResources(const FrameSlot& slot) const;
     void createLayouts();
     void createFrameSlots();
     void ensureTargets(VkExtent2D extent);
     void createLightMarkerPipeline();
     void createSkyboxPipeline();
-    VkPipeline scenePipeline(const ShadingConfig& config, bool blended);
+    VkPipeline scenePipeline(const ShadingConfig& config, bool blended, std::uint32_t textureSlots);
     shaders::ShaderId sceneFragmentShader(ShadingModel model) const;
     void createOutputPipeline();
     void retire(vk::Unique<VkPipeline> pipeline);
@@ -148,6 +150,8 @@ class Renderer {
     vk::Unique<VkPipeline> lightMarkerPipeline_;
     vk::Unique<VkPipeline> skyboxPipeline_;
     std::map<PipelineKey, vk::Unique<VkPipeline>> scenePipelines_;
+    // Whether this frame is lit by an environment (set by record(); selects the pipelines).
+    bool environmentLit_ = false;
     // Pipelines replaced by replaceShaders(), kept while a frame in flight may use them.
     struct RetiredPipeline {
         vk::Unique<VkPipeline> pipeline;
