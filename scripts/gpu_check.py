@@ -14,6 +14,9 @@ parser.add_argument("--out", default=os.path.join(os.path.dirname(os.path.dirnam
     os.path.abspath(__file__))), "out", "gpu-check"))
 parser.add_argument("--quick", action="store_true", help="a few benchmarks only (smoke test)")
 parser.add_argument("--skip-tests", action="store_true")
+parser.add_argument("--goals", action="store_true",
+                    help="only the performance goals (docs/PERFORMANCE.md, Goals), each measured "
+                         "against its target")
 options = parser.parse_args()
 os.makedirs(options.out, exist_ok=True)
 work = tempfile.mkdtemp(prefix="shadelab-gpu-check-")
@@ -49,6 +52,46 @@ def device_type():
 
 
 gpu = device_type() in ("discrete GPU", "integrated GPU", "virtual GPU")
+
+
+def bench_median(name, *args):
+    """GPU frame ms (median) of one bench run, or None where it failed."""
+    path = os.path.join(options.out, name + ".json")
+    result = subprocess.run([options.binary, "bench", *args, "--json", path], env=env,
+                            capture_output=True, text=True)
+    if result.returncode != 0:
+        log("FAILED %s: %s" % (name, result.stderr.strip().splitlines()[-1:]))
+        return None
+    with open(path) as f:
+        report = json.load(f)
+    return report["gpu_ms"]["frame"]["median"] if report["gpu_ms"] else None
+
+
+# ---- Goals: each configuration of docs/PERFORMANCE.md's goal table against its target ----
+if options.goals:
+    frames = ["--frames", "200", "--warmup", "30"] if gpu else ["--frames", "60", "--warmup", "10"]
+    results = []
+    if gpu:
+        hd = ["--size", "1920x1080", "--shading", "pbr"] + frames
+        eight = bench_median("goal-8-lights", *hd, "--lights", "8")
+        many = bench_median("goal-1024-lights", *hd, "--lights", "1024")
+        msaa = bench_median("goal-8-lights-msaa4", *hd, "--lights", "8", "--msaa", "4")
+        results += [("1920x1080, PBR, 8 lights: <= 0.6 ms", eight, eight is not None and eight <= 0.6),
+                    ("1920x1080, PBR, 1024 lights: <= 10 ms", many, many is not None and many <= 10),
+                    ("4x MSAA costs <= 25%% (8 lights): %s" % (
+                        "%.2fx" % (msaa / eight) if msaa and eight else "-"), msaa,
+                     msaa is not None and eight is not None and msaa <= 1.25 * eight)]
+    else:
+        hd = ["--size", "1280x720", "--shading", "pbr", "--lights", "1"] + frames
+        # The goal is a ratio against an older build: run both alternately (see Goals).
+        auto = bench_median("goal-lavapipe-720p", *hd)
+        off = bench_median("goal-lavapipe-720p-no-culling", *hd, "--backface-culling", "off")
+        results += [("1280x720, PBR, 1 light (ms; compare with the older build)", auto, None),
+                    ("the same without back-face culling", off, None)]
+    for goal, measured, met in results:
+        log("%-60s %10s  %s" % (goal, "-" if measured is None else "%.3f ms" % measured,
+                                "" if met is None else ("met" if met else "NOT met")))
+    sys.exit(0)
 city_dir = os.path.join(work, "city")
 subprocess.run([options.binary, "generate-city", city_dir, "--triangles", "1000000", "--materials",
                 "128"], check=True, stdout=subprocess.DEVNULL)

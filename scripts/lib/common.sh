@@ -13,7 +13,7 @@ SHADELAB_PACKAGES=(
     libmeshoptimizer-dev libcli11-dev libgtest-dev libtinygltf-dev nlohmann-json3-dev libtinyexr-dev
     xvfb xauth xdotool x11-utils
     clang clang-format clang-tidy libclang-rt-14-dev
-    python3
+    python3 ccache
 )
 
 shadelab_missing_packages() {
@@ -48,6 +48,14 @@ shadelab_install_packages() {
 shadelab_build() {
     local preset="$1"
     cd "$SHADELAB_ROOT"
+    # ccache, where installed, lets a second copy of the tree (the package test builds the
+    # unpacked archive from scratch) reuse this build's objects: paths under the root are
+    # hashed relative to it, so the same sources in another folder hit the cache. Read by
+    # CMake when a folder is first configured.
+    if command -v ccache >/dev/null; then
+        export CCACHE_BASEDIR="$SHADELAB_ROOT"
+        export CMAKE_C_COMPILER_LAUNCHER=ccache CMAKE_CXX_COMPILER_LAUNCHER=ccache
+    fi
     if [[ ! -f "build/$preset/build.ninja" ]]; then
         cmake --preset "$preset" >/dev/null
     fi
