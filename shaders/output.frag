@@ -9,6 +9,7 @@
 
 layout(set = 0, binding = SL_BINDING_HDR_IMAGE) uniform sampler2D hdrImage;
 layout(constant_id = SL_SPEC_ENCODE_SRGB) const uint kEncodeSrgb = 0u;
+layout(constant_id = SL_SPEC_TONE_MAPPER) const uint kToneMapper = SL_TONEMAP_CLAMP;
 layout(push_constant) uniform OutputBlock {
     OutputConstants constants;
 };
@@ -51,7 +52,7 @@ vec3 pbrNeutral(vec3 color) {
 }
 
 vec3 toneMap(vec3 x) {
-    switch (constants.toneMapper) {
+    switch (kToneMapper) {
         case SL_TONEMAP_REINHARD:
             return x / (1.0 + x);
         case SL_TONEMAP_ACES:

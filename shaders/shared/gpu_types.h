@@ -67,6 +67,9 @@ using mat4 = glm::mat4;
 // reason: CPU devices would evaluate its lookups for every fragment, lit or not).
 #define SL_SPEC_ENVIRONMENT 7
 #define SL_SPEC_ENCODE_SRGB 0  // output pass: 1 when the target format is UNORM, not SRGB
+// Output pass: the tone mapper (SL_TONEMAP_*), one pipeline each, so that CPU devices do not
+// evaluate all of them for every pixel.
+#define SL_SPEC_TONE_MAPPER 1
 
 // Their values (SL_VIEW_*, SL_NDF_*, SL_MASKING_*, SL_DIFFUSE_*) are generated from the
 // shading registry (src/shading/registry.cpp) into shaders/generated/shading_vocabulary.glsl.

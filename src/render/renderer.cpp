@@ -14,6 +14,7 @@
 #include "render/msaa.hpp"
 #include "render/vertex_layout.hpp"
 #include "scene/scene.hpp"
+#include "shading/tone_mapping.hpp"
 #include "shared/gpu_types.h"
 #include "vk/barriers.hpp"
 #include "vk/check.hpp"
@@ -102,20 +103,23 @@ Renderer::Renderer(const vk::Context& context, const Scene& scene, VkFormat outp
         materialSets_ = createMaterialSets(context_, materialSetLayout_, scene_);
     }
 
-    createOutputPipeline();
+    createOutputPipelines();
     createLightMarkerPipeline();
     createSkyboxPipeline();
 }
 
-void Renderer::createOutputPipeline() {
+void Renderer::createOutputPipelines() {
     vk::GraphicsPipelineDesc output;
     output.layout = outputPipelineLayout_;
     output.vertexShader = modules_[shaders::shaderId("fullscreen.vert").index];
     output.fragmentShader = modules_[shaders::shaderId("output.frag").index];
-    output.fragmentConstants = {vk::isSrgb(outputFormat_) ? 0u : 1u};
     output.colorFormat = outputFormat_;
-    outputPipeline_ =
-        vk::createGraphicsPipeline(context_, pipelineCache_, output, "output pass pipeline");
+    for (std::uint32_t mapper = 0; mapper < outputPipelines_.size(); ++mapper) {
+        output.fragmentConstants = {vk::isSrgb(outputFormat_) ? 0u : 1u, mapper};
+        outputPipelines_[mapper] = vk::createGraphicsPipeline(
+            context_, pipelineCache_, output,
+            "output pass pipeline (" + std::string(nameOf(toneMapperNames(), mapper)) + ")");
+    }
 }
 
 void Renderer::createLightMarkerPipeline() {
@@ -378,8 +382,10 @@ void Renderer::replaceShaders(
         affected |= id.info().pipelines;
     }
     if (affected & shaders::kOutputPipeline) {
-        retire(std::move(outputPipeline_));
-        createOutputPipeline();
+        for (vk::Unique<VkPipeline>& pipeline : outputPipelines_) {
+            retire(std::move(pipeline));
+        }
+        createOutputPipelines();
     }
     if (affected & shaders::kLightMarkerPipeline) {
         retire(std::move(lightMarkerPipeline_));
@@ -699,7 +705,8 @@ void Renderer::recordOutputPass(VkCommandBuffer commands, const OutputTarget& ta
     const VkRect2D scissor{{0, 0}, target.extent};
     vkCmdSetViewport(commands, 0, 1, &viewport);
     vkCmdSetScissor(commands, 0, 1, &scissor);
-    vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, outputPipeline_);
+    vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS,
+                      outputPipelines_.at(std::uint32_t(display.toneMapper)));
     vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, outputPipelineLayout_, 0, 1,
                             &outputSet_, 0, nullptr);
     const gpu::OutputConstants constants{dividerColumn, std::uint32_t(display.toneMapper),

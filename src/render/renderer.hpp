@@ -114,7 +114,7 @@ class Renderer {
     void createSkyboxPipeline();
     VkPipeline scenePipeline(const ShadingConfig& config, bool blended, std::uint32_t textureSlots);
     shaders::ShaderId sceneFragmentShader(ShadingModel model) const;
-    void createOutputPipeline();
+    void createOutputPipelines();
     void retire(vk::Unique<VkPipeline> pipeline);
     void releaseRetired(std::uint32_t slot);
     void writeFrameData(FrameSlot& slot, const FrameInput& input) const;
@@ -146,7 +146,7 @@ class Renderer {
     vk::Unique<VkSampler> hdrSampler_;
     // By kShaderModules row; null for the compute rows (EnvironmentResources has those).
     std::array<vk::Unique<VkShaderModule>, shaders::kShaderModuleCount> modules_;
-    vk::Unique<VkPipeline> outputPipeline_;
+    std::array<vk::Unique<VkPipeline>, 4> outputPipelines_;  // per ToneMapper (SL_TONEMAP_*)
     vk::Unique<VkPipeline> lightMarkerPipeline_;
     vk::Unique<VkPipeline> skyboxPipeline_;
     std::map<PipelineKey, vk::Unique<VkPipeline>> scenePipelines_;
