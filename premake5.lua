@@ -321,6 +321,16 @@ test_program("shadelab_unit_tests", { "tests/unit/*.cpp" })
 test_program("shadelab_gpu_tests", { "tests/gpu/*.cpp" })
 test_program("shadelab_robustness_tests", { "tests/robustness/*.cpp", "tests/fuzz/obj_fuzz_case.cpp",
                                             "tests/fuzz/mesh_cache_fuzz_case.cpp",
-                                            "tests/fuzz/gltf_fuzz_case.cpp" })
+                                            "tests/fuzz/gltf_fuzz_case.cpp",
+                                            "tests/fuzz/environment_fuzz_case.cpp" })
     includedirs { "tests/fuzz" }
     defines { 'SHADELAB_FUZZ_CORPUS_DIR="' .. root .. '/tests/fuzz/corpus"' }
+
+-- The README's split-sum error picture (scripts/make-docs runs the CMake build's copy).
+project "shadelab_split_sum_error_map"
+    kind "ConsoleApp"
+    location "build/premake"
+    files { "tests/tools/split_sum_error_map.cpp" }
+    test_support_defines()
+    links { "shadelab_test_support", "gtest" }
+    link_shadelab_core()
