@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "shading/multiscatter.hpp"
 #include "util/errors.hpp"
 #include "vk/check.hpp"
 #include "vk/commands.hpp"
@@ -26,6 +27,8 @@ static_assert((kEnvironmentWidth >> (kEnvironmentLevels - 1)) == 1);
 static_assert(SL_NDF_COUNT == std::uint32_t(Ndf::Gtr1) + 1);
 static_assert(SL_MASKING_COUNT == std::uint32_t(Masking::SchlickGgx) + 1);
 static_assert(SL_DIFFUSE_COUNT == std::uint32_t(DiffuseTerm::Burley) + 1);
+// The CPU reference of multiple scattering interpolates the same table nodes.
+static_assert(SL_ALBEDO_LUT_SIZE == reference::kAlbedoTableSize);
 constexpr std::uint32_t kIrradianceSourceLevel = 3;  // 128 x 64 texels, summed exactly
 constexpr std::uint32_t kPrefilterSamples = 512;
 constexpr std::uint32_t kTableSamples = 2048;

@@ -12,13 +12,12 @@
 #include "shading/albedo.hpp"
 #include "shading/quadrature.hpp"
 #include "shading/terms.hpp"
-#include "shared/gpu_types.h"
 
 namespace shadelab::reference {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-constexpr int kNodes = SL_ALBEDO_LUT_SIZE;
+constexpr int kNodes = kAlbedoTableSize;
 
 // The renderer's roughness: shaders/brdf.glsl clamps a at 1e-3.
 double shaderRoughness(double shininess) {

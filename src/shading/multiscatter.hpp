@@ -16,6 +16,10 @@
 // differ only by the tables' Monte Carlo noise.
 namespace shadelab::reference {
 
+// N: the renderer's table size SL_ALBEDO_LUT_SIZE (the CPU reference does not include the
+// shaders' header; src/render/environment_resources.cpp checks the two agree).
+inline constexpr int kAlbedoTableSize = 64;
+
 // E(mu) at roughness a for the NDF and masking of `terms`, interpolated from exact nodes.
 double singleScatterAlbedo(const PbrTerms& terms, double mu, double a);
 // E_avg at roughness a, interpolated between rows (each row's E_avg integrated exactly).

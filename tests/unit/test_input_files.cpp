@@ -189,7 +189,7 @@ TEST_P(InputFiles, RefusedAsAnImage) {
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryKind, InputFiles, ::testing::ValuesIn(kCases),
-                         [](const auto& info) { return std::string(info.param.name); });
+                         [](const auto& testCase) { return std::string(testCase.param.name); });
 
 TEST(InputFiles, RegularFilesAreReadWhole) {
     ShortFolder folder;

@@ -10,7 +10,6 @@
 #include "shading/albedo.hpp"
 #include "shading/brdf.hpp"
 #include "shading/multiscatter.hpp"
-#include "shared/gpu_types.h"
 
 namespace shadelab::reference {
 namespace {
@@ -34,7 +33,7 @@ TEST(ReferenceMultiscatter, GgxWithSmithAtRoughnessOneHasItsClosedFormAlbedo) {
 }
 
 TEST(ReferenceMultiscatter, TablesHoldTheExactAlbedoAtTheirNodes) {
-    const int n = SL_ALBEDO_LUT_SIZE - 1;
+    const int n = kAlbedoTableSize - 1;
     PbrTerms single = kGgxSmith;
     single.multiscatter = false;
     for (const int j : {20, 40}) {
