@@ -16,20 +16,27 @@ def copy_shaders(folder):
     return target
 
 
+def save(path, text):
+    """Writes `text` to `path` as editors save: a new file renamed over the old one, so a
+    watcher polling the file never reads it half written."""
+    temporary = path + ".saving"
+    with open(temporary, "w") as f:
+        f.write(text)
+    os.replace(temporary, path)
+
+
 def edit(path, old, new):
     with open(path) as f:
         text = f.read()
     assert old in text, f"{old!r} not in {path}"
-    with open(path, "w") as f:
-        f.write(text.replace(old, new, 1))
+    save(path, text.replace(old, new, 1))
 
 
 def insert_line(path, number, line):
     with open(path) as f:
         lines = f.readlines()
     lines.insert(number - 1, line + "\n")
-    with open(path, "w") as f:
-        f.writelines(lines)
+    save(path, "".join(lines))
 
 
 class ShaderDir(common.TempDirTestCase):

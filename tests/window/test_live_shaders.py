@@ -7,7 +7,7 @@ import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "e2e"))
 import common  # noqa: E402
-from test_shader_dir import FINAL_OUTPUT, MAGENTA, copy_shaders, edit  # noqa: E402
+from test_shader_dir import FINAL_OUTPUT, MAGENTA, copy_shaders, edit, save  # noqa: E402
 from test_viewer import Viewer, VirtualDisplay  # noqa: E402
 
 # The viewer polls the sources every 200 ms; a lavapipe frame of this size takes far less
@@ -77,8 +77,7 @@ class LiveShaders(common.TempDirTestCase):
             self.assertGreater(sum(row.count(MAGENTA) for row in edited), 400 * 300 // 8)
 
             # A syntax error: reported with file and line, the image stays as it was.
-            with open(pbr, "w") as f:
-                f.write(original.replace(FINAL_OUTPUT, "outColor = vec4(undeclaredColour, 1.0);", 1))
+            save(pbr, original.replace(FINAL_OUTPUT, "outColor = vec4(undeclaredColour, 1.0);", 1))
             error_line = original[:original.index(FINAL_OUTPUT)].count("\n") + 1
             located = "^shadelab: " + re.escape(pbr) + f":{error_line}: error: "
             wait_for_count(located, viewer.stderr, 1)
@@ -90,8 +89,7 @@ class LiveShaders(common.TempDirTestCase):
             self.assertEqual(count(reloaded, viewer.stdout), 1)
 
             # Fixed: the original shader, and the original image, are back.
-            with open(pbr, "w") as f:
-                f.write(original)
+            save(pbr, original)
             wait_for_count(reloaded, viewer.stdout, 2)
             self.assertEqual(screenshot(), before)
 
