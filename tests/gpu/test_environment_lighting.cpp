@@ -35,17 +35,6 @@ struct Pixel {
     bool sphere = false;
 };
 
-Material whiteMaterial(const char* name, float metalness, float shininess) {
-    Material m;
-    m.name = name;
-    m.diffuse = glm::vec3(1.0f);
-    m.specular = glm::vec3(1.0f);
-    m.emissive = glm::vec3(0.0f);
-    m.metalness = metalness;
-    m.shininess = shininess;
-    return m;
-}
-
 class EnvironmentLighting : public GpuTest {
   protected:
     // Sphere: white metal (M = 1, c_mat = 1); plane: white dielectric.

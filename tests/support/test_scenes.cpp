@@ -8,6 +8,17 @@
 
 namespace shadelab::testing {
 
+Material whiteMaterial(const char* name, float metalness, float shininess) {
+    Material m;
+    m.name = name;
+    m.diffuse = glm::vec3(1.0f);
+    m.specular = glm::vec3(1.0f);
+    m.emissive = glm::vec3(0.0f);
+    m.metalness = metalness;
+    m.shininess = shininess;
+    return m;
+}
+
 Scene makeSphereAndPlane(const SphereAndPlane& shape, const Material& sphereMaterial,
                          const Material& planeMaterial) {
     Scene scene;

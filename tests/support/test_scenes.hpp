@@ -21,6 +21,10 @@ struct SphereAndPlane {
     int rings = 48;
 };
 
+// A white material (c_diff = c_spec = 1, no emission) of the given metalness and shininess:
+// under a uniform environment of radiance 1 it shows its directional albedo.
+Material whiteMaterial(const char* name, float metalness, float shininess);
+
 // Sphere triangles use material 0, plane triangles material 1 (if `planeMaterial` is given
 // the plane gets it, else the sphere's).
 Scene makeSphereAndPlane(const SphereAndPlane& shape, const Material& sphereMaterial,

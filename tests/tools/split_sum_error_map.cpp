@@ -31,17 +31,6 @@ constexpr std::uint32_t kWidth = 96;
 constexpr std::uint32_t kHeight = 72;
 constexpr float kRotation = 30.0f;
 
-Material whiteMaterial(const char* name, float metalness, float shininess) {
-    Material m;
-    m.name = name;
-    m.diffuse = glm::vec3(1.0f);
-    m.specular = glm::vec3(1.0f);
-    m.emissive = glm::vec3(0.0f);
-    m.metalness = metalness;
-    m.shininess = shininess;
-    return m;
-}
-
 int run(const std::filesystem::path& out, float shininess) {
     keepDriverLoaded();
     auto log = std::make_shared<vk::ValidationLog>();

@@ -64,6 +64,16 @@ inline bool isFinite(const glm::dvec3& c) {
 }
 
 // Largest component-wise |a - b|.
+// c_diff = c_spec = c_mat = 1: a white metal (metalness 1, F0 = 1) or dielectric.
+inline MaterialParams whiteMaterial(double metalness, double shininess) {
+    MaterialParams m;
+    m.diffuse = glm::dvec3(1.0);
+    m.specular = glm::dvec3(1.0);
+    m.metalness = metalness;
+    m.shininess = shininess;
+    return m;
+}
+
 inline double maxAbsDifference(const glm::dvec3& a, const glm::dvec3& b) {
     const glm::dvec3 d = glm::abs(a - b);
     return std::max(d.x, std::max(d.y, d.z));

@@ -21,6 +21,7 @@ namespace {
 
 using test_support::allPbrTerms;
 using test_support::describe;
+using test_support::whiteMaterial;
 
 constexpr double kPi = std::numbers::pi;
 
@@ -62,15 +63,6 @@ TEST(ReferenceQuadrature, CompositeRulesCoverTheirInterval) {
         sum += split.weights[i] * std::abs(split.nodes[i] - 0.7);
     }
     EXPECT_NEAR(sum, 0.5 * 0.7 * 0.7 + 0.5 * 1.3 * 1.3, 1e-14);
-}
-
-MaterialParams whiteMaterial(double metalness, double shininess) {
-    MaterialParams m;
-    m.diffuse = glm::dvec3(1.0);
-    m.specular = glm::dvec3(1.0);
-    m.metalness = metalness;
-    m.shininess = shininess;
-    return m;
 }
 
 TEST(ReferenceAlbedo, LambertLobeReflectsItsColour) {

@@ -18,12 +18,7 @@ constexpr double kPi = std::numbers::pi;
 constexpr PbrTerms kGgxSmith{Ndf::Ggx, Masking::SmithGgx, DiffuseTerm::Lambert, true};
 
 MaterialParams whiteMetal(double shininess) {
-    MaterialParams m;
-    m.diffuse = glm::dvec3(1.0);
-    m.specular = glm::dvec3(1.0);
-    m.metalness = 1.0;
-    m.shininess = shininess;
-    return m;
+    return test_support::whiteMaterial(1.0, shininess);
 }
 
 TEST(ReferenceMultiscatter, GgxWithSmithAtRoughnessOneHasItsClosedFormAlbedo) {
