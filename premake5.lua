@@ -164,14 +164,19 @@ end
 -- the C++ that embeds their SPIR-V in table order, as shadelab_write_embedded_shader_list writes
 -- it. A variant row's SPIR-V is FILE.DEFINE.spv.inc.
 local shader_files = {}
-local shader_variants = {}  -- { file = "shaders/FILE", define = "NAME" } per variant row
+local shader_variants = {}  -- { file = "shaders/FILE", define = "NAME", stage = glslc flag } per variant row
 local embedded_names = {}
 for row in io.lines(root .. "/shaders/shader_modules.hpp") do
     local file = row:match('^%s*ShaderModuleInfo{"([^"]+)", ShaderStage::')
     if file then
         local define = row:match(', "([%a_][%w_]*)"},')
+        -- A compute row of a file whose extension names another stage.
+        local stage = ""
+        if row:match("ShaderStage::Compute") and not file:match("%.comp$") then
+            stage = " -fshader-stage=compute"
+        end
         if define then
-            table.insert(shader_variants, { file = "shaders/" .. file, define = define })
+            table.insert(shader_variants, { file = "shaders/" .. file, define = define, stage = stage })
             table.insert(embedded_names, file .. "." .. define)
         else
             table.insert(shader_files, "shaders/" .. file)
@@ -220,7 +225,7 @@ project "generated"
     for _, variant in ipairs(shader_variants) do
         filter("files:" .. variant.file)
             buildcommands {
-                'glslc --target-env=vulkan1.3 -Werror -O -mfmt=c -D' .. variant.define .. ' -I "'
+                'glslc --target-env=vulkan1.3 -Werror -O -mfmt=c -D' .. variant.define .. variant.stage .. ' -I "'
                     .. root .. '/shaders"'
                     .. ' -o "' .. generated .. '/%{file.name}.' .. variant.define .. '.spv.inc" "%{!file.abspath}"',
             }

@@ -10,6 +10,10 @@ function(shadelab_compile_shaders out_var)
         if(define)
             set(define_flag -D${define})
         endif()
+        # A compute row of a file whose extension names another stage.
+        if(row MATCHES ":compute$")
+            list(APPEND define_flag -fshader-stage=compute)
+        endif()
         add_custom_command(
             OUTPUT ${out}
             COMMAND ${GLSLC} --target-env=vulkan1.3 -Werror -O -mfmt=c ${define_flag}
@@ -25,7 +29,7 @@ function(shadelab_compile_shaders out_var)
     set(${out_var} ${outputs} PARENT_SCOPE)
 endfunction()
 
-# A row as shadelab_shader_table_files lists it, FILE or FILE:DEFINE, split into the file,
+# A row as shadelab_shader_table_files lists it, FILE or FILE:DEFINE (and :compute), split into the file,
 # the macro (empty if none) and the name of its SPIR-V: FILE, or FILE.DEFINE for a variant.
 function(shadelab_shader_row_parts row file_var define_var name_var)
     string(REPLACE ":" ";" parts "${row}")
@@ -44,7 +48,8 @@ endfunction()
 
 # The rows of the shader table (shaders/shader_modules.hpp), in table order, as FILE or
 # FILE:DEFINE: every line of the form `ShaderModuleInfo{"FILE", ShaderStage::...`, whose last
-# field may be a macro name `"DEFINE"}`. premake5.lua reads it the same way.
+# field may be a macro name `"DEFINE"}`. A compute row of a file that is not a .comp gets
+# :compute appended. premake5.lua reads it the same way.
 function(shadelab_shader_table_files out_var table)
     set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${table})
     file(STRINGS ${table} rows REGEX "^ *ShaderModuleInfo\\{\"[^\"]+\", ShaderStage::")
@@ -53,6 +58,9 @@ function(shadelab_shader_table_files out_var table)
         string(REGEX REPLACE "^ *ShaderModuleInfo\\{\"([^\"]+)\".*" "\\1" file "${row}")
         if(row MATCHES ", \"([A-Za-z_][A-Za-z0-9_]*)\"\\},")
             set(file "${file}:${CMAKE_MATCH_1}")
+        endif()
+        if(row MATCHES "ShaderStage::Compute" AND NOT file MATCHES "\\.comp")
+            set(file "${file}:compute")
         endif()
         list(APPEND files ${file})
     endforeach()

@@ -61,7 +61,8 @@ LightTerms evaluateLight(Surface s, MaterialInputs m, uint index) {
     return t;
 }
 
-void main() {
+// Called by the entry point of every path (fragment_common.glsl), with the fragment's inputs set.
+void shadeFragment() {
     Fragment f = fragmentInputs();
     if (writeInputView(f)) {
         return;

@@ -1,19 +1,103 @@
-// Fragment-stage inputs and the per-fragment vectors and material inputs every shading model
-// needs: texture maps applied, normal mapped, alpha tested (README, "Textures, normal maps and
-// alpha").
+// The per-fragment vectors and material inputs every shading model needs: texture maps
+// applied, normal mapped, alpha tested (README, "Textures, normal maps and alpha"), and the
+// entry point of a model's shader, which calls the model's shadeFragment().
+//
+// A model's .frag is compiled three ways from the one source (shaders/shader_modules.hpp):
+// - as the forward scene pass's fragment shader, its inputs interpolated by the rasteriser;
+// - with SL_DEFERRED, as the deferred path's compute shader (README, "Render paths"): the
+//   visibility pass stored which triangle covers each pixel, and main() below interpolates
+//   that triangle's vertices at the pixel centre (and at its neighbours, for derivatives)
+//   into the same inputs before calling shadeFragment(), then stores its outColor;
+// - with SL_DEFERRED_UNTEXTURED, that compute shader without texture lookups, for devices that
+//   cannot index the texture array per pixel (untextured scenes only).
+// A model writes its code once, against the inputs below, and every path runs it.
 #ifndef FRAGMENT_COMMON_GLSL
 #define FRAGMENT_COMMON_GLSL
+
+#ifdef SL_DEFERRED_UNTEXTURED
+#define SL_DEFERRED
+#define SL_NO_TEXTURES
+#endif
+#if defined(SL_DEFERRED) && !defined(SL_NO_TEXTURES)
+// Neighbouring pixels may show different materials: the texture index is not uniform.
+#extension GL_EXT_nonuniform_qualifier : require
+#endif
 
 #include "scene_interface.glsl"
 #include "brdf.glsl"
 
+#ifdef SL_DEFERRED
+layout(local_size_x = SL_DEFERRED_GROUP_SIZE, local_size_y = SL_DEFERRED_GROUP_SIZE) in;
+// What the visibility pass wrote, and the scene's geometry to interpolate.
+layout(set = SL_SET_DEFERRED, binding = SL_BINDING_VISIBILITY) uniform usampler2D visibility;
+layout(set = SL_SET_DEFERRED, binding = SL_BINDING_DEFERRED_OUTPUT) writeonly uniform image2D
+    hdrOutput;
+layout(set = SL_SET_DEFERRED, binding = SL_BINDING_VERTICES, std430) readonly buffer VertexBlock {
+    float vertexData[];
+};
+layout(set = SL_SET_DEFERRED, binding = SL_BINDING_INDICES, std430) readonly buffer IndexBlock {
+    uint indexData[];
+};
+layout(push_constant) uniform DeferredBlock {
+    DeferredConstants pass;
+};
+// The fragment stage's inputs and output, as variables main() sets and reads; with the
+// derivatives the fragment stage would compute (the differences to the next pixel right and
+// down).
+DrawConstants draw;
+vec3 inWorldPosition;
+vec3 inWorldNormal;
+vec2 inUv;
+vec4 inTangent;
+vec4 inColor;
+vec3 positionDx;
+vec3 positionDy;
+vec2 uvDx;
+vec2 uvDy;
+vec4 outColor;
+#else
 layout(location = 0) in vec3 inWorldPosition;
 layout(location = 1) in vec3 inWorldNormal;
 layout(location = 2) in vec2 inUv;
 layout(location = 3) in vec4 inTangent;
 layout(location = 4) in vec4 inColor;
 
+#ifdef SL_VISIBILITY_PASS
+vec4 outColor;  // (unused: the visibility pass writes an output of its own)
+#else
 layout(location = 0) out vec4 outColor;
+#endif
+#endif
+
+// Screen-space derivatives of the interpolated position and texture coordinate.
+vec3 positionDerivativeX() {
+#ifdef SL_DEFERRED
+    return positionDx;
+#else
+    return dFdx(inWorldPosition);
+#endif
+}
+vec3 positionDerivativeY() {
+#ifdef SL_DEFERRED
+    return positionDy;
+#else
+    return dFdy(inWorldPosition);
+#endif
+}
+vec2 uvDerivativeX() {
+#ifdef SL_DEFERRED
+    return uvDx;
+#else
+    return dFdx(inUv);
+#endif
+}
+vec2 uvDerivativeY() {
+#ifdef SL_DEFERRED
+    return uvDy;
+#else
+    return dFdy(inUv);
+#endif
+}
 
 // normalize() of a zero vector is NaN; degenerate inputs (a normal interpolated between
 // opposite vertex normals, a light exactly at the fragment) fall back to `fallback`.
@@ -49,7 +133,11 @@ struct Fragment {
 };
 
 bool hasMap(uint slot, GpuMaterial m) {
+#ifdef SL_NO_TEXTURES
+    return false;
+#else
     return (kTextureSlots & (1u << slot)) != 0u && m.slots[slot].info.x != SL_NO_TEXTURE;
+#endif
 }
 
 // The slot's texture coordinate: offset + R S uv, as rows of an affine map.
@@ -57,11 +145,20 @@ vec2 slotUv(GpuTextureSlot slot) {
     return vec2(dot(slot.u.xy, inUv) + slot.u.z, dot(slot.v.xy, inUv) + slot.v.z);
 }
 
+#ifdef SL_DEFERRED
+// The derivative of slotUv() along a screen axis, from that of uv (the map is affine).
+vec2 slotUvDerivative(GpuTextureSlot slot, vec2 duv) {
+    return vec2(dot(slot.u.xy, duv), dot(slot.v.xy, duv));
+}
+#endif
+
 // The texture of slot `slot` (array element `index`) at `uv`. Without dynamic indexing of
 // sampler arrays, the material's own set holds it at element `slot`, selected by a switch
 // over constants; `slot` is a constant at every call, so the compiler keeps one case.
 vec4 textureAt(uint slot, uint index, vec2 uv) {
-#ifdef SL_CONSTANT_TEXTURE_INDICES
+#if defined(SL_NO_TEXTURES)
+    return vec4(0.0);
+#elif defined(SL_CONSTANT_TEXTURE_INDICES)
 #define SL_SLOT_CASE(i) \
     case i:             \
         return texture(slotTextures[i], uv);
@@ -82,7 +179,14 @@ vec4 sampleSlot(uint slot, GpuMaterial m, vec4 absent) {
         return absent;
     }
     GpuTextureSlot t = m.slots[slot];
+#if defined(SL_DEFERRED) && !defined(SL_NO_TEXTURES)
+    // No implicit derivatives in a compute shader: the level of detail comes from the
+    // interpolated ones, as the fragment stage's would.
+    return textureGrad(textures[nonuniformEXT(t.info.x)], slotUv(t),
+                       slotUvDerivative(t, uvDx), slotUvDerivative(t, uvDy));
+#else
     return textureAt(slot, t.info.x, slotUv(t));
+#endif
 }
 
 float channel(vec4 texel, uint slot, GpuMaterial m) {
@@ -109,8 +213,8 @@ void tangentFrame(vec3 n, vec3 dpdx, vec3 dpdy, out vec3 t, out vec3 b) {
     // grad u = (dpyPerp du/dx + dpxPerp du/dy) / det with det = dpdx . dpyPerp, whose sign
     // depends on how the screen axes lie against n (the framebuffer's y runs down); only
     // the sign is needed before normalising.
-    vec2 duvdx = dFdx(inUv);
-    vec2 duvdy = dFdy(inUv);
+    vec2 duvdx = uvDerivativeX();
+    vec2 duvdy = uvDerivativeY();
     vec3 dpyPerp = cross(dpdy, n);
     vec3 dpxPerp = cross(n, dpdx);
     float orientation = dot(dpdx, dpyPerp) < 0.0 ? -1.0 : 1.0;
@@ -130,8 +234,8 @@ Fragment fragmentInputs() {
     vec4 normalTexel = sampleSlot(SL_SLOT_NORMAL, m, vec4(0.5, 0.5, 1.0, 1.0));
     vec4 occlusionTexel = sampleSlot(SL_SLOT_OCCLUSION, m, vec4(1.0));
     vec4 opacityTexel = sampleSlot(SL_SLOT_OPACITY, m, vec4(1.0));
-    vec3 dpdx = dFdx(inWorldPosition);
-    vec3 dpdy = dFdy(inWorldPosition);
+    vec3 dpdx = positionDerivativeX();
+    vec3 dpdy = positionDerivativeY();
 
     Fragment f;
     f.surface.position = inWorldPosition;
@@ -178,9 +282,12 @@ Fragment fragmentInputs() {
                 channel(opacityTexel, SL_SLOT_OPACITY, m);
     f.material = mat;
 
+#ifndef SL_DEFERRED
+    // (The deferred path's visibility pass ran this test: what it stored passed it.)
     if (m.alphaMode == SL_ALPHA_MASK && mat.alpha < m.alphaCutoff) {
         discard;
     }
+#endif
     return f;
 }
 
@@ -255,5 +362,110 @@ bool writeInputView(Fragment f) {
     }
     return false;
 }
+
+// The model's shading of this fragment, which writes outColor (the model's .frag defines it).
+void shadeFragment();
+
+#if defined(SL_DEFERRED)
+#include "environment.glsl"
+
+// The weights b (summing to 1) of triangle (p0, p1, p2) at the pixel whose normalized device
+// coordinates are `ndc`: the perspective-correct weights the rasteriser interpolates with.
+// Clip coordinates are linear in b, so sum b_i (x_i, y_i, w_i) = t (ndc, 1) for some t:
+// b is proportional to M^-1 (ndc, 1), M's columns the vertices' clip x, y, w. This holds for
+// vertices behind the camera too (homogeneous rasterisation), where dividing by w would not.
+vec3 pixelBarycentrics(mat3 inverseClip, vec2 ndc) {
+    vec3 b = inverseClip * vec3(ndc, 1.0);
+    return b / (b.x + b.y + b.z);
+}
+
+// A framebuffer point's normalized device coordinates. The scene pass flips Y with a negative
+// viewport height: framebuffer row 0 is NDC y = 1.
+vec2 framebufferNdc(vec2 framebufferPoint) {
+    return vec2(framebufferPoint.x * frame.viewport.z * 2.0 - 1.0,
+                1.0 - framebufferPoint.y * frame.viewport.w * 2.0);
+}
+
+vec3 vertexVec3(uint vertex, uint offset) {
+    uint base = vertex * SL_VERTEX_FLOATS + offset;
+    return vec3(vertexData[base], vertexData[base + 1u], vertexData[base + 2u]);
+}
+vec4 vertexVec4(uint vertex, uint offset) {
+    uint base = vertex * SL_VERTEX_FLOATS + offset;
+    return vec4(vertexData[base], vertexData[base + 1u], vertexData[base + 2u],
+                vertexData[base + 3u]);
+}
+vec2 vertexVec2(uint vertex, uint offset) {
+    uint base = vertex * SL_VERTEX_FLOATS + offset;
+    return vec2(vertexData[base], vertexData[base + 1u]);
+}
+
+// Sets the fragment inputs of triangle `triangle` at framebuffer pixel `pixel`.
+void interpolateTriangle(uint triangle, ivec2 pixel) {
+    uint i0 = indexData[3u * triangle];
+    uint i1 = indexData[3u * triangle + 1u];
+    uint i2 = indexData[3u * triangle + 2u];
+    vec3 p0 = vertexVec3(i0, SL_VERTEX_POSITION);
+    vec3 p1 = vertexVec3(i1, SL_VERTEX_POSITION);
+    vec3 p2 = vertexVec3(i2, SL_VERTEX_POSITION);
+    vec4 c0 = frame.viewProjection * vec4(p0, 1.0);
+    vec4 c1 = frame.viewProjection * vec4(p1, 1.0);
+    vec4 c2 = frame.viewProjection * vec4(p2, 1.0);
+    // Not singular: the rasteriser drew the triangle, so it is not seen edge-on.
+    mat3 inverseClip = inverse(mat3(c0.xyw, c1.xyw, c2.xyw));
+    vec2 centre = vec2(pixel) + 0.5;
+    vec3 b = pixelBarycentrics(inverseClip, framebufferNdc(centre));
+    // The derivatives as the fragment stage's fine ones: the differences to the neighbours.
+    vec3 bx = pixelBarycentrics(inverseClip, framebufferNdc(centre + vec2(1.0, 0.0))) - b;
+    vec3 by = pixelBarycentrics(inverseClip, framebufferNdc(centre + vec2(0.0, 1.0))) - b;
+
+    inWorldPosition = b.x * p0 + b.y * p1 + b.z * p2;
+    positionDx = bx.x * p0 + bx.y * p1 + bx.z * p2;
+    positionDy = by.x * p0 + by.y * p1 + by.z * p2;
+    inWorldNormal = b.x * vertexVec3(i0, SL_VERTEX_NORMAL) + b.y * vertexVec3(i1, SL_VERTEX_NORMAL) +
+                    b.z * vertexVec3(i2, SL_VERTEX_NORMAL);
+    vec2 uv0 = vertexVec2(i0, SL_VERTEX_UV);
+    vec2 uv1 = vertexVec2(i1, SL_VERTEX_UV);
+    vec2 uv2 = vertexVec2(i2, SL_VERTEX_UV);
+    inUv = b.x * uv0 + b.y * uv1 + b.z * uv2;
+    uvDx = bx.x * uv0 + bx.y * uv1 + bx.z * uv2;
+    uvDy = by.x * uv0 + by.y * uv1 + by.z * uv2;
+    inTangent = b.x * vertexVec4(i0, SL_VERTEX_TANGENT) + b.y * vertexVec4(i1, SL_VERTEX_TANGENT) +
+                b.z * vertexVec4(i2, SL_VERTEX_TANGENT);
+    inColor = b.x * vertexVec4(i0, SL_VERTEX_COLOR) + b.y * vertexVec4(i1, SL_VERTEX_COLOR) +
+              b.z * vertexVec4(i2, SL_VERTEX_COLOR);
+}
+
+void main() {
+    uvec2 local = gl_GlobalInvocationID.xy;
+    if (any(greaterThanEqual(local, pass.rect.zw))) {
+        return;
+    }
+    ivec2 pixel = ivec2(pass.rect.xy + local);
+    uvec2 id = texelFetch(visibility, pixel, 0).xy;
+    if (id.x == 0u) {
+        // As the forward path's clear and skybox: alpha 0 marks pixels without geometry.
+        vec4 background = vec4(pass.background.rgb, 0.0);
+        if (pass.skybox != 0u) {
+            // The direction skybox.frag computes.
+            vec2 ndc = framebufferNdc(vec2(pixel) + 0.5);
+            vec4 point = frame.inverseViewProjection * vec4(ndc, 0.5, 1.0);
+            vec3 direction = normalize(point.xyz / point.w - frame.cameraPosition.xyz);
+            background = vec4(environmentRadiance(direction), 0.0);
+        }
+        imageStore(hdrOutput, pixel, background);
+        return;
+    }
+    draw.materialIndex = id.x - 1u;
+    draw.firstTriangle = 0u;
+    interpolateTriangle(id.y, pixel);
+    shadeFragment();
+    imageStore(hdrOutput, pixel, outColor);
+}
+#elif !defined(SL_VISIBILITY_PASS)
+void main() {
+    shadeFragment();
+}
+#endif
 
 #endif

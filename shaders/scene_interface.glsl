@@ -30,9 +30,12 @@ layout(constant_id = SL_SPEC_TEXTURE_CAPACITY) const uint kTextureCapacity = 1u;
 layout(set = 0, binding = SL_BINDING_TEXTURES) uniform sampler2D textures[kTextureCapacity];
 #endif
 
+#ifndef SL_DEFERRED
+// (The deferred pass has push constants of its own and sets `draw` per pixel.)
 layout(push_constant) uniform DrawBlock {
     DrawConstants draw;
 };
+#endif
 
 layout(constant_id = SL_SPEC_VIEW) const uint kView = SL_VIEW_FINAL;
 // The texture slots the pipeline's materials use (SL_SPEC_TEXTURE_SLOTS); all by default.

@@ -21,6 +21,7 @@ enum PipelineUse : std::uint32_t {
     // The compute pipelines that precompute the environment's split-sum tables
     // (EnvironmentResources); rebuilt, and the tables recomputed, on a change.
     kEnvironmentPipelines = 1u << 5,
+    kVisibilityPipelines = 1u << 6,  // the deferred path's visibility pass
 };
 
 struct ShaderModuleInfo {
@@ -31,6 +32,12 @@ struct ShaderModuleInfo {
     std::string_view define = {};
 };
 
+// A model's .frag compiled as the deferred path's compute shader (fragment_common.glsl), and
+// its variant without texture lookups, for devices that cannot index the texture array with
+// a per-pixel index (shaderSampledImageArrayNonUniformIndexing).
+inline constexpr std::string_view kDeferred = "SL_DEFERRED";
+inline constexpr std::string_view kDeferredUntextured = "SL_DEFERRED_UNTEXTURED";
+
 // The fragment shaders' variant that indexes the texture array with constants only, for
 // devices without shaderSampledImageArrayDynamicIndexing (src/render/gpu_textures.hpp).
 inline constexpr std::string_view kConstantTextureIndices = "SL_CONSTANT_TEXTURE_INDICES";
@@ -40,21 +47,30 @@ inline constexpr std::string_view kConstantTextureIndices = "SL_CONSTANT_TEXTURE
 // `{"FILE", ShaderStage::`, one row per line), embeds the SPIR-V of each row in table order
 // (embedded_shaders.cpp), and the run-time compiler of --shader-dir compiles the same files.
 // A row may end with a macro name, `"NAME"}`, which both compilers define: the row is then a
-// variant of FILE, embedded as FILE.NAME.spv.inc.
+// variant of FILE, embedded as FILE.NAME.spv.inc. A row's stage is its ShaderStage; where
+// that is not the one FILE's extension names (a .frag compiled as a compute shader), the
+// build passes it to glslc (-fshader-stage).
 // Adding a shader is a row here plus the pipeline that uses it, found by shaderId("FILE").
 // clang-format off
 inline constexpr std::array kShaderModules = {
     ShaderModuleInfo{"BlinnPhong.vert", ShaderStage::Vertex, kBlinnPhongScenePipelines},
     ShaderModuleInfo{"BlinnPhong.frag", ShaderStage::Fragment, kBlinnPhongScenePipelines},
     ShaderModuleInfo{"BlinnPhong.frag", ShaderStage::Fragment, kBlinnPhongScenePipelines, "SL_CONSTANT_TEXTURE_INDICES"},
+    ShaderModuleInfo{"BlinnPhong.frag", ShaderStage::Compute, kBlinnPhongScenePipelines, "SL_DEFERRED"},
+    ShaderModuleInfo{"BlinnPhong.frag", ShaderStage::Compute, kBlinnPhongScenePipelines, "SL_DEFERRED_UNTEXTURED"},
     ShaderModuleInfo{"PBR.vert", ShaderStage::Vertex, kPbrScenePipelines},
     ShaderModuleInfo{"PBR.frag", ShaderStage::Fragment, kPbrScenePipelines},
     ShaderModuleInfo{"PBR.frag", ShaderStage::Fragment, kPbrScenePipelines, "SL_CONSTANT_TEXTURE_INDICES"},
+    ShaderModuleInfo{"PBR.frag", ShaderStage::Compute, kPbrScenePipelines, "SL_DEFERRED"},
+    ShaderModuleInfo{"PBR.frag", ShaderStage::Compute, kPbrScenePipelines, "SL_DEFERRED_UNTEXTURED"},
     ShaderModuleInfo{"fullscreen.vert", ShaderStage::Vertex, kOutputPipeline | kSkyboxPipeline},
     ShaderModuleInfo{"output.frag", ShaderStage::Fragment, kOutputPipeline},
     ShaderModuleInfo{"light_marker.vert", ShaderStage::Vertex, kLightMarkerPipeline},
     ShaderModuleInfo{"light_marker.frag", ShaderStage::Fragment, kLightMarkerPipeline},
     ShaderModuleInfo{"skybox.frag", ShaderStage::Fragment, kSkyboxPipeline},
+    ShaderModuleInfo{"visibility.vert", ShaderStage::Vertex, kVisibilityPipelines},
+    ShaderModuleInfo{"visibility.frag", ShaderStage::Fragment, kVisibilityPipelines},
+    ShaderModuleInfo{"visibility.frag", ShaderStage::Fragment, kVisibilityPipelines, "SL_CONSTANT_TEXTURE_INDICES"},
     ShaderModuleInfo{"environment_prefilter.comp", ShaderStage::Compute, kEnvironmentPipelines},
     ShaderModuleInfo{"environment_irradiance.comp", ShaderStage::Compute, kEnvironmentPipelines},
     ShaderModuleInfo{"albedo_lut.comp", ShaderStage::Compute, kEnvironmentPipelines},

@@ -22,6 +22,16 @@ file(GLOB gpu_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gpu/*.cpp)
 add_executable(shadelab_gpu_tests ${gpu_sources})
 target_link_libraries(shadelab_gpu_tests PRIVATE shadelab_test_support GTest::gtest_main)
 gtest_discover_tests(shadelab_gpu_tests PROPERTIES LABELS gpu TIMEOUT 300 DISCOVERY_TIMEOUT 60)
+# The reference, view, split-view and steady-state suites again on the deferred render path
+# (README, "Render paths"), as "deferred.*" tests; the fixture fails any whose frames fall back
+# to the forward path. Textured suites need per-pixel texture indexing, which lavapipe lacks;
+# scripts/gpu_check.py runs them deferred on GPUs that have it.
+set(SHADELAB_DEFERRED_SUITES
+    "*ShadingModels*:*ComponentViews*:*RegistryViews*:DebugViews.*:SplitView.*:*LightLinearity*:*WhiteFurnace*:*SplitSumError*:EnvironmentLighting.SkyboxShowsTheMapWhereNothingIsDrawn:EnvironmentLighting.UnlitFramesKeepTheConstantAmbient:BackfaceCulling.*:SteadyState.FramesAllocateNothingWriteNoDescriptorsCreateNoPipelines:SteadyState.EnvironmentFramesAllocateNothingWriteNoDescriptorsCreateNoPipelines:RenderPaths.*"
+    CACHE INTERNAL "the GPU tests run on both render paths")
+gtest_discover_tests(shadelab_gpu_tests TEST_PREFIX "deferred." TEST_FILTER "${SHADELAB_DEFERRED_SUITES}"
+                     PROPERTIES LABELS gpu TIMEOUT 300 ENVIRONMENT "SHADELAB_TEST_PATH=deferred"
+                     DISCOVERY_TIMEOUT 60)
 
 # End-to-end tests of the command line and the window (Xvfb + xdotool), in Python.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)

@@ -38,6 +38,23 @@ using mat4 = glm::mat4;
 #define SL_SET_MATERIAL 1
 #define SL_BINDING_MATERIAL_TEXTURES 0  // combined image sampler[SL_SLOT_COUNT], one per slot
 
+// ---- Deferred shading pass (compute; src/render/deferred_pass.hpp), descriptor set 1 -----
+// Set 0 is the scene pass's. The pass shades each pixel of the visibility image: it finds the
+// triangle there, interpolates its vertices at the pixel and runs the model's fragment code.
+#define SL_SET_DEFERRED 1
+#define SL_BINDING_VISIBILITY 0       // usampler2D: (material index + 1, triangle), 0: nothing
+#define SL_BINDING_DEFERRED_OUTPUT 1  // storage image2D: the HDR scene image
+#define SL_BINDING_VERTICES 2         // storage float[]: the scene's vertices (SL_VERTEX_*)
+#define SL_BINDING_INDICES 3          // storage uint[]: the scene's triangle indices
+#define SL_DEFERRED_GROUP_SIZE 8      // local size in x and y
+// shadelab::Vertex as 32-bit floats (render/vertex_layout.cpp static_asserts the offsets).
+#define SL_VERTEX_FLOATS 16
+#define SL_VERTEX_POSITION 0
+#define SL_VERTEX_NORMAL 3
+#define SL_VERTEX_UV 6
+#define SL_VERTEX_TANGENT 8
+#define SL_VERTEX_COLOR 12
+
 // ---- Output pass, descriptor set 0 ------------------------------------------------------
 #define SL_BINDING_HDR_IMAGE 0  // combined image sampler: the linear HDR scene image
 
@@ -66,6 +83,8 @@ using mat4 = glm::mat4;
 // 0: the frame has no environment, and the pipeline has no environment code (for the same
 // reason: CPU devices would evaluate its lookups for every fragment, lit or not).
 #define SL_SPEC_ENVIRONMENT 7
+// Visibility pass: 1 for the pipeline of alpha-masked materials, which runs the alpha test.
+#define SL_SPEC_ALPHA_TEST 8
 #define SL_SPEC_ENCODE_SRGB 0  // output pass: 1 when the target format is UNORM, not SRGB
 // Output pass: the tone mapper (SL_TONEMAP_*), one pipeline each, so that CPU devices do not
 // evaluate all of them for every pixel.
@@ -161,6 +180,17 @@ struct GpuMaterial {
 
 struct DrawConstants {
     uint materialIndex;
+    uint firstTriangle;  // the draw's first triangle in the index buffer (visibility pass)
+};
+
+// Deferred shading pass push constants: one dispatch per part of a split view.
+struct DeferredConstants {
+    uvec4 rect;       // xy: the part's first pixel, zw: its size
+    vec4 background;  // rgb: the clear colour of pixels without geometry
+    uint skybox;      // 1: pixels without geometry show the environment instead
+    uint reserved0;
+    uint reserved1;
+    uint reserved2;
 };
 
 // Environment precomputation push constants (one struct for the three compute shaders).

@@ -60,6 +60,10 @@ std::string jsonSummary(const Summary& s) {
     return buffer;
 }
 
+const char* renderPathName(RenderPath path) {
+    return path == RenderPath::Deferred ? "deferred" : "forward";
+}
+
 const char* backfaceCullingName(BackfaceCulling culling) {
     return culling == BackfaceCulling::Auto ? "auto" : "off";
 }
@@ -89,6 +93,7 @@ void writeJson(ReplacingFile& file, const BenchCommand& command, const vk::Conte
         << ",\n  \"lights\": " << session.lights().size() << ",\n";
     out << "  \"msaa\": " << renderer.sampleCount()
         << ",\n  \"hdr_format\": " << jsonString(hdrFormatName(renderer.hdrPrecision()))
+        << ",\n  \"path\": " << jsonString(renderPathName(renderer.lastPath()))
         << ",\n  \"backface_culling\": "
         << jsonString(backfaceCullingName(session.backfaceCulling()))
         << ",\n  \"closed_draws\": " << closedDrawCount(scene) << ",\n";
@@ -140,6 +145,7 @@ void bench(const BenchCommand& command, const std::shared_ptr<vk::ValidationLog>
     const VkExtent2D extent{command.size.width, command.size.height};
     HeadlessRenderer headless(context, session.scene(), extent, command.scene.hdrPrecision, shaders,
                               command.scene.msaa);
+    headless.renderer().requirePath(command.scene.path);
     const float aspect = float(extent.width) / float(extent.height);
 
     using Clock = std::chrono::steady_clock;
@@ -220,8 +226,9 @@ void bench(const BenchCommand& command, const std::shared_ptr<vk::ValidationLog>
     std::printf("scene: %zu vertices, %zu triangles, %zu materials, %zu draw calls\n",
                 scene.vertices.size(), scene.triangleCount(), scene.materials.size(),
                 scene.draws.size());
-    std::printf("targets: MSAA %ux, HDR %s\n", headless.renderer().sampleCount(),
-                hdrFormatName(headless.renderer().hdrPrecision()));
+    std::printf("targets: MSAA %ux, HDR %s, path %s\n", headless.renderer().sampleCount(),
+                hdrFormatName(headless.renderer().hdrPrecision()),
+                renderPathName(headless.renderer().lastPath()));
     std::printf("back-face culling: %s (%zu of %zu draws closed)\n",
                 backfaceCullingName(session.backfaceCulling()), closedDrawCount(scene),
                 scene.draws.size());

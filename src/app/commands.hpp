@@ -47,6 +47,7 @@ struct SceneOptions {
     bool lightMarkers = false;              // draw a dot at each active light
     HdrPrecision hdrPrecision = HdrPrecision::Float32;        // --hdr-format
     BackfaceCulling backfaceCulling = BackfaceCulling::Auto;  // --backface-culling
+    RenderPath path = RenderPath::Auto;                       // --path
     std::filesystem::path shaderDir;  // --shader-dir: GLSL compiled at run time; empty: built in
     glm::vec3 background{0.015f, 0.015f, 0.02f};
     // --msaa: samples per pixel; 0 (the viewer's default): 4, or the most the device

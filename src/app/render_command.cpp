@@ -24,6 +24,7 @@ void render(const RenderCommand& command, const std::shared_ptr<vk::ValidationLo
     const VkExtent2D extent{command.size.width, command.size.height};
     HeadlessRenderer renderer(context, session.scene(), extent, command.scene.hdrPrecision, shaders,
                               command.scene.msaa);
+    renderer.renderer().requirePath(command.scene.path);
     if (session.environment().kind != EnvironmentKind::None) {
         renderer.renderer().setEnvironment(buildEnvironmentMap(session.environment()));
     }

@@ -33,6 +33,7 @@ Session::Session(const SceneOptions& options)
       ambient_(options.ambient),
       background_(options.background),
       backfaceCulling_(options.backfaceCulling),
+      path_(options.path),
       display_(options.display),
       msaa_(options.msaa) {
     environment_ = options.environment;
@@ -149,6 +150,7 @@ FrameInput Session::frameInput(float aspect) const {
     input.skybox = environment_.skybox;
     input.display = display_;
     input.backfaceCulling = backfaceCulling_;
+    input.path = path_;
     return input;
 }
 

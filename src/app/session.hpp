@@ -67,6 +67,7 @@ class Session {
 
     bool lightMarkers() const { return lightMarkers_; }
     BackfaceCulling backfaceCulling() const { return backfaceCulling_; }
+    RenderPath path() const { return path_; }
     void setLightMarkers(bool on) { lightMarkers_ = on; }
 
     // The output pass's exposure and tone mapper.
@@ -105,6 +106,7 @@ class Session {
     glm::vec3 ambient_;
     glm::vec3 background_;
     BackfaceCulling backfaceCulling_;
+    RenderPath path_;
     DisplaySettings display_;
     std::uint32_t msaa_;
 };

@@ -134,6 +134,7 @@ void view(const ViewCommand& command, const std::shared_ptr<vk::ValidationLog>& 
         context, [&] { return window.framebufferSize(); }, command.vsync);
     Renderer renderer(context, session.scene(), swapchain.format(), command.scene.hdrPrecision,
                       reloader ? reloader->initialCode() : embeddedShaderCode(), session.msaa());
+    renderer.requirePath(command.scene.path);
     if (session.environment().kind != EnvironmentKind::None) {
         renderer.setEnvironment(buildEnvironmentMap(session.environment()));
     }

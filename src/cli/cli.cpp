@@ -61,6 +61,7 @@ struct SceneTexts {
     std::string splitAt = "0.5";
     std::string hdrFormat = "rgba32f";
     std::string backfaceCulling = "auto";
+    std::string path = "auto";
     std::string shaderDir;
     std::string msaa;  // empty: the command's default
     std::string exposure = "0";
@@ -251,6 +252,10 @@ void addSceneOptions(CLI::App* command, SceneTexts& texts) {
                         "auto (default): also cull the back faces of closed meshes seen from "
                         "outside, which cannot change the image; off: cull only those of "
                         "single-sided glTF materials, for comparisons");
+    command->add_option("--path", texts.path,
+                        "auto (default), forward or deferred: how the scene is shaded "
+                        "(README, \"Render paths\"); deferred shades each pixel once in a "
+                        "compute pass, without MSAA; auto takes it on GPUs at --msaa 1");
     command->add_option("--shader-dir", texts.shaderDir,
                         "compile the GLSL shaders of this folder at start (the viewer: again "
                         "whenever one is saved) instead of using the built-in SPIR-V");
@@ -389,6 +394,13 @@ SceneOptions toSceneOptions(const SceneTexts& texts, bool markersByDefault,
         options.backfaceCulling = BackfaceCulling::Off;
     } else if (texts.backfaceCulling != "auto") {
         throw UsageError("--backface-culling " + texts.backfaceCulling + ": expected auto or off");
+    }
+    if (texts.path == "forward") {
+        options.path = RenderPath::Forward;
+    } else if (texts.path == "deferred") {
+        options.path = RenderPath::Deferred;
+    } else if (texts.path != "auto") {
+        throw UsageError("--path " + texts.path + ": expected auto, forward or deferred");
     }
     options.msaa = parseMsaa(texts.msaa, msaaByDefault);
     options.display.exposure = float(parseNumber("--exposure", texts.exposure, -20.0, 20.0));

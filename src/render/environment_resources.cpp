@@ -166,7 +166,8 @@ EnvironmentResources::EnvironmentResources(const vk::Context& context, const Sha
                         VK_IMAGE_ASPECT_COLOR_BIT, "albedo tables", 1, SL_ALBEDO_LUT_LAYERS);
 
     for (std::uint32_t i = 0; i < shaders::kShaderModuleCount; ++i) {
-        if (shaders::kShaderModules[i].stage == shaders::ShaderStage::Compute) {
+        // Its own rows (the models' deferred compute rows are the renderer's).
+        if (shaders::kShaderModules[i].pipelines & shaders::kEnvironmentPipelines) {
             moduleOf({i}) = vk::createShaderModule(context, code[i],
                                                    std::string(shaders::kShaderModules[i].file));
         }
@@ -400,7 +401,7 @@ void EnvironmentResources::replaceShaders(
     const std::vector<std::pair<shaders::ShaderId, std::vector<std::uint32_t>>>& replacements) {
     bool replaced = false;
     for (const auto& [id, spirv] : replacements) {
-        if (id.info().stage != shaders::ShaderStage::Compute) {
+        if (!(id.info().pipelines & shaders::kEnvironmentPipelines)) {
             continue;
         }
         if (!replaced) {

@@ -25,6 +25,13 @@ inline constexpr std::size_t kMaxLights = SL_MAX_LIGHTS;
 // which cannot change the image; Off draws those, for comparisons.
 enum class BackfaceCulling { Auto, Off };
 
+// How the scene pass shades (README, "Render paths"). Forward: every draw's fragments run the
+// model's fragment shader. Deferred: a visibility pass stores the material and triangle of
+// each pixel, and a compute pass shades each pixel once, interpolating that triangle (no
+// MSAA; blended materials and light markers are still drawn forward over it). Auto picks per
+// device and frame (Renderer::resolvePath).
+enum class RenderPath { Auto, Forward, Deferred };
+
 struct PointLight {
     glm::vec3 position{0.0f};
     glm::vec3 color{1.0f};
@@ -50,6 +57,7 @@ struct FrameInput {
     float environmentRotationDegrees = 0.0f;  // about +Y
     bool skybox = false;  // draw the environment where no geometry is (final view only)
     BackfaceCulling backfaceCulling = BackfaceCulling::Auto;
+    RenderPath path = RenderPath::Forward;
 };
 
 }  // namespace shadelab

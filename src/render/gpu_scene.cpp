@@ -98,12 +98,17 @@ GpuScene uploadScene(const vk::Context& context, const Scene& scene,
     const VkDeviceSize indexBytes = scene.indices.size() * sizeof(std::uint32_t);
     const VkDeviceSize materialBytes = materials.size() * sizeof(gpu::GpuMaterial);
 
-    gpuScene.vertices = vk::createBuffer(
-        context, vertexBytes, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-        vk::MemoryUse::DeviceLocal, scene.name + " vertices");
-    gpuScene.indices = vk::createBuffer(
-        context, indexBytes, VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-        vk::MemoryUse::DeviceLocal, scene.name + " indices");
+    // Storage too: the deferred path's compute pass reads the triangles it interpolates.
+    gpuScene.vertices =
+        vk::createBuffer(context, vertexBytes,
+                         VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT |
+                             VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                         vk::MemoryUse::DeviceLocal, scene.name + " vertices");
+    gpuScene.indices =
+        vk::createBuffer(context, indexBytes,
+                         VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT |
+                             VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                         vk::MemoryUse::DeviceLocal, scene.name + " indices");
     gpuScene.materials =
         vk::createBuffer(context, materialBytes,
                          VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,

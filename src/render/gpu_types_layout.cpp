@@ -46,7 +46,11 @@ static_assert(offsetof(GpuTextureSlot, u) == 16);
 static_assert(offsetof(GpuTextureSlot, v) == 32);
 static_assert(sizeof(GpuMaterial) == 80 + 48 * SL_SLOT_COUNT);
 
-static_assert(sizeof(DrawConstants) == 4);
+static_assert(offsetof(DrawConstants, firstTriangle) == 4);
+static_assert(sizeof(DrawConstants) == 8);
+static_assert(offsetof(DeferredConstants, background) == 16);
+static_assert(offsetof(DeferredConstants, skybox) == 32);
+static_assert(sizeof(DeferredConstants) == 48);
 static_assert(offsetof(OutputConstants, dividerX) == 0);
 static_assert(offsetof(OutputConstants, toneMapper) == 4);
 static_assert(offsetof(OutputConstants, exposureScale) == 8);

@@ -78,9 +78,9 @@ Renderer::Renderer(const vk::Context& context, const Scene& scene, VkFormat outp
     VK_CHECK(vkCreatePipelineCache(device, &cacheInfo, nullptr, &cache));
     pipelineCache_ = {device, cache};
 
-    // The graphics rows; the compute rows are EnvironmentResources' own.
+    // Every row but the environment's, which EnvironmentResources owns.
     for (std::uint32_t i = 0; i < shaders::kShaderModuleCount; ++i) {
-        if (shaders::kShaderModules[i].stage != shaders::ShaderStage::Compute) {
+        if (!(shaders::kShaderModules[i].pipelines & shaders::kEnvironmentPipelines)) {
             modules_[i] = vk::createShaderModule(context, code[i],
                                                  std::string(shaders::kShaderModules[i].file));
         }
@@ -97,7 +97,15 @@ Renderer::Renderer(const vk::Context& context, const Scene& scene, VkFormat outp
     hdrSampler_ = {device, sampler};
     context.setName(sampler, "HDR sampler");
 
+    VkFormatProperties hdrProperties{};
+    vkGetPhysicalDeviceFormatProperties(context.physicalDevice(), hdrFormat_, &hdrProperties);
+    hdrStorage_ = (hdrProperties.optimalTilingFeatures & VK_FORMAT_FEATURE_STORAGE_IMAGE_BIT) != 0;
+    for (const GpuScene::DrawState& state : scene_.materialStates) {
+        sceneTextureSlots_ |= state.textureSlots;
+    }
+
     createLayouts();
+    createDeferredLayouts();
     createFrameSlots();
     if (!textureCapacity_.dynamicIndexing) {
         materialSets_ = createMaterialSets(context_, materialSetLayout_, scene_);
@@ -276,6 +284,13 @@ void Renderer::setScene(const Scene& scene) {
     if (!textureCapacity_.dynamicIndexing) {
         materialSets_ = createMaterialSets(context_, materialSetLayout_, scene_);
     }
+    sceneTextureSlots_ = 0;
+    for (const GpuScene::DrawState& state : scene_.materialStates) {
+        sceneTextureSlots_ |= state.textureSlots;
+    }
+    // The compute pipelines are specialised for the scene's texture slots.
+    deferredPipelines_.clear();
+    writeDeferredSet();
 }
 
 SceneSetResources Renderer::sceneResources(const FrameSlot& slot) const {
@@ -291,9 +306,11 @@ void Renderer::ensureTargets(VkExtent2D extent) {
     // The old images may still be read by the frame in flight, and the output set is about
     // to be rewritten: both need an idle device. This happens only on resize.
     context_.waitIdle();
+    // Storage: the deferred path's compute pass writes it.
     hdr_ = vk::createImage(context_, extent, hdrFormat_,
                            VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT |
-                               VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                               VK_IMAGE_USAGE_TRANSFER_SRC_BIT |
+                               (hdrStorage_ ? VK_IMAGE_USAGE_STORAGE_BIT : 0),
                            VK_IMAGE_ASPECT_COLOR_BIT, "HDR scene image");
     // With MSAA the samples live only during the scene pass: rendered, resolved into hdr_,
     // then discarded (transient: tiled GPUs need not even back them with memory).
@@ -307,7 +324,11 @@ void Renderer::ensureTargets(VkExtent2D extent) {
     depth_ =
         vk::createImage(context_, extent, kDepthFormat, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
                         VK_IMAGE_ASPECT_DEPTH_BIT, "depth buffer", 1, 1, samples_);
+    visibility_ = vk::createImage(context_, extent, VK_FORMAT_R32G32_UINT,
+                                  VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT,
+                                  VK_IMAGE_ASPECT_COLOR_BIT, "visibility image");
     targetSamples_ = samples_;
+    writeDeferredSet();
     const VkDescriptorImageInfo imageInfo{hdrSampler_, hdr_.view,
                                           VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
     VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
@@ -338,14 +359,7 @@ VkPipeline Renderer::scenePipeline(const ShadingConfig& config, bool blended,
     // variants, so no fragment branches on them. SL_SPEC_TEXTURE_CAPACITY sizes the texture
     // array; SL_SPEC_TEXTURE_SLOTS removes the lookups of slots the draw's material lacks, and
     // SL_SPEC_ENVIRONMENT the environment term of frames without one.
-    desc.fragmentConstants = {u32(config.view),
-                              u32(terms.ndf),
-                              u32(terms.masking),
-                              u32(terms.diffuse),
-                              textureCapacity_.textures,
-                              terms.multiscatter ? 1u : 0u,
-                              textureSlots,
-                              environmentLit_ ? 1u : 0u};
+    desc.fragmentConstants = shadingConstants(config.view, terms, textureSlots);
     desc.vertexBindings = {{0, meshVertexStride(), VK_VERTEX_INPUT_RATE_VERTEX}};
     desc.vertexAttributes = meshVertexAttributes();
     desc.dynamicCullMode = true;
@@ -362,6 +376,33 @@ VkPipeline Renderer::scenePipeline(const ShadingConfig& config, bool blended,
     return handle;
 }
 
+shaders::ShaderId Renderer::deferredShader(ShadingModel model) const {
+    // Per-pixel texture indices need the device's support; without it, the variant without
+    // textures (deferredUnavailableReason() keeps textured scenes forward then).
+    return sceneShader(model, ".frag",
+                       context_.info().sampledImageArrayNonUniformIndexing
+                           ? shaders::kDeferred
+                           : shaders::kDeferredUntextured);
+}
+
+shaders::ShaderId Renderer::visibilityShader() const {
+    return textureCapacity_.dynamicIndexing
+               ? shaders::shaderId("visibility.frag")
+               : shaders::shaderId("visibility.frag", shaders::kConstantTextureIndices);
+}
+
+std::vector<std::uint32_t> Renderer::shadingConstants(View view, const PbrTerms& terms,
+                                                      std::uint32_t textureSlots) const {
+    return {u32(view),
+            u32(terms.ndf),
+            u32(terms.masking),
+            u32(terms.diffuse),
+            textureCapacity_.textures,
+            terms.multiscatter ? 1u : 0u,
+            textureSlots,
+            environmentLit_ ? 1u : 0u};
+}
+
 shaders::ShaderId Renderer::sceneFragmentShader(ShadingModel model) const {
     // Devices that cannot index sampler arrays dynamically get the constant-index variant.
     return sceneShader(
@@ -375,7 +416,7 @@ void Renderer::replaceShaders(
     // no reference to the module it was created from, so the old modules can go at once.
     std::uint32_t affected = 0;
     for (const auto& [id, spirv] : replacements) {
-        if (id.info().stage != shaders::ShaderStage::Compute) {
+        if (!(id.info().pipelines & shaders::kEnvironmentPipelines)) {
             modules_[id.index] =
                 vk::createShaderModule(context_, spirv, std::string(id.info().file));
         }
@@ -399,17 +440,26 @@ void Renderer::replaceShaders(
         environment_.replaceShaders(replacements);
     }
     // Scene pipelines are created on first use, as at start-up: the next record() builds
-    // the ones it needs from the new modules.
-    for (auto entry = scenePipelines_.begin(); entry != scenePipelines_.end();) {
-        const ShadingModel model = std::get<0>(entry->first);
-        const std::uint32_t uses = sceneShader(model, ".vert").info().pipelines |
-                                   sceneFragmentShader(model).info().pipelines;
-        if (uses & affected) {
-            retire(std::move(entry->second));
-            entry = scenePipelines_.erase(entry);
-        } else {
-            ++entry;
+    // the ones it needs from the new modules. The deferred pass's compute pipelines are the
+    // same models' (their .frag compiled as compute shaders).
+    for (auto* pipelines : {&scenePipelines_, &deferredPipelines_}) {
+        for (auto entry = pipelines->begin(); entry != pipelines->end();) {
+            const ShadingModel model = std::get<0>(entry->first);
+            const std::uint32_t uses = sceneShader(model, ".vert").info().pipelines |
+                                       sceneFragmentShader(model).info().pipelines;
+            if (uses & affected) {
+                retire(std::move(entry->second));
+                entry = pipelines->erase(entry);
+            } else {
+                ++entry;
+            }
         }
+    }
+    if (affected & shaders::kVisibilityPipelines) {
+        for (auto& entry : visibilityPipelines_) {
+            retire(std::move(entry.second));
+        }
+        visibilityPipelines_.clear();
     }
 }
 
@@ -472,8 +522,14 @@ void Renderer::record(VkCommandBuffer commands, std::uint32_t slotIndex, const F
     sortDraws(input.cameraPosition);
     chooseCullModes(input);
     environmentLit_ = input.environmentLit && environment_.hasMap();
+    lastPath_ = resolvePath(input.path, input.lights.size());
+    countFallback(input.path);
     timer_.begin(commands, slotIndex);
-    recordScenePass(commands, slot, input);
+    if (lastPath_ == RenderPath::Deferred) {
+        recordDeferredScene(commands, slot, input);
+    } else {
+        recordScenePass(commands, slot, input);
+    }
     timer_.mark(commands, slotIndex, GpuTimer::kScenePassEnd);
     recordOutputPass(commands, target, input.splitRight ? splitColumn(input) : -1, input.display);
     timer_.mark(commands, slotIndex, GpuTimer::kOutputPassEnd);
@@ -519,20 +575,24 @@ void Renderer::chooseCullModes(const FrameInput& input) {
     }
 }
 
-void Renderer::recordDraws(VkCommandBuffer commands, const ShadingConfig& config, bool blended,
+void Renderer::recordDraws(VkCommandBuffer commands, const ShadingConfig* config, bool blended,
                            std::size_t begin, std::size_t end) {
     std::uint32_t boundMaterial = ~0u;
     std::uint32_t boundSlots = ~0u;
+    AlphaMode boundAlpha = AlphaMode::Opaque;
     for (std::size_t i = begin; i < end; ++i) {
         const std::uint32_t d = drawOrder_[i];
         const DrawRange& draw = scene_.draws[d];
         // Each pipeline samples only the slots its material has maps in (draws are ordered by
         // distance, not by this, so textured scenes switch pipelines between draws).
-        const std::uint32_t slots = scene_.materialStates[draw.materialIndex].textureSlots;
-        if (slots != boundSlots) {
+        const GpuScene::DrawState& state = scene_.materialStates[draw.materialIndex];
+        if (state.textureSlots != boundSlots || state.alphaMode != boundAlpha) {
             vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS,
-                              scenePipeline(config, blended, slots));
-            boundSlots = slots;
+                              config ? scenePipeline(*config, blended, state.textureSlots)
+                                     : visibilityPipeline(state.textureSlots,
+                                                          state.alphaMode == AlphaMode::Mask));
+            boundSlots = state.textureSlots;
+            boundAlpha = state.alphaMode;
         }
         if (!materialSets_.sets.empty() && draw.materialIndex != boundMaterial) {
             // Devices without dynamic indexing: the material's own textures.
@@ -543,7 +603,7 @@ void Renderer::recordDraws(VkCommandBuffer commands, const ShadingConfig& config
         }
         // Single-sided materials and closed meshes seen from outside (cullModeFor).
         vkCmdSetCullMode(commands, drawCullModes_[d]);
-        const gpu::DrawConstants constants{draw.materialIndex};
+        const gpu::DrawConstants constants{draw.materialIndex, draw.firstIndex / 3};
         vkCmdPushConstants(commands, scenePipelineLayout_, VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                            sizeof(constants), &constants);
         vkCmdDrawIndexed(commands, draw.indexCount, 1, draw.firstIndex, 0, 0);
@@ -555,15 +615,7 @@ int Renderer::splitColumn(const FrameInput& input) const {
     return int(std::lround(position * float(hdr_.extent.width)));
 }
 
-void Renderer::recordScenePass(VkCommandBuffer commands, const FrameSlot& slot,
-                               const FrameInput& input) {
-    // Each half of a split view draws the scene with its own pipeline inside its own scissor
-    // rectangle, so neither half pays for the other's shading.
-    struct Part {
-        const ShadingConfig* config;
-        VkRect2D scissor;
-    };
-    std::array<Part, 2> parts{};
+std::size_t Renderer::imageParts(const FrameInput& input, Parts& parts) const {
     std::size_t partCount = 0;
     const std::uint32_t width = hdr_.extent.width;
     const std::uint32_t height = hdr_.extent.height;
@@ -579,6 +631,15 @@ void Renderer::recordScenePass(VkCommandBuffer commands, const FrameSlot& slot,
     } else {
         parts[partCount++] = {&input.shading, {{0, 0}, hdr_.extent}};
     }
+    return partCount;
+}
+
+void Renderer::recordScenePass(VkCommandBuffer commands, const FrameSlot& slot,
+                               const FrameInput& input) {
+    // Each half of a split view draws the scene with its own pipeline inside its own scissor
+    // rectangle, so neither half pays for the other's shading.
+    Parts parts{};
+    const std::size_t partCount = imageParts(input, parts);
     if (msaaColor_.image) {
         // The previous frame's scene pass wrote (and resolved) these samples: its writes
         // finish before this frame's clear. Old contents are discarded.
@@ -637,15 +698,7 @@ void Renderer::recordScenePass(VkCommandBuffer commands, const FrameSlot& slot,
     rendering.pColorAttachments = &color;
     rendering.pDepthAttachment = &depth;
     vkCmdBeginRendering(commands, &rendering);
-
-    // A negative viewport height flips Y so that world +Y is up on screen with glm's
-    // right-handed, OpenGL-style projection.
-    const VkViewport viewport{
-        0.0f, float(hdr_.extent.height), float(hdr_.extent.width), -float(hdr_.extent.height), 0.0f,
-        1.0f};
-    vkCmdSetViewport(commands, 0, 1, &viewport);
-    vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, scenePipelineLayout_, 0, 1,
-                            &slot.set, 0, nullptr);
+    setSceneViewport(commands, slot);
     if (input.skybox && input.environmentLit && environment_.hasMap() &&
         input.shading.view == View::Final) {
         const VkRect2D everything{{0, 0}, hdr_.extent};
@@ -653,15 +706,11 @@ void Renderer::recordScenePass(VkCommandBuffer commands, const FrameSlot& slot,
         vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, skyboxPipeline_);
         vkCmdDraw(commands, 3, 1, 0, 0);
     }
-    const VkDeviceSize offset = 0;
-    const VkBuffer vertexBuffer = scene_.vertices.get();
-    vkCmdBindVertexBuffers(commands, 0, 1, &vertexBuffer, &offset);
-    vkCmdBindIndexBuffer(commands, scene_.indices.get(), 0, VK_INDEX_TYPE_UINT32);
     for (std::size_t p = 0; p < partCount; ++p) {
         vkCmdSetScissor(commands, 0, 1, &parts[p].scissor);
-        recordDraws(commands, *parts[p].config, false, 0, opaqueDrawCount_);
+        recordDraws(commands, parts[p].config, false, 0, opaqueDrawCount_);
         if (opaqueDrawCount_ < drawOrder_.size()) {
-            recordDraws(commands, *parts[p].config, true, opaqueDrawCount_, drawOrder_.size());
+            recordDraws(commands, parts[p].config, true, opaqueDrawCount_, drawOrder_.size());
         }
     }
     const VkRect2D fullScissor{{0, 0}, hdr_.extent};
@@ -671,6 +720,21 @@ void Renderer::recordScenePass(VkCommandBuffer commands, const FrameSlot& slot,
         vkCmdDraw(commands, 6, u32(input.lights.size()), 0, 0);
     }
     vkCmdEndRendering(commands);
+}
+
+void Renderer::setSceneViewport(VkCommandBuffer commands, const FrameSlot& slot) const {
+    // A negative viewport height flips Y so that world +Y is up on screen with glm's
+    // right-handed, OpenGL-style projection.
+    const VkViewport viewport{
+        0.0f, float(hdr_.extent.height), float(hdr_.extent.width), -float(hdr_.extent.height), 0.0f,
+        1.0f};
+    vkCmdSetViewport(commands, 0, 1, &viewport);
+    vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, scenePipelineLayout_, 0, 1,
+                            &slot.set, 0, nullptr);
+    const VkDeviceSize offset = 0;
+    const VkBuffer vertexBuffer = scene_.vertices.get();
+    vkCmdBindVertexBuffers(commands, 0, 1, &vertexBuffer, &offset);
+    vkCmdBindIndexBuffer(commands, scene_.indices.get(), 0, VK_INDEX_TYPE_UINT32);
 }
 
 void Renderer::recordOutputPass(VkCommandBuffer commands, const OutputTarget& target,

@@ -2,6 +2,8 @@
 
 #include <array>
 #include <map>
+#include <string>
+#include <string_view>
 #include <tuple>
 
 #include "render/environment_resources.hpp"
@@ -86,6 +88,19 @@ class Renderer {
     // output pass has sampled it.
     ReadbackSource hdrReadbackSource() const;
 
+    // Why the deferred path cannot render the current scene with the current sample count on
+    // this device (empty: it can). A frame that asks for it then renders forward.
+    // (A literal: frames ask every time, and allocate nothing.)
+    std::string_view deferredUnavailableReason() const;
+    // The path a frame asking for `requested` renders with.
+    RenderPath resolvePath(RenderPath requested, std::size_t lightCount) const;
+    // Throws UserError if `requested` is Deferred and deferredUnavailableReason() is not empty.
+    void requirePath(RenderPath requested) const;
+    // Frames (of every renderer) that asked for the deferred path and rendered forward.
+    static std::uint64_t deferredFallbacks();
+    // The path of the frame last recorded.
+    RenderPath lastPath() const { return lastPath_; }
+
     VkExtent2D extent() const { return hdr_.extent; }
     HdrPrecision hdrPrecision() const { return precision_; }
     const GpuScene& gpuScene() const { return scene_; }
@@ -102,9 +117,20 @@ class Renderer {
     using PipelineKey = std::tuple<ShadingModel, View, Ndf, Masking, DiffuseTerm, bool,
                                    VkSampleCountFlagBits, bool, std::uint32_t, bool>;
 
+    // A part of the image shaded with one configuration: the whole image, or one side of a
+    // split view.
+    struct Part {
+        const ShadingConfig* config;
+        VkRect2D scissor;
+    };
+    using Parts = std::array<Part, 2>;
+    std::size_t imageParts(const FrameInput& input, Parts& parts) const;
+
     void sortDraws(const glm::vec3& camera);
     void chooseCullModes(const FrameInput& input);
-    void recordDraws(VkCommandBuffer commands, const ShadingConfig& config, bool blended,
+    // Draws drawOrder_[begin, end) with the scene pipelines of `config` (blended or not), or
+    // with the visibility pipelines where `config` is null.
+    void recordDraws(VkCommandBuffer commands, const ShadingConfig* config, bool blended,
                      std::size_t begin, std::size_t end);
     SceneSetResources sceneResources(const FrameSlot& slot) const;
     void createLayouts();
@@ -114,7 +140,26 @@ class Renderer {
     void createSkyboxPipeline();
     VkPipeline scenePipeline(const ShadingConfig& config, bool blended, std::uint32_t textureSlots);
     shaders::ShaderId sceneFragmentShader(ShadingModel model) const;
+    shaders::ShaderId deferredShader(ShadingModel model) const;
+    shaders::ShaderId visibilityShader() const;
+    // The scene shaders' specialization constants, by SL_SPEC_* id.
+    std::vector<std::uint32_t> shadingConstants(View view, const PbrTerms& terms,
+                                                std::uint32_t textureSlots) const;
     void createOutputPipelines();
+    // The deferred path (renderer_deferred.cpp).
+    void createDeferredLayouts();
+    void countFallback(RenderPath requested) const;
+    void writeDeferredSet();
+    VkPipeline visibilityPipeline(std::uint32_t textureSlots, bool alphaTest);
+    VkPipeline deferredPipeline(const ShadingConfig& config);
+    void recordDeferredScene(VkCommandBuffer commands, const FrameSlot& slot,
+                             const FrameInput& input);
+    void recordVisibilityPass(VkCommandBuffer commands, const FrameSlot& slot);
+    void recordDeferredShading(VkCommandBuffer commands, const FrameSlot& slot,
+                               const FrameInput& input);
+    void recordForwardOverlay(VkCommandBuffer commands, const FrameSlot& slot,
+                              const FrameInput& input);
+    void setSceneViewport(VkCommandBuffer commands, const FrameSlot& slot) const;
     void retire(vk::Unique<VkPipeline> pipeline);
     void releaseRetired(std::uint32_t slot);
     void writeFrameData(FrameSlot& slot, const FrameInput& input) const;
@@ -147,6 +192,17 @@ class Renderer {
     // By kShaderModules row; null for the compute rows (EnvironmentResources has those).
     std::array<vk::Unique<VkShaderModule>, shaders::kShaderModuleCount> modules_;
     std::array<vk::Unique<VkPipeline>, 4> outputPipelines_;  // per ToneMapper (SL_TONEMAP_*)
+    // The deferred path: its compute pass's set (the visibility and HDR images, the scene's
+    // vertices and indices; rewritten on resize and scene change) and pipelines.
+    vk::Unique<VkDescriptorSetLayout> deferredSetLayout_;
+    vk::Unique<VkPipelineLayout> deferredPipelineLayout_;
+    vk::Unique<VkDescriptorPool> deferredPool_;
+    VkDescriptorSet deferredSet_ = VK_NULL_HANDLE;
+    std::map<PipelineKey, vk::Unique<VkPipeline>> deferredPipelines_;
+    std::map<std::pair<std::uint32_t, bool>, vk::Unique<VkPipeline>> visibilityPipelines_;
+    bool hdrStorage_ = false;  // the HDR format supports storage writes (the compute pass's)
+    std::uint32_t sceneTextureSlots_ = 0;  // the union of the scene's materials' slots
+    RenderPath lastPath_ = RenderPath::Forward;
     vk::Unique<VkPipeline> lightMarkerPipeline_;
     vk::Unique<VkPipeline> skyboxPipeline_;
     std::map<PipelineKey, vk::Unique<VkPipeline>> scenePipelines_;
@@ -164,9 +220,10 @@ class Renderer {
     std::size_t opaqueDrawCount_ = 0;             // drawOrder_'s opaque and masked draws come first
     std::array<FrameSlot, kFramesInFlight> slots_;
     VkDescriptorSet outputSet_ = VK_NULL_HANDLE;
-    vk::Image hdr_;        // single-sample: what the output pass and the readback read
-    vk::Image msaaColor_;  // with MSAA: the multisampled colour target resolved into hdr_
-    vk::Image depth_;      // as many samples as the colour target
+    vk::Image hdr_;         // single-sample: what the output pass and the readback read
+    vk::Image msaaColor_;   // with MSAA: the multisampled colour target resolved into hdr_
+    vk::Image depth_;       // as many samples as the colour target
+    vk::Image visibility_;  // the deferred path's (material + 1, triangle) per pixel
     VkSampleCountFlagBits targetSamples_ = VK_SAMPLE_COUNT_1_BIT;  // of msaaColor_, depth_
 };
 

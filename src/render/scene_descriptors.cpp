@@ -11,30 +11,29 @@
 namespace shadelab {
 
 std::vector<SceneBinding> sceneBindings(const TextureCapacity& capacity) {
-    constexpr VkShaderStageFlags both = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
+    // The deferred path's compute pass shades with the fragment stage's resources.
+    constexpr VkShaderStageFlags shading =
+        VK_SHADER_STAGE_FRAGMENT_BIT | VK_SHADER_STAGE_COMPUTE_BIT;
+    constexpr VkShaderStageFlags both = VK_SHADER_STAGE_VERTEX_BIT | shading;
     return {
         {SL_BINDING_FRAME, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, both, false,
          "the vertex stage needs the view-projection matrix, the fragment stage the camera"},
         {SL_BINDING_LIGHTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, both, false,
          "SL_MAX_LIGHTS lights exceed the 16 KiB uniform range every device guarantees; the "
          "light markers' vertex stage reads them too"},
-        {SL_BINDING_MATERIALS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT,
-         true, "all materials in one buffer, indexed by the per-draw push constant"},
-        {SL_BINDING_TEXTURES, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, capacity.textures,
-         VK_SHADER_STAGE_FRAGMENT_BIT, true,
-         "every (image, sampler) pair of the scene, indexed through the material"},
+        {SL_BINDING_MATERIALS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, shading, true,
+         "all materials in one buffer, indexed by the per-draw push constant"},
+        {SL_BINDING_TEXTURES, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, capacity.textures, shading,
+         true, "every (image, sampler) pair of the scene, indexed through the material"},
         // Image-based lighting (EnvironmentResources): images that never change, only their
         // contents, when the environment or a term choice does; written once per frame slot.
-        {SL_BINDING_ENVIRONMENT, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
-         VK_SHADER_STAGE_FRAGMENT_BIT, false,
+        {SL_BINDING_ENVIRONMENT, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, shading, false,
          "the environment's radiance, for the skybox (and mirror-like lobes)"},
-        {SL_BINDING_IRRADIANCE, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
-         VK_SHADER_STAGE_FRAGMENT_BIT, false, "the diffuse lobes' environment light"},
-        {SL_BINDING_PREFILTERED, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, SL_NDF_COUNT,
-         VK_SHADER_STAGE_FRAGMENT_BIT, false,
-         "the specular lobes' environment light, one mip chain per NDF"},
-        {SL_BINDING_ALBEDO_LUT, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
-         VK_SHADER_STAGE_FRAGMENT_BIT, false,
+        {SL_BINDING_IRRADIANCE, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, shading, false,
+         "the diffuse lobes' environment light"},
+        {SL_BINDING_PREFILTERED, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, SL_NDF_COUNT, shading,
+         false, "the specular lobes' environment light, one mip chain per NDF"},
+        {SL_BINDING_ALBEDO_LUT, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, shading, false,
          "the split-sum directional-albedo tables, one layer per model and term choice"},
     };
 }

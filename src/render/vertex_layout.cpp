@@ -7,6 +7,14 @@
 
 namespace shadelab {
 
+// The deferred pass reads vertices as floats (SL_VERTEX_*).
+static_assert(sizeof(Vertex) == SL_VERTEX_FLOATS * sizeof(float));
+static_assert(offsetof(Vertex, position) == SL_VERTEX_POSITION * sizeof(float));
+static_assert(offsetof(Vertex, normal) == SL_VERTEX_NORMAL * sizeof(float));
+static_assert(offsetof(Vertex, uv) == SL_VERTEX_UV * sizeof(float));
+static_assert(offsetof(Vertex, tangent) == SL_VERTEX_TANGENT * sizeof(float));
+static_assert(offsetof(Vertex, color) == SL_VERTEX_COLOR * sizeof(float));
+
 std::uint32_t meshVertexStride() {
     return sizeof(Vertex);
 }

@@ -335,10 +335,28 @@ void Context::createDevice() {
     // glslc's SPIR-V 1.6 declares compute workgroup sizes with LocalSizeId, which needs
     // maintenance4 (which every Vulkan 1.3 device supports).
     features13.maintenance4 = VK_TRUE;
+    VkPhysicalDeviceVulkan12Features available12{
+        VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
+    VkPhysicalDeviceFeatures2 query{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
+    query.pNext = &available12;
+    vkGetPhysicalDeviceFeatures2(physicalDevice_, &query);
+    VkPhysicalDeviceVulkan12Features features12{
+        VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
+    features12.shaderSampledImageArrayNonUniformIndexing =
+        available12.shaderSampledImageArrayNonUniformIndexing;
+    info_.sampledImageArrayNonUniformIndexing =
+        available12.shaderSampledImageArrayNonUniformIndexing == VK_TRUE;
+    features13.pNext = &features12;
     VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
     features.pNext = &features13;
-    VkPhysicalDeviceFeatures available{};
-    vkGetPhysicalDeviceFeatures(physicalDevice_, &available);
+    const VkPhysicalDeviceFeatures& available = query.features;
+    // The deferred path's needs (DeviceInfo); without them only the forward path runs.
+    features.features.geometryShader = available.geometryShader;
+    info_.geometryShader = available.geometryShader == VK_TRUE;
+    features.features.shaderStorageImageWriteWithoutFormat =
+        available.shaderStorageImageWriteWithoutFormat;
+    info_.storageImageWriteWithoutFormat =
+        available.shaderStorageImageWriteWithoutFormat == VK_TRUE;
     // Where the device can index the texture array with the per-draw (dynamically uniform)
     // index, it does; else the shaders' constant-index variant is used (lavapipe of Mesa 22).
     features.features.shaderSampledImageArrayDynamicIndexing =

@@ -53,6 +53,13 @@ struct DeviceInfo {
     std::uint32_t timestampValidBits = 0;           // of the queue family we use; 0 = no timestamps
     bool samplerAnisotropy = false;                 // enabled on the device when it has it
     bool sampledImageArrayDynamicIndexing = false;  // likewise
+    // What the deferred render path needs (render/deferred_pass.hpp), each enabled where the
+    // device has it: the primitive ID in fragment shaders (the Geometry capability), storage
+    // images written without a format qualifier, and texture-array indices that differ
+    // between the invocations of one draw or dispatch.
+    bool geometryShader = false;
+    bool storageImageWriteWithoutFormat = false;
+    bool sampledImageArrayNonUniformIndexing = false;
 };
 
 // Instance, validation, the chosen physical device, the logical device and its queue.

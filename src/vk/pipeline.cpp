@@ -19,19 +19,50 @@ Unique<VkShaderModule> createShaderModule(const Context& context,
     return {context.device(), module};
 }
 
-Unique<VkPipeline> createGraphicsPipeline(const Context& context, VkPipelineCache cache,
-                                          const GraphicsPipelineDesc& desc,
-                                          const std::string& name) {
-    std::vector<VkSpecializationMapEntry> entries;
-    for (std::uint32_t i = 0; i < desc.fragmentConstants.size(); ++i) {
+namespace {
+
+// Constant_id i gets values[i]; `entries` is the storage the returned info points at.
+VkSpecializationInfo specializationOf(const std::vector<std::uint32_t>& values,
+                                      std::vector<VkSpecializationMapEntry>& entries) {
+    entries.clear();
+    for (std::uint32_t i = 0; i < values.size(); ++i) {
         entries.push_back(
             {i, static_cast<std::uint32_t>(i * sizeof(std::uint32_t)), sizeof(std::uint32_t)});
     }
     VkSpecializationInfo specialization{};
     specialization.mapEntryCount = static_cast<std::uint32_t>(entries.size());
     specialization.pMapEntries = entries.data();
-    specialization.dataSize = desc.fragmentConstants.size() * sizeof(std::uint32_t);
-    specialization.pData = desc.fragmentConstants.data();
+    specialization.dataSize = values.size() * sizeof(std::uint32_t);
+    specialization.pData = values.data();
+    return specialization;
+}
+
+}  // namespace
+
+Unique<VkPipeline> createComputePipeline(const Context& context, VkPipelineCache cache,
+                                         VkPipelineLayout layout, VkShaderModule shader,
+                                         const std::vector<std::uint32_t>& constants,
+                                         const std::string& name) {
+    std::vector<VkSpecializationMapEntry> entries;
+    const VkSpecializationInfo specialization = specializationOf(constants, entries);
+    VkComputePipelineCreateInfo info{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
+    info.stage.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;
+    info.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
+    info.stage.module = shader;
+    info.stage.pName = "main";
+    info.stage.pSpecializationInfo = constants.empty() ? nullptr : &specialization;
+    info.layout = layout;
+    VkPipeline pipeline = VK_NULL_HANDLE;
+    VK_CHECK(vkCreateComputePipelines(context.device(), cache, 1, &info, nullptr, &pipeline));
+    context.setName(pipeline, name);
+    return {context.device(), pipeline};
+}
+
+Unique<VkPipeline> createGraphicsPipeline(const Context& context, VkPipelineCache cache,
+                                          const GraphicsPipelineDesc& desc,
+                                          const std::string& name) {
+    std::vector<VkSpecializationMapEntry> entries;
+    const VkSpecializationInfo specialization = specializationOf(desc.fragmentConstants, entries);
 
     VkPipelineShaderStageCreateInfo stages[2]{};
     stages[0].sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;

@@ -45,4 +45,10 @@ Unique<VkPipeline> createGraphicsPipeline(const Context& context, VkPipelineCach
                                           const GraphicsPipelineDesc& desc,
                                           const std::string& name);
 
+// A compute pipeline; specialization constant i gets value i of `constants`.
+Unique<VkPipeline> createComputePipeline(const Context& context, VkPipelineCache cache,
+                                         VkPipelineLayout layout, VkShaderModule shader,
+                                         const std::vector<std::uint32_t>& constants,
+                                         const std::string& name);
+
 }  // namespace shadelab::vk

@@ -1,5 +1,6 @@
 // Steady-state frames do no heap allocation, write no descriptors and create no pipelines:
-// the frame loop only records commands and writes the per-frame buffers. Counted by
+// the frame loop only records commands and writes the per-frame buffers, on either render path
+// (CTest runs this file deferred too). Counted by
 // replacing the global allocation functions of this test program and wrapping volk's
 // function pointers.
 //
@@ -23,6 +24,9 @@ namespace {
 
 std::atomic<bool> countAllocations{false};
 std::atomic<int> allocations{0};
+// Only the test's own thread, which records every frame, is counted: a driver's worker
+// threads are not ours (lavapipe's compile LLVM code as it executes compute work).
+thread_local bool recordingThread = false;
 
 }  // namespace
 
@@ -36,7 +40,7 @@ constexpr bool kCountingAllocations = true;
 namespace {
 
 void* allocate(std::size_t size) {
-    if (countAllocations.load(std::memory_order_relaxed)) {
+    if (recordingThread && countAllocations.load(std::memory_order_relaxed)) {
         allocations.fetch_add(1, std::memory_order_relaxed);
     }
     if (void* p = std::malloc(size == 0 ? 1 : size)) {
@@ -74,6 +78,7 @@ std::atomic<int> descriptorWrites{0};
 std::atomic<int> pipelinesCreated{0};
 PFN_vkUpdateDescriptorSets realUpdateDescriptorSets = nullptr;
 PFN_vkCreateGraphicsPipelines realCreateGraphicsPipelines = nullptr;
+PFN_vkCreateComputePipelines realCreateComputePipelines = nullptr;
 
 VKAPI_ATTR void VKAPI_CALL countingUpdateDescriptorSets(VkDevice device, uint32_t writeCount,
                                                         const VkWriteDescriptorSet* writes,
@@ -91,6 +96,14 @@ countingCreateGraphicsPipelines(VkDevice device, VkPipelineCache cache, uint32_t
     return realCreateGraphicsPipelines(device, cache, count, infos, allocator, pipelines);
 }
 
+VKAPI_ATTR VkResult VKAPI_CALL
+countingCreateComputePipelines(VkDevice device, VkPipelineCache cache, uint32_t count,
+                               const VkComputePipelineCreateInfo* infos,
+                               const VkAllocationCallbacks* allocator, VkPipeline* pipelines) {
+    pipelinesCreated += int(count);
+    return realCreateComputePipelines(device, cache, count, infos, allocator, pipelines);
+}
+
 class SteadyState : public ::testing::Test {
   protected:
     void SetUp() override {
@@ -102,12 +115,17 @@ class SteadyState : public ::testing::Test {
         context_ = std::make_unique<vk::Context>(options);
         realUpdateDescriptorSets = vkUpdateDescriptorSets;
         realCreateGraphicsPipelines = vkCreateGraphicsPipelines;
+        realCreateComputePipelines = vkCreateComputePipelines;
         vkUpdateDescriptorSets = countingUpdateDescriptorSets;
         vkCreateGraphicsPipelines = countingCreateGraphicsPipelines;
+        vkCreateComputePipelines = countingCreateComputePipelines;
+        recordingThread = true;
     }
     void TearDown() override {
+        recordingThread = false;
         vkUpdateDescriptorSets = realUpdateDescriptorSets;
         vkCreateGraphicsPipelines = realCreateGraphicsPipelines;
+        vkCreateComputePipelines = realCreateComputePipelines;
         context_.reset();
     }
     const vk::Context& context() const { return *context_; }
@@ -169,6 +187,7 @@ void expectSteadyFrames(const vk::Context& context, std::uint32_t samples, bool 
     SceneOptions options;
     options.lightCount = 9;
     options.lightMarkers = true;
+    options.path = samples == 1 ? testRenderPath() : RenderPath::Forward;
     Session session(options);  // the built-in scene, animated lights
     HeadlessRenderer renderer(context, session.scene(), {96, 64}, HdrPrecision::Float32,
                               embeddedShaderCode(), samples);
@@ -209,6 +228,7 @@ TEST_F(SteadyState, HoldsWithMsaaAndChangingToneMapping) {
 TEST_F(SteadyState, EnvironmentFramesAllocateNothingWriteNoDescriptorsCreateNoPipelines) {
     SceneOptions options;
     options.lightCount = 3;
+    options.path = testRenderPath();
     options.environment.kind = EnvironmentKind::Sky;
     options.splitRight = ShadingConfig{ShadingModel::BlinnPhong, View::Final, {}};
     Session session(options);

@@ -1,6 +1,11 @@
 #include "gpu_fixture.hpp"
 
 #include <cstdlib>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+#include "render/renderer.hpp"
 
 namespace shadelab::testing {
 
@@ -53,6 +58,19 @@ void GpuTest::SetUp() {
         options.deviceSelector = device;
     }
     context_ = std::make_unique<vk::Context>(options);
+    fallbacksAtStart_ = Renderer::deferredFallbacks();
+}
+
+RenderPath testRenderPath() {
+    const char* path = std::getenv("SHADELAB_TEST_PATH");
+    if (path == nullptr || std::string_view(path) == "forward") {
+        return RenderPath::Forward;
+    }
+    if (std::string_view(path) == "deferred") {
+        return RenderPath::Deferred;
+    }
+    throw std::invalid_argument(std::string("SHADELAB_TEST_PATH=") + path +
+                                ": expected forward or deferred");
 }
 
 void GpuTest::destroyContext() {
@@ -63,6 +81,10 @@ void GpuTest::destroyContext() {
 void GpuTest::TearDown() {
     if (context_) {
         destroyContext();
+    }
+    if (testRenderPath() == RenderPath::Deferred) {
+        EXPECT_EQ(Renderer::deferredFallbacks(), fallbacksAtStart_)
+            << "frames asked for the deferred path and rendered forward";
     }
 }
 
@@ -84,6 +106,7 @@ FrameInput makeInput(const FlyCamera& camera, float aspect, const std::vector<Po
     input.lights = lights;
     input.shading = shading;
     input.background = glm::vec3(0.0f);
+    input.path = testRenderPath();
     return input;
 }
 

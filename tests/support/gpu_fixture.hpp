@@ -29,6 +29,7 @@ class GpuTest : public ::testing::Test {
     const vk::ValidationLog& validationLog() const { return *log_; }
 
   private:
+    std::uint64_t fallbacksAtStart_ = 0;
     std::shared_ptr<vk::ValidationLog> log_;
     std::unique_ptr<vk::Context> context_;
 };
@@ -36,6 +37,12 @@ class GpuTest : public ::testing::Test {
 // Keeps the Vulkan driver loaded for the whole test program (see gpu_fixture.cpp); every GPU
 // test that makes its own Context calls it first.
 void keepDriverLoaded();
+
+// The render path the tests' frames ask for: SHADELAB_TEST_PATH=deferred (or forward, the
+// default). CTest runs the reference, view and split-view suites once per path
+// (tests/CMakeLists.txt); under deferred, a test whose frames fall back to the forward path
+// (Renderer::deferredFallbacks) fails.
+RenderPath testRenderPath();
 
 // A camera looking from `eye` at `target` with a vertical field of view in degrees.
 FlyCamera makeCamera(const glm::vec3& eye, const glm::vec3& target, float fovDegrees = 40.0f);

@@ -79,11 +79,15 @@ TEST(ShaderTable, ListsEveryShaderOfTheFolderOnce) {
         EXPECT_TRUE(row.define.empty() || rows.contains(std::string(row.file)))
             << row.file << ": a variant row needs the plain row above it";
         rows.insert(std::string(row.file));
+        // The extension names the stage, but for the models' deferred variants: their .frag
+        // compiled as a compute shader.
         const shaders::ShaderStage stage =
-            row.file.ends_with(".vert")   ? shaders::ShaderStage::Vertex
+            row.define == shaders::kDeferred || row.define == shaders::kDeferredUntextured
+                ? shaders::ShaderStage::Compute
+            : row.file.ends_with(".vert") ? shaders::ShaderStage::Vertex
             : row.file.ends_with(".frag") ? shaders::ShaderStage::Fragment
                                           : shaders::ShaderStage::Compute;
-        EXPECT_EQ(row.stage, stage) << row.file;
+        EXPECT_EQ(row.stage, stage) << row.file << " " << row.define;
         EXPECT_NE(row.pipelines, 0u) << row.file << " is used by no pipeline";
     }
     EXPECT_EQ(rows, files)
@@ -127,7 +131,7 @@ TEST(ShaderCompiler, ListsTheIncludedFilesAsSources) {
 TEST(ShaderCompiler, NamesFileAndLineOfAnError) {
     const auto folder = copyOfShaders();
     const std::string source = readText(folder / "PBR.frag");
-    const int line = lineStarting(source, "void main()");  // a line outside any function
+    const int line = lineStarting(source, "void shadeFragment()");  // a line outside any function
     writeText(folder / "PBR.frag", insertLine(source, line, "float broken = ;"));
     const ShaderCompilation compilation = compileShader(folder, shaderId("PBR.frag"));
     ASSERT_FALSE(compilation.ok());
@@ -196,11 +200,14 @@ TEST(ShaderReloader, RecompilesTheModulesOfASavedFile) {
     ASSERT_TRUE(update);
     EXPECT_TRUE(update->errors.empty());
     EXPECT_EQ(update->files, std::vector<std::string>{"PBR.frag"});
-    // Both rows of the file: the plain one and its constant-texture-index variant.
-    ASSERT_EQ(update->replacements.size(), 2u);
+    // Every row of the file: the plain one, its constant-texture-index variant, and the
+    // deferred path's compute shaders.
+    ASSERT_EQ(update->replacements.size(), 4u);
     EXPECT_EQ(update->replacements[0].first, shaderId("PBR.frag"));
     EXPECT_EQ(update->replacements[1].first,
               shaderId("PBR.frag", shaders::kConstantTextureIndices));
+    EXPECT_EQ(update->replacements[2].first, shaderId("PBR.frag", shaders::kDeferred));
+    EXPECT_EQ(update->replacements[3].first, shaderId("PBR.frag", shaders::kDeferredUntextured));
     EXPECT_FALSE(update->replacements[0].second.empty());
     EXPECT_NE(update->replacements[0].second, update->replacements[1].second);
     EXPECT_FALSE(reloader.poll(later()));
@@ -209,9 +216,9 @@ TEST(ShaderReloader, RecompilesTheModulesOfASavedFile) {
     writeText(folder / "brdf.glsl", readText(folder / "brdf.glsl") + "// edited\n");
     update = reloader.poll(later());
     ASSERT_TRUE(update);
-    EXPECT_EQ(update->files,
-              (std::vector<std::string>{"BlinnPhong.frag", "PBR.frag", "skybox.frag",
-                                        "environment_prefilter.comp", "albedo_lut.comp"}));
+    EXPECT_EQ(update->files, (std::vector<std::string>{
+                                 "BlinnPhong.frag", "PBR.frag", "skybox.frag", "visibility.frag",
+                                 "environment_prefilter.comp", "albedo_lut.comp"}));
 }
 
 TEST(ShaderReloader, KeepsTheLastGoodCodeUntilTheErrorIsFixed) {
@@ -220,7 +227,7 @@ TEST(ShaderReloader, KeepsTheLastGoodCodeUntilTheErrorIsFixed) {
     auto now = ShaderReloader::Clock::now();
     const auto later = [&] { return now += std::chrono::seconds(1); };
     const std::string good = readText(folder / "PBR.frag");
-    const int line = lineStarting(good, "void main()");
+    const int line = lineStarting(good, "void shadeFragment()");
     writeText(folder / "PBR.frag", insertLine(good, line, "float broken = ;"));
     auto update = reloader.poll(later());
     ASSERT_TRUE(update);
@@ -236,7 +243,7 @@ TEST(ShaderReloader, KeepsTheLastGoodCodeUntilTheErrorIsFixed) {
     update = reloader.poll(later());
     ASSERT_TRUE(update);
     EXPECT_TRUE(update->errors.empty());
-    EXPECT_EQ(update->replacements.size(), 2u);  // PBR.frag's two rows
+    EXPECT_EQ(update->replacements.size(), 4u);  // PBR.frag's rows
     EXPECT_TRUE(reloader.errors().empty());
 }
 

@@ -1,0 +1,375 @@
+// The deferred render path (README, "Render paths"): a visibility pass rasterises the opaque
+// and alpha-masked draws into (material + 1, triangle) per pixel with a trivial fragment
+// shader, then one compute dispatch per part of the image shades every pixel once with the
+// model's own fragment code (its .frag compiled as a compute shader, fragment_common.glsl),
+// and blended draws and light markers are drawn forward over the result. On GPUs whose
+// graphics work runs on a few of their units (the NVIDIA H100), the shading then runs on all
+// of them, and no fragment is shaded that a nearer one hides.
+#include <atomic>
+#include <string>
+
+#include "render/renderer.hpp"
+#include "render/vertex_layout.hpp"
+#include "shared/gpu_types.h"
+#include "util/errors.hpp"
+#include "vk/barriers.hpp"
+#include "vk/check.hpp"
+#include "vk/context.hpp"
+#include "vk/pipeline.hpp"
+
+namespace shadelab {
+
+namespace {
+
+std::uint32_t groupsFor(std::uint32_t pixels) {
+    return (pixels + SL_DEFERRED_GROUP_SIZE - 1) / SL_DEFERRED_GROUP_SIZE;
+}
+
+}  // namespace
+
+std::string_view Renderer::deferredUnavailableReason() const {
+    const vk::DeviceInfo& device = context_.info();
+    if (samples_ != VK_SAMPLE_COUNT_1_BIT) {
+        return "it shades one sample per pixel, so it has no MSAA (use --msaa 1)";
+    }
+    if (!device.geometryShader) {
+        return "the device lacks geometryShader, which the visibility pass's primitive ID needs";
+    }
+    if (!device.storageImageWriteWithoutFormat) {
+        return "the device lacks shaderStorageImageWriteWithoutFormat";
+    }
+    if (!hdrStorage_) {
+        return "the device cannot write the HDR format as a storage image";
+    }
+    if (sceneTextureSlots_ != 0 && !device.sampledImageArrayNonUniformIndexing) {
+        return "the scene has textures, and the device cannot index them per pixel "
+               "(shaderSampledImageArrayNonUniformIndexing)";
+    }
+    return {};
+}
+
+namespace {
+std::atomic<std::uint64_t> fallbacks{0};
+}  // namespace
+
+std::uint64_t Renderer::deferredFallbacks() {
+    return fallbacks.load();
+}
+
+void Renderer::countFallback(RenderPath requested) const {
+    if (requested == RenderPath::Deferred && lastPath_ != RenderPath::Deferred) {
+        ++fallbacks;
+    }
+}
+
+void Renderer::requirePath(RenderPath requested) const {
+    if (requested != RenderPath::Deferred) {
+        return;
+    }
+    if (const std::string_view reason = deferredUnavailableReason(); !reason.empty()) {
+        throw UserError("--path deferred: the deferred path cannot render this: " +
+                        std::string(reason));
+    }
+}
+
+RenderPath Renderer::resolvePath(RenderPath requested, std::size_t lightCount) const {
+    if (requested == RenderPath::Forward || !deferredUnavailableReason().empty()) {
+        return RenderPath::Forward;
+    }
+    if (requested == RenderPath::Deferred) {
+        return RenderPath::Deferred;
+    }
+    // Auto: CPU devices run fragment and compute shaders on the same cores, and their
+    // forward path already shades each pixel about once (front-to-back draws); GPUs gain
+    // where shading dominates, with lights (docs/PERFORMANCE.md, "Render paths").
+    (void)lightCount;
+    return context_.info().type == VK_PHYSICAL_DEVICE_TYPE_CPU ? RenderPath::Forward
+                                                               : RenderPath::Deferred;
+}
+
+void Renderer::createDeferredLayouts() {
+    const VkDevice device = context_.device();
+    const VkDescriptorSetLayoutBinding bindings[] = {
+        {SL_BINDING_VISIBILITY, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
+         VK_SHADER_STAGE_COMPUTE_BIT, nullptr},
+        {SL_BINDING_DEFERRED_OUTPUT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1,
+         VK_SHADER_STAGE_COMPUTE_BIT, nullptr},
+        {SL_BINDING_VERTICES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT,
+         nullptr},
+        {SL_BINDING_INDICES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT,
+         nullptr},
+    };
+    VkDescriptorSetLayoutCreateInfo setInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+    setInfo.bindingCount = 4;
+    setInfo.pBindings = bindings;
+    VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
+    VK_CHECK(vkCreateDescriptorSetLayout(device, &setInfo, nullptr, &setLayout));
+    deferredSetLayout_ = {device, setLayout};
+    context_.setName(setLayout, "deferred set layout");
+
+    // Set 0 is the scene pass's (the model's resources); set 1 the pass's own.
+    const VkDescriptorSetLayout sets[] = {sceneSetLayout_, setLayout};
+    const VkPushConstantRange constants{VK_SHADER_STAGE_COMPUTE_BIT, 0,
+                                        sizeof(gpu::DeferredConstants)};
+    VkPipelineLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+    layoutInfo.setLayoutCount = 2;
+    layoutInfo.pSetLayouts = sets;
+    layoutInfo.pushConstantRangeCount = 1;
+    layoutInfo.pPushConstantRanges = &constants;
+    VkPipelineLayout layout = VK_NULL_HANDLE;
+    VK_CHECK(vkCreatePipelineLayout(device, &layoutInfo, nullptr, &layout));
+    deferredPipelineLayout_ = {device, layout};
+    context_.setName(layout, "deferred pipeline layout");
+
+    const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1},
+                                          {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1},
+                                          {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 2}};
+    VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+    poolInfo.maxSets = 1;
+    poolInfo.poolSizeCount = 3;
+    poolInfo.pPoolSizes = sizes;
+    VkDescriptorPool pool = VK_NULL_HANDLE;
+    VK_CHECK(vkCreateDescriptorPool(device, &poolInfo, nullptr, &pool));
+    deferredPool_ = {device, pool};
+    context_.setName(pool, "deferred descriptor pool");
+
+    VkDescriptorSetAllocateInfo allocateInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+    allocateInfo.descriptorPool = pool;
+    allocateInfo.descriptorSetCount = 1;
+    allocateInfo.pSetLayouts = &setLayout;
+    VK_CHECK(vkAllocateDescriptorSets(device, &allocateInfo, &deferredSet_));
+    context_.setName(deferredSet_, "deferred set");
+}
+
+void Renderer::writeDeferredSet() {
+    // Called with the device idle (resize, scene change). Before the first frame's targets
+    // exist there are no images to write, and no frame reads the set.
+    if (!visibility_.image || !hdrStorage_) {
+        return;
+    }
+    const VkDescriptorImageInfo visibility{hdrSampler_, visibility_.view,
+                                           VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+    const VkDescriptorImageInfo output{VK_NULL_HANDLE, hdr_.view, VK_IMAGE_LAYOUT_GENERAL};
+    const VkDescriptorBufferInfo vertices{scene_.vertices.get(), 0, VK_WHOLE_SIZE};
+    const VkDescriptorBufferInfo indices{scene_.indices.get(), 0, VK_WHOLE_SIZE};
+    VkWriteDescriptorSet writes[4]{};
+    for (VkWriteDescriptorSet& write : writes) {
+        write.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
+        write.dstSet = deferredSet_;
+        write.descriptorCount = 1;
+    }
+    writes[0].dstBinding = SL_BINDING_VISIBILITY;
+    writes[0].descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+    writes[0].pImageInfo = &visibility;
+    writes[1].dstBinding = SL_BINDING_DEFERRED_OUTPUT;
+    writes[1].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
+    writes[1].pImageInfo = &output;
+    writes[2].dstBinding = SL_BINDING_VERTICES;
+    writes[2].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+    writes[2].pBufferInfo = &vertices;
+    writes[3].dstBinding = SL_BINDING_INDICES;
+    writes[3].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+    writes[3].pBufferInfo = &indices;
+    vkUpdateDescriptorSets(context_.device(), 4, writes, 0, nullptr);
+}
+
+VkPipeline Renderer::visibilityPipeline(std::uint32_t textureSlots, bool alphaTest) {
+    // Only the alpha test samples textures: other materials share one pipeline.
+    const std::pair key{alphaTest ? textureSlots : 0u, alphaTest};
+    if (const auto found = visibilityPipelines_.find(key); found != visibilityPipelines_.end()) {
+        return found->second;
+    }
+    vk::GraphicsPipelineDesc desc;
+    desc.layout = scenePipelineLayout_;
+    desc.vertexShader = modules_[shaders::shaderId("visibility.vert").index];
+    desc.fragmentShader = modules_[visibilityShader().index];
+    // fragment_common.glsl's constants (the view is unused), then SL_SPEC_ALPHA_TEST.
+    std::vector<std::uint32_t> constants = shadingConstants(View::Final, {}, key.first);
+    constants.resize(SL_SPEC_ALPHA_TEST + 1, 0u);
+    constants[SL_SPEC_ALPHA_TEST] = alphaTest ? 1u : 0u;
+    desc.fragmentConstants = constants;
+    desc.vertexBindings = {{0, meshVertexStride(), VK_VERTEX_INPUT_RATE_VERTEX}};
+    desc.vertexAttributes = meshVertexAttributes();
+    desc.dynamicCullMode = true;
+    desc.colorFormat = VK_FORMAT_R32G32_UINT;
+    desc.depthFormat = kDepthFormat;
+    auto pipeline = vk::createGraphicsPipeline(context_, pipelineCache_, desc,
+                                               std::string("visibility pipeline") +
+                                                   (alphaTest ? " alpha-tested slots " : " ") +
+                                                   std::to_string(key.first));
+    const VkPipeline handle = pipeline;
+    visibilityPipelines_.emplace(key, std::move(pipeline));
+    return handle;
+}
+
+VkPipeline Renderer::deferredPipeline(const ShadingConfig& config) {
+    const PbrTerms terms = effectiveTerms(config.model, config.terms);
+    const PipelineKey key{
+        config.model,       config.view,           terms.ndf, terms.masking,      terms.diffuse,
+        terms.multiscatter, VK_SAMPLE_COUNT_1_BIT, false,     sceneTextureSlots_, environmentLit_};
+    if (const auto found = deferredPipelines_.find(key); found != deferredPipelines_.end()) {
+        return found->second;
+    }
+    // The scene's materials may use any of its slots at any pixel: the union of them.
+    auto pipeline =
+        vk::createComputePipeline(context_, pipelineCache_, deferredPipelineLayout_,
+                                  modules_[deferredShader(config.model).index],
+                                  shadingConstants(config.view, terms, sceneTextureSlots_),
+                                  "deferred " + describeModel(config.model, terms) + " view " +
+                                      std::string(rowOf(config.view).name) + " pipeline");
+    const VkPipeline handle = pipeline;
+    deferredPipelines_.emplace(key, std::move(pipeline));
+    return handle;
+}
+
+void Renderer::recordDeferredScene(VkCommandBuffer commands, const FrameSlot& slot,
+                                   const FrameInput& input) {
+    recordVisibilityPass(commands, slot);
+    recordDeferredShading(commands, slot, input);
+    recordForwardOverlay(commands, slot, input);
+}
+
+void Renderer::recordVisibilityPass(VkCommandBuffer commands, const FrameSlot& slot) {
+    vk::barrier(
+        commands,
+        {// The previous frame's compute pass read it; old contents are discarded.
+         {visibility_.get(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+          VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_NONE,
+          VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT},
+         // The previous frame's depth tests and writes must finish before this frame clears it.
+         {depth_.get(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+          VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT |
+              VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
+          VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
+          VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT |
+              VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
+          VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT |
+              VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
+          VK_IMAGE_ASPECT_DEPTH_BIT}});
+
+    VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    color.imageView = visibility_.view;
+    color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    color.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    color.clearValue.color.uint32[0] = 0;  // no geometry
+    color.clearValue.color.uint32[1] = 0;
+    VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    depth.imageView = depth_.view;
+    depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+    depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    depth.storeOp = VK_ATTACHMENT_STORE_OP_STORE;  // the forward overlay tests against it
+    depth.clearValue.depthStencil = {1.0f, 0};
+    VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
+    rendering.renderArea = {{0, 0}, hdr_.extent};
+    rendering.layerCount = 1;
+    rendering.colorAttachmentCount = 1;
+    rendering.pColorAttachments = &color;
+    rendering.pDepthAttachment = &depth;
+    vkCmdBeginRendering(commands, &rendering);
+    setSceneViewport(commands, slot);
+    const VkRect2D everything{{0, 0}, hdr_.extent};
+    vkCmdSetScissor(commands, 0, 1, &everything);
+    // One pass for both parts of a split view: which triangle covers a pixel does not depend
+    // on the shading. Blended draws are not in it: they are drawn forward afterwards.
+    recordDraws(commands, nullptr, false, 0, opaqueDrawCount_);
+    vkCmdEndRendering(commands);
+}
+
+void Renderer::recordDeferredShading(VkCommandBuffer commands, const FrameSlot& slot,
+                                     const FrameInput& input) {
+    vk::barrier(
+        commands,
+        {// The visibility pass's writes, read by the compute pass.
+         {visibility_.get(), VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+          VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+          VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+          VK_ACCESS_2_SHADER_SAMPLED_READ_BIT},
+         // The previous frame's output pass (and any readback copy) read the HDR image:
+         // wait for those reads before the compute pass overwrites it.
+         {hdr_.get(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL,
+          VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_NONE,
+          VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT}});
+
+    const VkDescriptorSet sets[] = {slot.set, deferredSet_};
+    vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_COMPUTE, deferredPipelineLayout_, 0, 2,
+                            sets, 0, nullptr);
+    // As the forward path: the environment behind the scene in the final view only.
+    const bool skybox = input.skybox && input.environmentLit && environment_.hasMap() &&
+                        input.shading.view == View::Final;
+    Parts parts{};
+    const std::size_t partCount = imageParts(input, parts);
+    for (std::size_t p = 0; p < partCount; ++p) {
+        const VkRect2D& rect = parts[p].scissor;
+        vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_COMPUTE,
+                          deferredPipeline(*parts[p].config));
+        gpu::DeferredConstants constants{};
+        constants.rect = {std::uint32_t(rect.offset.x), std::uint32_t(rect.offset.y),
+                          rect.extent.width, rect.extent.height};
+        constants.background = glm::vec4(input.background, 0.0f);
+        constants.skybox = skybox ? 1u : 0u;
+        vkCmdPushConstants(commands, deferredPipelineLayout_, VK_SHADER_STAGE_COMPUTE_BIT, 0,
+                           sizeof(constants), &constants);
+        vkCmdDispatch(commands, groupsFor(rect.extent.width), groupsFor(rect.extent.height), 1);
+    }
+
+    vk::barrier(commands,
+                {// The compute pass's writes, then blended over (and read by the output pass).
+                 {hdr_.get(), VK_IMAGE_LAYOUT_GENERAL, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                  VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                  VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                  VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT},
+                 // The visibility pass's depth, tested by the forward overlay.
+                 {depth_.get(), VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+                  VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+                  VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT |
+                      VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
+                  VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
+                  VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT |
+                      VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
+                  VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT, VK_IMAGE_ASPECT_DEPTH_BIT}});
+}
+
+void Renderer::recordForwardOverlay(VkCommandBuffer commands, const FrameSlot& slot,
+                                    const FrameInput& input) {
+    const bool blended = opaqueDrawCount_ < drawOrder_.size();
+    const bool markers = input.lightMarkers && !input.lights.empty();
+    if (!blended && !markers) {
+        return;
+    }
+    VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    color.imageView = hdr_.view;
+    color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    color.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
+    color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    depth.imageView = depth_.view;
+    depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+    depth.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
+    depth.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+    VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
+    rendering.renderArea = {{0, 0}, hdr_.extent};
+    rendering.layerCount = 1;
+    rendering.colorAttachmentCount = 1;
+    rendering.pColorAttachments = &color;
+    rendering.pDepthAttachment = &depth;
+    vkCmdBeginRendering(commands, &rendering);
+    setSceneViewport(commands, slot);
+    if (blended) {
+        Parts parts{};
+        const std::size_t partCount = imageParts(input, parts);
+        for (std::size_t p = 0; p < partCount; ++p) {
+            vkCmdSetScissor(commands, 0, 1, &parts[p].scissor);
+            recordDraws(commands, parts[p].config, true, opaqueDrawCount_, drawOrder_.size());
+        }
+    }
+    const VkRect2D everything{{0, 0}, hdr_.extent};
+    vkCmdSetScissor(commands, 0, 1, &everything);
+    if (markers) {
+        vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, lightMarkerPipeline_);
+        vkCmdDraw(commands, 6, std::uint32_t(input.lights.size()), 0, 0);
+    }
+    vkCmdEndRendering(commands);
+}
+
+}  // namespace shadelab

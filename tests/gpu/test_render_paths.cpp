@@ -1,0 +1,221 @@
+// The deferred render path against the forward one (README, "Render paths"): the same image
+// from the same scene, input and views, up to the rounding of interpolating triangles in a
+// compute shader instead of the rasteriser; blended draws and light markers over it; the
+// alpha test in its visibility pass; and how a frame's path is chosen.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "app/session.hpp"
+#include "gpu_fixture.hpp"
+#include "render/headless.hpp"
+#include "render/msaa.hpp"
+#include "test_scenes.hpp"
+#include "util/errors.hpp"
+
+namespace shadelab::testing {
+namespace {
+
+constexpr std::uint32_t kWidth = 160;
+constexpr std::uint32_t kHeight = 120;
+
+struct Difference {
+    int coverageMismatches = 0;  // pixels covered by geometry in one image only
+    int outOfTolerance = 0;      // channels beyond the tolerance
+    double worstRelative = 0.0;  // |deferred - forward| / max(|forward|, 0.01)
+};
+
+// Channel by channel, relative to the forward value (absolute below 0.01).
+Difference compare(const FrameImages& forward, const FrameImages& deferred, double tolerance) {
+    Difference d;
+    for (std::uint32_t y = 0; y < kHeight; ++y) {
+        for (std::uint32_t x = 0; x < kWidth; ++x) {
+            d.coverageMismatches += covered(forward, x, y) != covered(deferred, x, y);
+            const glm::vec4 a = linearAt(forward, x, y);
+            const glm::vec4 b = linearAt(deferred, x, y);
+            for (int c = 0; c < 4; ++c) {
+                const double relative =
+                    std::abs(double(b[c]) - a[c]) / std::max(std::abs(double(a[c])), 0.01);
+                d.worstRelative = std::max(d.worstRelative, relative);
+                d.outOfTolerance += relative > tolerance;
+            }
+        }
+    }
+    return d;
+}
+
+// The tolerance of the comparison: the rasteriser snaps vertices to its sub-pixel grid (8
+// bits on lavapipe), which moves the interpolated position by up to ~1/500 of a pixel's
+// footprint; the sharpest highlights (alpha_p in the thousands) turn that into relative
+// changes of a few 1e-3. Most pixels agree exactly.
+constexpr double kTolerance = 1e-2;
+
+class RenderPaths : public GpuTest {
+  protected:
+    FrameImages render(HeadlessRenderer& renderer, FrameInput input, RenderPath path) {
+        input.path = path;
+        FrameImages images = renderer.render(input);
+        EXPECT_EQ(renderer.renderer().lastPath(), path);
+        return images;
+    }
+
+    void expectSameImage(HeadlessRenderer& renderer, const FrameInput& input,
+                         const std::string& what) {
+        const FrameImages forward = render(renderer, input, RenderPath::Forward);
+        const FrameImages deferred = render(renderer, input, RenderPath::Deferred);
+        const Difference d = compare(forward, deferred, kTolerance);
+        EXPECT_EQ(d.coverageMismatches, 0) << what;
+        EXPECT_EQ(d.outOfTolerance, 0) << what << ": worst relative " << d.worstRelative;
+        std::printf("%s: worst relative difference %.3g\n", what.c_str(), d.worstRelative);
+    }
+};
+
+TEST_F(RenderPaths, TheMaterialTestLooksTheSameOnBothPaths) {
+    SceneOptions options;
+    options.lightCount = 4;
+    Session session(options);
+    HeadlessRenderer renderer(context(), session.scene(), {kWidth, kHeight});
+    session.setTime(1.25);
+    for (const ShadingModel model :
+         {ShadingModel::BlinnPhong, ShadingModel::Pbr, ShadingModel::PbrCustom}) {
+        for (const View view : {View::Final, View::Normal, View::Position, View::Specular,
+                                View::Diffuse, View::Tangent, View::Uv}) {
+            FrameInput input = session.frameInput(float(kWidth) / kHeight);
+            input.shading = {model, view, {}};
+            expectSameImage(renderer, input,
+                            std::string(rowOf(model).name) + " " + std::string(rowOf(view).name));
+        }
+    }
+    // A split view: each part is its own dispatch, with its own pipeline.
+    FrameInput split = session.frameInput(float(kWidth) / kHeight);
+    split.shading = {ShadingModel::BlinnPhong, View::Final, {}};
+    split.splitRight = ShadingConfig{ShadingModel::PbrCustom,
+                                     View::Final,
+                                     {Ndf::Beckmann, Masking::SmithGgx, DiffuseTerm::Burley}};
+    split.splitPosition = 0.37f;
+    expectSameImage(renderer, split, "split view");
+}
+
+TEST_F(RenderPaths, BlendedMaterialsAndLightMarkersAreDrawnOverTheShadedImage) {
+    Material sphere;
+    sphere.name = "sphere";
+    sphere.diffuse = {0.7f, 0.3f, 0.2f};
+    sphere.shininess = 48.0f;
+    Material glass = sphere;
+    glass.name = "glass";
+    glass.diffuse = {0.2f, 0.5f, 0.9f};
+    glass.opacity = 0.4f;
+    glass.alphaMode = AlphaMode::Blend;
+    Scene scene = makeSphereAndPlane({}, sphere, sphere);
+    addQuad(scene, {{-0.8f, 0.2f}, {0.8f, 1.6f}, 1.3f});
+    scene.materials.push_back(glass);
+    scene.draws.back().materialIndex = 2;
+    HeadlessRenderer renderer(context(), scene, {kWidth, kHeight});
+    const FlyCamera camera = makeCamera({0.3f, 2.4f, 4.6f}, {0.0f, 0.8f, 0.0f});
+    const std::vector<PointLight> lights = {{{2.5f, 4.0f, 3.5f}, {1.0f, 0.9f, 0.8f}},
+                                            {{-2.0f, 1.0f, 2.0f}, {0.2f, 0.3f, 1.0f}}};
+    FrameInput input = makeInput(camera, float(kWidth) / kHeight, lights,
+                                 {ShadingModel::Pbr, View::Final, {}}, glm::vec3(0.03f));
+    input.lightMarkers = true;
+    expectSameImage(renderer, input, "blended quad and light markers");
+
+    // The glass is really there: without it, the image differs where it is.
+    Scene opaqueOnly = makeSphereAndPlane({}, sphere, sphere);
+    HeadlessRenderer withoutGlass(context(), opaqueOnly, {kWidth, kHeight});
+    const FrameImages with = render(renderer, input, RenderPath::Deferred);
+    const FrameImages without = render(withoutGlass, input, RenderPath::Deferred);
+    EXPECT_GT(compare(without, with, kTolerance).outOfTolerance, 1000);
+}
+
+TEST_F(RenderPaths, AlphaMaskedMaterialsAreTestedInTheVisibilityPass) {
+    Material kept;
+    kept.name = "kept";
+    kept.diffuse = {0.8f, 0.8f, 0.8f};
+    kept.alphaMode = AlphaMode::Mask;
+    kept.opacity = 0.6f;  // above the cutoff of 0.5
+    Material cut = kept;
+    cut.name = "cut";
+    cut.opacity = 0.3f;  // below it: every fragment discarded
+    const Scene scene = makeSphereAndPlane({}, cut, kept);
+    HeadlessRenderer renderer(context(), scene, {kWidth, kHeight});
+    const FlyCamera camera = makeCamera({0.3f, 2.4f, 4.6f}, {0.0f, 0.8f, 0.0f});
+    const std::vector<PointLight> lights = {{{2.5f, 4.0f, 3.5f}, {1.0f, 1.0f, 1.0f}}};
+    const FrameInput input = makeInput(camera, float(kWidth) / kHeight, lights,
+                                       {ShadingModel::BlinnPhong, View::Final, {}});
+    expectSameImage(renderer, input, "masked sphere over a masked plane");
+    // The plane shows through where the sphere would be: its centre pixel is the plane's.
+    const FrameImages deferred = render(renderer, input, RenderPath::Deferred);
+    int covered = 0;
+    for (std::uint32_t y = 0; y < kHeight; ++y) {
+        for (std::uint32_t x = 0; x < kWidth; ++x) {
+            covered += testing::covered(deferred, x, y);
+        }
+    }
+    EXPECT_GT(covered, int(kWidth * kHeight / 4));  // the plane
+    const glm::vec4 plane = linearAt(deferred, kWidth / 2, kHeight / 2);
+    EXPECT_EQ(plane.a, 1.0f);
+}
+
+// Not in the deferred CTest run: these frames fall back to the forward path on purpose.
+class RenderPathChoice : public GpuTest {};
+
+TEST_F(RenderPathChoice, MsaaFramesRenderForwardAndAnExplicitRequestIsAnError) {
+    const auto counts =
+        supportedSampleCounts(context(), HdrPrecision::Float32, Renderer::kDepthFormat);
+    if (std::find(counts.begin(), counts.end(), 4u) == counts.end()) {
+        GTEST_SKIP() << "the device has no 4x MSAA for the HDR target";
+    }
+    SceneOptions options;
+    Session session(options);
+    HeadlessRenderer renderer(context(), session.scene(), {kWidth, kHeight}, HdrPrecision::Float32,
+                              embeddedShaderCode(), 4);
+    EXPECT_NE(renderer.renderer().deferredUnavailableReason().find("MSAA"), std::string::npos);
+    EXPECT_THROW(renderer.renderer().requirePath(RenderPath::Deferred), UserError);
+    FrameInput input = session.frameInput(float(kWidth) / kHeight);
+    input.path = RenderPath::Deferred;
+    const std::uint64_t before = Renderer::deferredFallbacks();
+    renderer.render(input);
+    EXPECT_EQ(renderer.renderer().lastPath(), RenderPath::Forward);
+    EXPECT_EQ(Renderer::deferredFallbacks(), before + 1);
+    // At one sample the same renderer can.
+    renderer.renderer().setSampleCount(1);
+    EXPECT_EQ(renderer.renderer().deferredUnavailableReason(), "");
+    renderer.render(input);
+    EXPECT_EQ(renderer.renderer().lastPath(), RenderPath::Deferred);
+}
+
+TEST_F(RenderPathChoice, AutoIsForwardOnCpuDevicesAndDeferredOnGpus) {
+    SceneOptions options;
+    Session session(options);
+    HeadlessRenderer renderer(context(), session.scene(), {kWidth, kHeight});
+    const bool cpu = context().info().type == VK_PHYSICAL_DEVICE_TYPE_CPU;
+    EXPECT_EQ(renderer.renderer().resolvePath(RenderPath::Auto, 8),
+              cpu ? RenderPath::Forward : RenderPath::Deferred);
+    EXPECT_EQ(renderer.renderer().resolvePath(RenderPath::Forward, 8), RenderPath::Forward);
+    EXPECT_EQ(renderer.renderer().resolvePath(RenderPath::Deferred, 8), RenderPath::Deferred);
+}
+
+TEST_F(RenderPathChoice, TexturedScenesNeedPerPixelTextureIndexing) {
+    Material textured;
+    textured.name = "textured";
+    Scene scene = makeSphereAndPlane({}, textured, textured);
+    scene.materials[0].baseColor.texture = addTexture(
+        scene,
+        makeImage(2, 2,
+                  {{255, 0, 0, 255}, {0, 255, 0, 255}, {0, 0, 255, 255}, {255, 255, 255, 255}},
+                  "checker"),
+        true, nearestSampler());
+    HeadlessRenderer renderer(context(), scene, {kWidth, kHeight});
+    const std::string reason(renderer.renderer().deferredUnavailableReason());
+    if (context().info().sampledImageArrayNonUniformIndexing) {
+        EXPECT_EQ(reason, "");
+    } else {
+        EXPECT_NE(reason.find("textures"), std::string::npos) << reason;
+        EXPECT_THROW(renderer.renderer().requirePath(RenderPath::Deferred), UserError);
+    }
+}
+
+}  // namespace
+}  // namespace shadelab::testing
