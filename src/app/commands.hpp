@@ -21,6 +21,7 @@ struct ImageSize {
     std::uint32_t height = 0;
 };
 inline constexpr std::uint32_t kMaxImageDimension = 16384;
+inline constexpr std::uint32_t kMaxSupersample = 4;  // render --supersample 1..4
 
 // Options shared by every command that opens a Vulkan device.
 struct DeviceOptions {
@@ -69,6 +70,9 @@ struct RenderCommand {
     SceneOptions scene;
     std::filesystem::path output;
     ImageSize size{1280, 720};
+    // --supersample: rendered at this many times the width and height, each block of
+    // supersample x supersample pixels averaged in linear radiance (1 to kMaxSupersample).
+    std::uint32_t supersample = 1;
     bool verbose = false;
 };
 

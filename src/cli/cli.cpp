@@ -2,6 +2,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -435,6 +436,7 @@ int runCli(int argc, char** argv) {
     SceneTexts renderScene;
     std::string renderSize = "1280x720";
     std::string output;
+    std::string supersample = "1";
     bool verbose = false;
     CLI::App* render = app.add_subcommand("render", "render one image headless");
     render->option_defaults()->always_capture_default();
@@ -444,6 +446,11 @@ int runCli(int argc, char** argv) {
                      "image to write: .png (sRGB, as displayed) or .pfm (linear float RGB)")
         ->required();
     render->add_option("--size", renderSize, "image size WIDTHxHEIGHT");
+    render->add_option("--supersample", supersample,
+                       "supersampling N, 1 to " + std::to_string(kMaxSupersample) +
+                           ": render at N times the width and height and average each N x N "
+                           "block in linear radiance (the PFM), then tone map and encode the "
+                           "average (the PNG); combines with --msaa");
     render->add_flag("--verbose,-v", verbose, "print device, scene, camera, lights and timing");
     render->add_option("--frames", renderScene.frames,
                        "frames to render, stepping the animation clock by TIME/FRAMES each; "
@@ -568,6 +575,14 @@ int runCli(int argc, char** argv) {
         command.device = toDeviceOptions(renderDevice);
         command.scene = toSceneOptions(renderScene, false, 1);
         command.size = parseSize("--size", renderSize);
+        command.supersample =
+            std::uint32_t(parseInteger("--supersample", supersample, 1, kMaxSupersample));
+        if (std::max(command.size.width, command.size.height) * command.supersample >
+            kMaxImageDimension) {
+            throw UsageError("--supersample " + supersample + ": " + renderSize + " times " +
+                             supersample + " exceeds " + std::to_string(kMaxImageDimension) +
+                             " pixels in width or height");
+        }
         command.output = output;
         if (!imageFileKind(command.output)) {
             throw UsageError("--output " + output + ": the file name must end in .png or .pfm");
