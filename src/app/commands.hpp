@@ -110,5 +110,7 @@ int runGenerateTextureTest(const std::filesystem::path& directory);
 int runAlbedo(const AlbedoCommand& command);
 int runBench(const BenchCommand& command);
 int runGenerateCity(const GenerateCityCommand& command);
+// Writes spheres.obj and spheres.mtl, the sphere grid of pbrbasic (scene/sphere_grid.hpp).
+int runGenerateSpheres(const std::filesystem::path& directory);
 
 }  // namespace shadelab

@@ -4,6 +4,7 @@
 #include "io/replacing_file.hpp"
 #include "scene/city_generator.hpp"
 #include "scene/materialtest.hpp"
+#include "scene/sphere_grid.hpp"
 #include "scene/texturetest.hpp"
 #include "util/errors.hpp"
 
@@ -48,6 +49,11 @@ int runGenerateTextureTest(const std::filesystem::path& directory) {
         out.commit();
         std::printf("%s\n", (directory / file.name).string().c_str());
     }
+    return 0;
+}
+
+int runGenerateSpheres(const std::filesystem::path& directory) {
+    writeModel(directory, kSphereGridName, generateSphereGrid());
     return 0;
 }
 

@@ -401,7 +401,7 @@ SceneOptions toSceneOptions(const SceneTexts& texts, bool markersByDefault,
 bool isSubcommandName(const std::string& argument) {
     return argument == "view" || argument == "render" || argument == "bench" ||
            argument == "generate-materialtest" || argument == "generate-texturetest" ||
-           argument == "generate-city" || argument == "albedo";
+           argument == "generate-city" || argument == "generate-spheres" || argument == "albedo";
 }
 
 }  // namespace
@@ -494,6 +494,14 @@ int runCli(int argc, char** argv) {
     city->add_option("--triangles", cityTriangles, "at least this many triangles");
     city->add_option("--materials", cityMaterials, "number of materials");
 
+    std::string spheresDirectory = ".";
+    CLI::App* spheres = app.add_subcommand(
+        "generate-spheres",
+        "write the sphere grid of Sascha Willems' pbrbasic (spheres.obj/.mtl): 7x7 spheres of "
+        "4512 triangles, metalness by row, roughness by column; spheres.obj's first lines give "
+        "the --light and --camera options that light and frame it as pbrbasic does");
+    spheres->add_option("directory", spheresDirectory, "folder to write into");
+
     std::string albedoShading = "pbr";
     TermTexts albedoTerms;
     std::string albedoColor = "1,1,1";
@@ -557,6 +565,9 @@ int runCli(int argc, char** argv) {
         command.triangles = std::size_t(parseInteger("--triangles", cityTriangles, 1, 100000000));
         command.materials = std::size_t(parseInteger("--materials", cityMaterials, 1, 100000));
         return runGenerateCity(command);
+    }
+    if (*spheres) {
+        return runGenerateSpheres(spheresDirectory);
     }
     if (*albedo) {
         AlbedoCommand command;
