@@ -54,8 +54,8 @@ def device_type():
 gpu = device_type() in ("discrete GPU", "integrated GPU", "virtual GPU")
 
 
-def bench_median(name, *args):
-    """GPU frame ms (median) of one bench run, or None where it failed."""
+def bench_report(name, *args):
+    """The JSON report of one bench run, or None where it failed."""
     path = os.path.join(options.out, name + ".json")
     result = subprocess.run([options.binary, "bench", *args, "--json", path], env=env,
                             capture_output=True, text=True)
@@ -63,8 +63,26 @@ def bench_median(name, *args):
         log("FAILED %s: %s" % (name, result.stderr.strip().splitlines()[-1:]))
         return None
     with open(path) as f:
-        report = json.load(f)
-    return report["gpu_ms"]["frame"]["median"] if report["gpu_ms"] else None
+        return json.load(f)
+
+
+def bench_median(name, *args):
+    """GPU frame ms (median) of one bench run, or None where it failed."""
+    report = bench_report(name, *args)
+    return report["gpu_ms"]["frame"]["median"] if report and report["gpu_ms"] else None
+
+
+def sphere_grid_args():
+    """The sphere grid of pbrbasic (generate-spheres) with the light set and camera its OBJ
+    names on the line starting with the prefix below."""
+    directory = os.path.join(work, "spheres")
+    subprocess.run([options.binary, "generate-spheres", directory], check=True,
+                   stdout=subprocess.DEVNULL)
+    obj = os.path.join(directory, "spheres.obj")
+    prefix = "# Lit and seen as the example: shadelab bench spheres.obj "
+    with open(obj) as f:
+        line = next(line for line in f if line.startswith(prefix))
+    return [obj, *line[len(prefix):].split()]
 
 
 # ---- Goals: each configuration of docs/PERFORMANCE.md's goal table against its target ----
@@ -88,6 +106,16 @@ if options.goals:
         off = bench_median("goal-lavapipe-720p-no-culling", *hd, "--backface-culling", "off")
         results += [("1280x720, PBR, 1 light (ms; compare with the older build)", auto, None),
                     ("the same without back-face culling", off, None)]
+    # The peer's scene: pbrbasic's 49 spheres at 1280x720 with its four white lights (the
+    # --lights 4 among the grid's options). Its goal is lavapipe's, in frames per second; on a
+    # GPU it is only measured.
+    spheres = bench_report("goal-sphere-grid-720p", *sphere_grid_args(), "--size", "1280x720",
+                           "--shading", "pbr", *frames)
+    fps = spheres["fps"] if spheres else None
+    results.append(("pbrbasic's sphere grid, 1280x720, 4 lights%s (%s)" % (
+        "" if gpu else ": >= 20 fps", "-" if fps is None else "%.1f fps" % fps),
+        spheres["gpu_ms"]["frame"]["median"] if spheres and spheres["gpu_ms"] else None,
+        None if gpu else (fps is not None and fps >= 20)))
     for goal, measured, met in results:
         log("%-60s %10s  %s" % (goal, "-" if measured is None else "%.3f ms" % measured,
                                 "" if met is None else ("met" if met else "NOT met")))
