@@ -2,6 +2,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -412,7 +413,7 @@ SceneOptions toSceneOptions(const SceneTexts& texts, bool markersByDefault,
 bool isSubcommandName(const std::string& argument) {
     return argument == "view" || argument == "render" || argument == "bench" ||
            argument == "generate-materialtest" || argument == "generate-texturetest" ||
-           argument == "generate-city" || argument == "albedo";
+           argument == "generate-city" || argument == "generate-spheres" || argument == "albedo";
 }
 
 }  // namespace
@@ -447,6 +448,7 @@ int runCli(int argc, char** argv) {
     SceneTexts renderScene;
     std::string renderSize = "1280x720";
     std::string output;
+    std::string supersample = "1";
     bool verbose = false;
     CLI::App* render = app.add_subcommand("render", "render one image headless");
     render->option_defaults()->always_capture_default();
@@ -456,6 +458,11 @@ int runCli(int argc, char** argv) {
                      "image to write: .png (sRGB, as displayed) or .pfm (linear float RGB)")
         ->required();
     render->add_option("--size", renderSize, "image size WIDTHxHEIGHT");
+    render->add_option("--supersample", supersample,
+                       "supersampling N, 1 to " + std::to_string(kMaxSupersample) +
+                           ": render at N times the width and height and average each N x N "
+                           "block in linear radiance (the PFM), then tone map and encode the "
+                           "average (the PNG); combines with --msaa");
     render->add_flag("--verbose,-v", verbose, "print device, scene, camera, lights and timing");
     render->add_option("--frames", renderScene.frames,
                        "frames to render, stepping the animation clock by TIME/FRAMES each; "
@@ -498,6 +505,14 @@ int runCli(int argc, char** argv) {
     city->add_option("directory", cityDirectory, "folder to write into");
     city->add_option("--triangles", cityTriangles, "at least this many triangles");
     city->add_option("--materials", cityMaterials, "number of materials");
+
+    std::string spheresDirectory = ".";
+    CLI::App* spheres = app.add_subcommand(
+        "generate-spheres",
+        "write the sphere grid of Sascha Willems' pbrbasic (spheres.obj/.mtl): 7x7 spheres of "
+        "4512 triangles, metalness by row, roughness by column; spheres.obj's first lines give "
+        "the --light and --camera options that light and frame it as pbrbasic does");
+    spheres->add_option("directory", spheresDirectory, "folder to write into");
 
     std::string albedoShading = "pbr";
     TermTexts albedoTerms;
@@ -563,6 +578,9 @@ int runCli(int argc, char** argv) {
         command.materials = std::size_t(parseInteger("--materials", cityMaterials, 1, 100000));
         return runGenerateCity(command);
     }
+    if (*spheres) {
+        return runGenerateSpheres(spheresDirectory);
+    }
     if (*albedo) {
         AlbedoCommand command;
         command.model = toModel(albedoShading);
@@ -580,6 +598,14 @@ int runCli(int argc, char** argv) {
         command.device = toDeviceOptions(renderDevice);
         command.scene = toSceneOptions(renderScene, false, 1);
         command.size = parseSize("--size", renderSize);
+        command.supersample =
+            std::uint32_t(parseInteger("--supersample", supersample, 1, kMaxSupersample));
+        if (std::max(command.size.width, command.size.height) * command.supersample >
+            kMaxImageDimension) {
+            throw UsageError("--supersample " + supersample + ": " + renderSize + " times " +
+                             supersample + " exceeds " + std::to_string(kMaxImageDimension) +
+                             " pixels in width or height");
+        }
         command.output = output;
         if (!imageFileKind(command.output)) {
             throw UsageError("--output " + output + ": the file name must end in .png or .pfm");
