@@ -2,6 +2,7 @@
 import argparse
 import json
 import os
+import re
 import subprocess
 import sys
 import tempfile
@@ -28,17 +29,28 @@ def log(text):
 
 
 # ---- GPU tests ------------------------------------------------------------------------
+def deferred_suites():
+    """The suites CTest runs a second time on the deferred path (tests/CMakeLists.txt), plus
+    the textured ones, which need per-pixel texture indexing (GPUs have it, lavapipe not)."""
+    root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    with open(os.path.join(root, "tests", "CMakeLists.txt")) as f:
+        suites = re.search(r'set\(SHADELAB_DEFERRED_SUITES\s+"([^"]+)"', f.read()).group(1)
+    return suites + ":TexturedShading.*:RenderPathChoice.Textured*"
+
+
 failed = False
 if not options.skip_tests:
-    started = time.time()
-    result = subprocess.run([options.gpu_tests, "--gtest_brief=1"], env=env, capture_output=True,
-                            text=True)
-    with open(os.path.join(options.out, "gpu-tests.log"), "w") as f:
-        f.write(result.stdout + result.stderr)
-    summary = [line for line in result.stdout.splitlines() if line.startswith("[  ")][-3:]
-    log("GPU tests: exit %d in %.0f s; %s" % (result.returncode, time.time() - started,
-                                              " | ".join(summary)))
-    failed = result.returncode != 0
+    for path, extra in (("forward", []), ("deferred", ["--gtest_filter=" + deferred_suites()])):
+        started = time.time()
+        result = subprocess.run([options.gpu_tests, "--gtest_brief=1", *extra],
+                                env=dict(env, SHADELAB_TEST_PATH=path), capture_output=True,
+                                text=True)
+        with open(os.path.join(options.out, "gpu-tests-%s.log" % path), "w") as f:
+            f.write(result.stdout + result.stderr)
+        summary = [line for line in result.stdout.splitlines() if line.startswith("[  ")][-3:]
+        log("GPU tests (%s path): exit %d in %.0f s; %s" % (
+            path, result.returncode, time.time() - started, " | ".join(summary)))
+        failed = failed or result.returncode != 0
 
 # ---- Benchmarks -----------------------------------------------------------------------
 def device_type():
@@ -90,15 +102,20 @@ if options.goals:
     frames = ["--frames", "200", "--warmup", "30"] if gpu else ["--frames", "60", "--warmup", "10"]
     results = []
     if gpu:
+        # --path auto: the deferred path at one sample (what a GPU gets by default), forward
+        # with MSAA; the forward path's numbers beside them, for the comparison.
         hd = ["--size", "1920x1080", "--shading", "pbr"] + frames
         eight = bench_median("goal-8-lights", *hd, "--lights", "8")
         many = bench_median("goal-1024-lights", *hd, "--lights", "1024")
         msaa = bench_median("goal-8-lights-msaa4", *hd, "--lights", "8", "--msaa", "4")
+        eight_forward = bench_median("goal-8-lights-forward", *hd, "--lights", "8", "--path",
+                                     "forward")
         results += [("1920x1080, PBR, 8 lights: <= 0.6 ms", eight, eight is not None and eight <= 0.6),
                     ("1920x1080, PBR, 1024 lights: <= 10 ms", many, many is not None and many <= 10),
                     ("4x MSAA costs <= 25%% (8 lights): %s" % (
                         "%.2fx" % (msaa / eight) if msaa and eight else "-"), msaa,
-                     msaa is not None and eight is not None and msaa <= 1.25 * eight)]
+                     msaa is not None and eight is not None and msaa <= 1.25 * eight),
+                    ("  (8 lights on the forward path)", eight_forward, None)]
     else:
         hd = ["--size", "1280x720", "--shading", "pbr", "--lights", "1"] + frames
         # The goal is a ratio against an older build: run both alternately (see Goals).
