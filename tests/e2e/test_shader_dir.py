@@ -74,7 +74,7 @@ class ShaderDir(common.TempDirTestCase):
         shaders = copy_shaders(self.temp)
         pbr = os.path.join(shaders, "PBR.frag")
         with open(pbr) as f:
-            line = f.read().split("\n").index("void main() {") + 1  # outside any function
+            line = f.read().split("\n").index("void shadeFragment() {") + 1  # outside any function
         insert_line(pbr, line, "float broken = ;")
         out = self.path("broken.png")
         for command in (["render", "-o", out], ["bench", "--frames", "1", "--warmup", "0"],
