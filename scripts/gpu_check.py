@@ -102,11 +102,11 @@ if options.goals:
     frames = ["--frames", "200", "--warmup", "30"] if gpu else ["--frames", "60", "--warmup", "10"]
     results = []
     if gpu:
-        # --path auto: the deferred path at one sample (what a GPU gets by default), forward
-        # with MSAA; the forward path's numbers beside them, for the comparison.
+        # The deferred path at one sample (the compute shading built for these goals), the
+        # forward path with MSAA (the only one that has it) and, for comparison, without.
         hd = ["--size", "1920x1080", "--shading", "pbr"] + frames
-        eight = bench_median("goal-8-lights", *hd, "--lights", "8")
-        many = bench_median("goal-1024-lights", *hd, "--lights", "1024")
+        eight = bench_median("goal-8-lights", *hd, "--lights", "8", "--path", "deferred")
+        many = bench_median("goal-1024-lights", *hd, "--lights", "1024", "--path", "deferred")
         msaa = bench_median("goal-8-lights-msaa4", *hd, "--lights", "8", "--msaa", "4")
         eight_forward = bench_median("goal-8-lights-forward", *hd, "--lights", "8", "--path",
                                      "forward")

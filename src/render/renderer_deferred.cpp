@@ -79,12 +79,12 @@ RenderPath Renderer::resolvePath(RenderPath requested, std::size_t lightCount) c
     if (requested == RenderPath::Deferred) {
         return RenderPath::Deferred;
     }
-    // Auto: CPU devices run fragment and compute shaders on the same cores, and their
-    // forward path already shades each pixel about once (front-to-back draws); GPUs gain
-    // where shading dominates, with lights (docs/PERFORMANCE.md, "Render paths").
+    // Auto: forward everywhere for now. On CPU devices the deferred path is slower (they run
+    // fragment and compute shaders on the same cores, and front-to-back drawing already
+    // shades each pixel about once); on GPUs it has not yet been measured or run against the
+    // references (docs/PERFORMANCE.md, "Render paths"), so it is asked for by name.
     (void)lightCount;
-    return context_.info().type == VK_PHYSICAL_DEVICE_TYPE_CPU ? RenderPath::Forward
-                                                               : RenderPath::Deferred;
+    return RenderPath::Forward;
 }
 
 void Renderer::createDeferredLayouts() {

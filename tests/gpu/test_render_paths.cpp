@@ -186,13 +186,11 @@ TEST_F(RenderPathChoice, MsaaFramesRenderForwardAndAnExplicitRequestIsAnError) {
     EXPECT_EQ(renderer.renderer().lastPath(), RenderPath::Deferred);
 }
 
-TEST_F(RenderPathChoice, AutoIsForwardOnCpuDevicesAndDeferredOnGpus) {
+TEST_F(RenderPathChoice, AutoIsForwardAndAnExplicitChoiceIsKept) {
     SceneOptions options;
     Session session(options);
     HeadlessRenderer renderer(context(), session.scene(), {kWidth, kHeight});
-    const bool cpu = context().info().type == VK_PHYSICAL_DEVICE_TYPE_CPU;
-    EXPECT_EQ(renderer.renderer().resolvePath(RenderPath::Auto, 8),
-              cpu ? RenderPath::Forward : RenderPath::Deferred);
+    EXPECT_EQ(renderer.renderer().resolvePath(RenderPath::Auto, 8), RenderPath::Forward);
     EXPECT_EQ(renderer.renderer().resolvePath(RenderPath::Forward, 8), RenderPath::Forward);
     EXPECT_EQ(renderer.renderer().resolvePath(RenderPath::Deferred, 8), RenderPath::Deferred);
 }
