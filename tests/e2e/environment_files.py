@@ -27,13 +27,15 @@ def _attribute(name, kind, value):
     return name.encode() + b"\0" + kind.encode() + b"\0" + struct.pack("<i", len(value)) + value
 
 
-def exr_bytes(width, height, texel=lambda x, y: (1.0, 1.0, 1.0), window=None):
-    """An uncompressed 32-bit float RGB .exr; `window` overrides the data window's corners."""
-    channels = b"".join(name + b"\0" + struct.pack("<iB3xii", 2, 0, 1, 1) for name in (b"B", b"G", b"R"))
+def exr_header(width, height, pixel_type, compression, window=None):
+    """The attributes of a scanline .exr with B, G, R channels of `pixel_type` (1: half,
+    2: float) and `compression` (0: none, 2: ZIPS), ended by the empty attribute."""
+    channels = b"".join(name + b"\0" + struct.pack("<iB3xii", pixel_type, 0, 1, 1)
+                        for name in (b"B", b"G", b"R"))
     box = struct.pack("<iiii", *(window or (0, 0, width - 1, height - 1)))
-    header = b"".join([
+    return b"".join([
         _attribute("channels", "chlist", channels + b"\0"),
-        _attribute("compression", "compression", b"\0"),
+        _attribute("compression", "compression", bytes((compression,))),
         _attribute("dataWindow", "box2i", box),
         _attribute("displayWindow", "box2i", box),
         _attribute("lineOrder", "lineOrder", b"\0"),
@@ -41,16 +43,25 @@ def exr_bytes(width, height, texel=lambda x, y: (1.0, 1.0, 1.0), window=None):
         _attribute("screenWindowCenter", "v2f", struct.pack("<ff", 0.0, 0.0)),
         _attribute("screenWindowWidth", "float", struct.pack("<f", 1.0)),
     ]) + b"\0"
-    start = 8 + len(header) + 8 * height
+
+
+def exr_file(header, chunks):
+    """Magic, version, `header`, the offset table and the scanline `chunks` (one per line)."""
+    position = 8 + len(header) + 8 * len(chunks)
+    offsets = []
+    for chunk in chunks:
+        offsets.append(position)
+        position += len(chunk)
+    return (b"\x76\x2f\x31\x01" + struct.pack("<i", 2) + header +
+            struct.pack(f"<{len(chunks)}Q", *offsets) + b"".join(chunks))
+
+
+def exr_bytes(width, height, texel=lambda x, y: (1.0, 1.0, 1.0), window=None):
+    """An uncompressed 32-bit float RGB .exr; `window` overrides the data window's corners."""
+    header = exr_header(width, height, 2, 0, window)
     chunks = []
     for y in range(height):
         row = [texel(x, y) for x in range(width)]
         data = b"".join(struct.pack(f"<{width}f", *(t[c] for t in row)) for c in (2, 1, 0))
         chunks.append(struct.pack("<ii", y, len(data)) + data)
-    offsets = []
-    position = start
-    for chunk in chunks:
-        offsets.append(position)
-        position += len(chunk)
-    return (b"\x76\x2f\x31\x01" + struct.pack("<i", 2) + header +
-            struct.pack(f"<{height}Q", *offsets) + b"".join(chunks))
+    return exr_file(header, chunks)

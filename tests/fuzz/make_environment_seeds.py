@@ -38,21 +38,7 @@ def exr_zip_bytes(width, height):
     def half(v):
         return struct.pack("<e", v)
 
-    def attribute(name, kind, value):
-        return name.encode() + b"\0" + kind.encode() + b"\0" + struct.pack("<i", len(value)) + value
-
-    channels = b"".join(n + b"\0" + struct.pack("<iB3xii", 1, 0, 1, 1) for n in (b"B", b"G", b"R"))
-    box = struct.pack("<iiii", 0, 0, width - 1, height - 1)
-    header = b"".join([
-        attribute("channels", "chlist", channels + b"\0"),
-        attribute("compression", "compression", b"\x02"),
-        attribute("dataWindow", "box2i", box),
-        attribute("displayWindow", "box2i", box),
-        attribute("lineOrder", "lineOrder", b"\0"),
-        attribute("pixelAspectRatio", "float", struct.pack("<f", 1.0)),
-        attribute("screenWindowCenter", "v2f", struct.pack("<ff", 0.0, 0.0)),
-        attribute("screenWindowWidth", "float", struct.pack("<f", 1.0)),
-    ]) + b"\0"
+    header = environment_files.exr_header(width, height, 1, 2)
     chunks = []
     for y in range(height):
         raw = b"".join(half(texel(x, y)[c]) for c in (2, 1, 0) for x in range(width))
@@ -63,13 +49,7 @@ def exr_zip_bytes(width, height):
             predicted.append((split[i] - split[i - 1] + 128 + 256) & 255)
         data = zlib.compress(bytes(predicted))
         chunks.append(struct.pack("<ii", y, len(data)) + data)
-    position = 8 + len(header) + 8 * height
-    offsets = []
-    for chunk in chunks:
-        offsets.append(position)
-        position += len(chunk)
-    return (b"\x76\x2f\x31\x01" + struct.pack("<i", 2) + header +
-            struct.pack(f"<{height}Q", *offsets) + b"".join(chunks))
+    return environment_files.exr_file(header, chunks)
 
 
 def main():
