@@ -55,10 +55,16 @@ std::optional<ShaderReloader::Update> ShaderReloader::poll(Clock::time_point now
             changed |= watched.modules;
         }
     }
-    if (changed == 0) {
+    if (changed != 0) {
+        // Still being written, perhaps: compile at the first check that finds it settled.
+        settling_ |= changed;
         return std::nullopt;
     }
-    pending_ |= changed;
+    if (settling_ == 0) {
+        return std::nullopt;
+    }
+    pending_ |= settling_;
+    settling_ = 0;
     Update update;
     for (std::uint32_t i = 0; i < shaders::kShaderModuleCount; ++i) {
         if ((pending_ & (1u << i)) == 0) {

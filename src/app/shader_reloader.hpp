@@ -18,7 +18,9 @@ namespace shadelab {
 // Watching polls each source's modification time and size, at most every kPollInterval.
 // Polling works on every platform the build targets, survives editors that save by writing
 // a new file and renaming it over the old one (which ends an inotify watch on the file), and
-// costs a few dozen stat() calls a second for the dozen files involved.
+// costs a few dozen stat() calls a second for the dozen files involved. A changed file is
+// compiled once a poll finds it unchanged since the last (kPollInterval later): an editor that
+// writes in place is not caught mid-write, at the cost of one interval's latency.
 class ShaderReloader {
   public:
     static constexpr auto kPollInterval = std::chrono::milliseconds(200);
@@ -40,7 +42,8 @@ class ShaderReloader {
         std::vector<std::string> files;   // the modules compiled, for messages
     };
     // Checks the sources if kPollInterval has passed since the last check; returns an update
-    // when one changed. The last good code stays in use while `errors` is not empty.
+    // when one changed and has stayed unchanged since the previous check. The last good code stays
+    // in use while `errors` is not empty.
     std::optional<Update> poll(Clock::time_point now);
 
     // The errors of the last compile that failed; empty once every module compiles.
@@ -64,7 +67,8 @@ class ShaderReloader {
         std::uint32_t modules = 0;  // bit i: row i of the shader table reads this file
     };
     std::vector<Watched> watched_;
-    std::uint32_t pending_ = 0;  // modules changed since the last swap
+    std::uint32_t pending_ = 0;   // modules changed since the last swap
+    std::uint32_t settling_ = 0;  // modules whose files changed at the last check
     std::vector<std::string> errors_;
     Clock::time_point nextPoll_{};
 };

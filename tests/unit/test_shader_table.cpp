@@ -196,6 +196,7 @@ TEST(ShaderReloader, RecompilesTheModulesOfASavedFile) {
     const auto later = [&] { return now += std::chrono::seconds(1); };
 
     writeText(folder / "PBR.frag", readText(folder / "PBR.frag") + "// edited\n");
+    EXPECT_FALSE(reloader.poll(later()));  // seen; compiled once it has settled
     auto update = reloader.poll(later());
     ASSERT_TRUE(update);
     EXPECT_TRUE(update->errors.empty());
@@ -214,6 +215,7 @@ TEST(ShaderReloader, RecompilesTheModulesOfASavedFile) {
 
     // An included file belongs to every module that includes it.
     writeText(folder / "brdf.glsl", readText(folder / "brdf.glsl") + "// edited\n");
+    EXPECT_FALSE(reloader.poll(later()));
     update = reloader.poll(later());
     ASSERT_TRUE(update);
     EXPECT_EQ(update->files, (std::vector<std::string>{
@@ -229,6 +231,7 @@ TEST(ShaderReloader, KeepsTheLastGoodCodeUntilTheErrorIsFixed) {
     const std::string good = readText(folder / "PBR.frag");
     const int line = lineStarting(good, "void shadeFragment()");
     writeText(folder / "PBR.frag", insertLine(good, line, "float broken = ;"));
+    EXPECT_FALSE(reloader.poll(later()));
     auto update = reloader.poll(later());
     ASSERT_TRUE(update);
     EXPECT_TRUE(update->replacements.empty());
@@ -240,11 +243,31 @@ TEST(ShaderReloader, KeepsTheLastGoodCodeUntilTheErrorIsFixed) {
     // Polls are rate-limited: no check before kPollInterval has passed.
     writeText(folder / "PBR.frag", good + "\n");
     EXPECT_FALSE(reloader.poll(now + ShaderReloader::kPollInterval / 2));
+    EXPECT_FALSE(reloader.poll(later()));
     update = reloader.poll(later());
     ASSERT_TRUE(update);
     EXPECT_TRUE(update->errors.empty());
     EXPECT_EQ(update->replacements.size(), 4u);  // PBR.frag's rows
     EXPECT_TRUE(reloader.errors().empty());
+}
+
+// An editor that writes in place: a check between its writes sees a half-written file, which
+// is not compiled (it would show an error that is not there) until a check finds it settled.
+TEST(ShaderReloader, WaitsUntilAFileHasStoppedChanging) {
+    const auto folder = copyOfShaders();
+    ShaderReloader reloader(folder);
+    auto now = ShaderReloader::Clock::now();
+    const auto later = [&] { return now += std::chrono::seconds(1); };
+    const std::string good = readText(folder / "PBR.frag");
+    writeText(folder / "PBR.frag", good.substr(0, good.size() / 2));  // the first half
+    EXPECT_FALSE(reloader.poll(later()));
+    writeText(folder / "PBR.frag", good + "// edited\n");  // the rest
+    EXPECT_FALSE(reloader.poll(later()));                  // changed again: still waiting
+    const auto update = reloader.poll(later());
+    ASSERT_TRUE(update);
+    EXPECT_TRUE(update->errors.empty());
+    EXPECT_EQ(update->replacements.size(), 4u);
+    EXPECT_FALSE(reloader.poll(later()));
 }
 
 TEST(ShaderReloader, StartUpErrorsAreAUserError) {
