@@ -196,20 +196,30 @@ panels = [
     ("pbr-custom (GGX), white dielectric", albedo_curves("--shading", "pbr-custom")),
     ("pbr-custom (GGX), white metal", albedo_curves("--shading", "pbr-custom", "--metalness", "1")),
 ]
+def plot_albedo_panels(panels, output, shared_range=None):
+    """One plot per (title, curves) panel side by side, a curve per shininess, into `output`;
+    `shared_range` (low, high) gives every panel that y range, else each its own."""
+    figure, axes = plt.subplots(1, len(panels), figsize=(4.0 * len(panels), 3.6),
+                                sharey=shared_range is not None)
+    for axis, (title, curves) in zip(axes, panels):
+        for shininess, points in sorted(curves.items()):
+            axis.plot([p[0] for p in points], [p[1] for p in points],
+                      label="shininess %g" % shininess)
+        axis.axhline(1.0, color="black", linewidth=0.8, linestyle="--")
+        axis.set_title(title, fontsize=10)
+        axis.set_xlabel("n . v (cosine of the view angle)")
+        if shared_range:
+            axis.set_ylim(*shared_range)
+        axis.grid(alpha=0.3)
+    axes[0].set_ylabel("directional albedo")
+    axes[0].legend(fontsize=8)
+    figure.tight_layout()
+    figure.savefig(os.path.join(OUT, output), dpi=110)
+    plt.close(figure)
+
+
 # Blinn-Phong's lobe reaches pi, the PBR panels stay below 1.6: each panel gets its own scale.
-figure, axes = plt.subplots(1, len(panels), figsize=(4.0 * len(panels), 3.6))
-for axis, (title, curves) in zip(axes, panels):
-    for shininess, points in sorted(curves.items()):
-        axis.plot([p[0] for p in points], [p[1] for p in points], label="shininess %g" % shininess)
-    axis.axhline(1.0, color="black", linewidth=0.8, linestyle="--")
-    axis.set_title(title, fontsize=10)
-    axis.set_xlabel("n . v (cosine of the view angle)")
-    axis.grid(alpha=0.3)
-axes[0].set_ylabel("directional albedo")
-axes[0].legend(fontsize=8)
-figure.tight_layout()
-figure.savefig(os.path.join(OUT, "albedo.png"), dpi=110)
-plt.close(figure)
+plot_albedo_panels(panels, "albedo.png")
 
 # Multiple-scattering compensation: the same white metals without and with it.
 ms_panels = []
@@ -218,20 +228,7 @@ for ndf, masking in (("ggx", "smith-ggx"), ("beckmann", "cook-torrance")):
     ms_panels.append(("%s, %s, white metal" % (ndf, masking), albedo_curves(*terms)))
     ms_panels.append(("... with --multiscatter on",
                       albedo_curves(*terms, "--multiscatter", "on")))
-figure, axes = plt.subplots(1, len(ms_panels), figsize=(4.0 * len(ms_panels), 3.6), sharey=True)
-for axis, (title, curves) in zip(axes, ms_panels):
-    for shininess, points in sorted(curves.items()):
-        axis.plot([p[0] for p in points], [p[1] for p in points], label="shininess %g" % shininess)
-    axis.axhline(1.0, color="black", linewidth=0.8, linestyle="--")
-    axis.set_title(title, fontsize=10)
-    axis.set_xlabel("n . v (cosine of the view angle)")
-    axis.set_ylim(0.0, 1.1)
-    axis.grid(alpha=0.3)
-axes[0].set_ylabel("directional albedo")
-axes[0].legend(fontsize=8)
-figure.tight_layout()
-figure.savefig(os.path.join(OUT, "albedo_multiscatter.png"), dpi=110)
-plt.close(figure)
+plot_albedo_panels(ms_panels, "albedo_multiscatter.png", shared_range=(0.0, 1.1))
 
 
 # ---- Split-sum error against the full environment integral ---------------------------------
