@@ -26,12 +26,7 @@ namespace {
 constexpr std::uint32_t kSize = 64;
 
 // Per-pixel surface data read back from the GPU's own position and normal views.
-struct Pixel {
-    std::uint32_t x = 0;
-    std::uint32_t y = 0;
-    glm::dvec3 position{0.0};
-    glm::dvec3 normal{0.0};
-    glm::dvec3 radiance{0.0};
+struct Pixel : ShadedPixel {
     bool sphere = false;
 };
 
@@ -58,25 +53,9 @@ class EnvironmentLighting : public GpuTest {
         input.environmentRotationDegrees = rotation;
         input.environmentIntensity = intensity;
         input.skybox = true;
-        input.shading.view = View::Position;
-        const FrameImages positions = renderer_->render(input);
-        input.shading.view = View::Normal;
-        const FrameImages normals = renderer_->render(input);
-        input.shading.view = View::Final;
-        const FrameImages shaded = renderer_->render(input);
         std::vector<Pixel> pixels;
-        for (std::uint32_t y = 0; y < kSize; ++y) {
-            for (std::uint32_t x = 0; x < kSize; ++x) {
-                if (!covered(positions, x, y)) {
-                    continue;
-                }
-                Pixel p{x, y};
-                p.position = glm::dvec3(glm::vec3(linearAt(positions, x, y)));
-                p.normal = glm::normalize(glm::dvec3(glm::vec3(linearAt(normals, x, y))));
-                p.radiance = glm::dvec3(glm::vec3(linearAt(shaded, x, y)));
-                p.sphere = p.position.y > 1e-3;
-                pixels.push_back(p);
-            }
+        for (const ShadedPixel& shaded : shadedPixels(*renderer_, input)) {
+            pixels.push_back({shaded, shaded.position.y > 1e-3});
         }
         return pixels;
     }

@@ -5,6 +5,7 @@
 #include <string>
 #include <string_view>
 
+#include "render/headless.hpp"
 #include "render/renderer.hpp"
 
 namespace shadelab::testing {
@@ -108,6 +109,29 @@ FrameInput makeInput(const FlyCamera& camera, float aspect, const std::vector<Po
     input.background = glm::vec3(0.0f);
     input.path = testRenderPath();
     return input;
+}
+
+std::vector<ShadedPixel> shadedPixels(HeadlessRenderer& renderer, FrameInput input) {
+    input.shading.view = View::Position;
+    const FrameImages positions = renderer.render(input);
+    input.shading.view = View::Normal;
+    const FrameImages normals = renderer.render(input);
+    input.shading.view = View::Final;
+    const FrameImages shaded = renderer.render(input);
+    std::vector<ShadedPixel> pixels;
+    for (std::uint32_t y = 0; y < positions.height; ++y) {
+        for (std::uint32_t x = 0; x < positions.width; ++x) {
+            if (!covered(positions, x, y)) {
+                continue;
+            }
+            ShadedPixel p{x, y};
+            p.position = glm::dvec3(glm::vec3(linearAt(positions, x, y)));
+            p.normal = glm::normalize(glm::dvec3(glm::vec3(linearAt(normals, x, y))));
+            p.radiance = glm::dvec3(glm::vec3(linearAt(shaded, x, y)));
+            pixels.push_back(p);
+        }
+    }
+    return pixels;
 }
 
 glm::vec4 linearAt(const FrameImages& images, std::uint32_t x, std::uint32_t y) {

@@ -2,13 +2,20 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <memory>
 #include <vector>
+
+#include <glm/glm.hpp>
 
 #include "app/camera.hpp"
 #include "render/frame_input.hpp"
 #include "render/offscreen_target.hpp"
 #include "vk/context.hpp"
+
+namespace shadelab {
+class HeadlessRenderer;
+}
 
 namespace shadelab::testing {
 
@@ -49,6 +56,20 @@ FlyCamera makeCamera(const glm::vec3& eye, const glm::vec3& target, float fovDeg
 
 FrameInput makeInput(const FlyCamera& camera, float aspect, const std::vector<PointLight>& lights,
                      ShadingConfig shading, glm::vec3 ambient = glm::vec3(0.0f));
+
+// A pixel covered by geometry: the position and normal views' values there and the final
+// image's radiance, what a per-pixel reference is computed from.
+struct ShadedPixel {
+    std::uint32_t x = 0;
+    std::uint32_t y = 0;
+    glm::dvec3 position{0.0};
+    glm::dvec3 normal{0.0};  // normalised
+    glm::dvec3 radiance{0.0};
+};
+
+// Renders `input` in the position, normal and final views (its own view is ignored) and
+// returns the covered pixels, row by row.
+std::vector<ShadedPixel> shadedPixels(HeadlessRenderer& renderer, FrameInput input);
 
 // Linear RGBA of pixel (x, y), top row first.
 glm::vec4 linearAt(const FrameImages& images, std::uint32_t x, std::uint32_t y);

@@ -51,37 +51,25 @@ int run(const std::filesystem::path& out, float shininess) {
     input.environmentLit = true;
     input.environmentRotationDegrees = kRotation;
     input.skybox = false;
-    input.shading.view = View::Position;
-    const FrameImages positions = renderer.render(input);
-    input.shading.view = View::Normal;
-    const FrameImages normals = renderer.render(input);
-    input.shading.view = View::Final;
-    const FrameImages shaded = renderer.render(input);
+    const std::vector<ShadedPixel> pixels = shadedPixels(renderer, input);
 
     std::vector<float> splitSum(std::size_t(kWidth) * kHeight * 4, 0.0f);
     std::vector<float> reference(splitSum.size(), 0.0f);
-    std::atomic<std::uint32_t> nextRow{0};
+    std::atomic<std::size_t> next{0};
     const auto worker = [&] {
-        for (std::uint32_t y = nextRow++; y < kHeight; y = nextRow++) {
-            for (std::uint32_t x = 0; x < kWidth; ++x) {
-                if (!covered(positions, x, y)) {
-                    continue;
-                }
-                const glm::dvec3 position(glm::vec3(linearAt(positions, x, y)));
-                const glm::dvec3 n = glm::normalize(glm::dvec3(glm::vec3(linearAt(normals, x, y))));
-                const glm::dvec3 v = glm::normalize(glm::dvec3(camera.position) - position);
-                const bool sphere = position.y > 1e-3;
-                const glm::dvec3 want = reference::environmentReference(
-                    shading.model, reference::toReference(sphere ? metal : dielectric), {}, n, v,
-                    map, kRotation, 1.0);
-                const glm::vec4 got = linearAt(shaded, x, y);
-                const std::size_t i = (std::size_t(y) * kWidth + x) * 4;
-                for (int ch = 0; ch < 3; ++ch) {
-                    splitSum[i + ch] = got[ch];
-                    reference[i + ch] = float(want[ch]);
-                }
-                splitSum[i + 3] = reference[i + 3] = 1.0f;
+        for (std::size_t k = next++; k < pixels.size(); k = next++) {
+            const ShadedPixel& p = pixels[k];
+            const glm::dvec3 v = glm::normalize(glm::dvec3(camera.position) - p.position);
+            const bool sphere = p.position.y > 1e-3;
+            const glm::dvec3 want = reference::environmentReference(
+                shading.model, reference::toReference(sphere ? metal : dielectric), {}, p.normal, v,
+                map, kRotation, 1.0);
+            const std::size_t i = (std::size_t(p.y) * kWidth + p.x) * 4;
+            for (int ch = 0; ch < 3; ++ch) {
+                splitSum[i + ch] = float(p.radiance[ch]);
+                reference[i + ch] = float(want[ch]);
             }
+            splitSum[i + 3] = reference[i + 3] = 1.0f;
         }
     };
     std::vector<std::thread> threads;
