@@ -15,6 +15,9 @@ parser.add_argument("--out", default=os.path.join(os.path.dirname(os.path.dirnam
     os.path.abspath(__file__))), "out", "gpu-check"))
 parser.add_argument("--quick", action="store_true", help="a few benchmarks only (smoke test)")
 parser.add_argument("--skip-tests", action="store_true")
+parser.add_argument("--light-sweep", action="store_true",
+                    help="only GPU frame ms against light count (1 to 1024) on each render path, "
+                         "into light-sweep.json (scripts/docs/plot_light_sweep.py plots it)")
 parser.add_argument("--goals", action="store_true",
                     help="only the performance goals (docs/PERFORMANCE.md, Goals), each measured "
                          "against its target")
@@ -96,6 +99,28 @@ def sphere_grid_args():
         line = next(line for line in f if line.startswith(prefix))
     return [obj, *line[len(prefix):].split()]
 
+
+# ---- Light sweep: the render paths against light count, the material test, PBR -----------
+if options.light_sweep:
+    size, frames = (("1920x1080", ["--frames", "100", "--warmup", "20"]) if gpu else
+                    ("640x360", ["--frames", "10", "--warmup", "3"]))
+    sweep = {"size": size, "device": None, "paths": {}}
+    for path in ("forward", "deferred"):
+        points = []
+        for lights in (1, 2, 4, 8, 16, 32, 64, 128, 256, 512, 1024):
+            report = bench_report("sweep-%s-%d" % (path, lights), "--size", size, "--shading",
+                                  "pbr", "--lights", str(lights), "--path", path, *frames)
+            if not report or not report["gpu_ms"]:
+                continue
+            sweep["device"] = report["device"]["name"]
+            points.append({"lights": lights,
+                           "scene_ms": report["gpu_ms"]["scene_pass"]["median"],
+                           "frame_ms": report["gpu_ms"]["frame"]["median"]})
+            log("%-9s %5d lights  GPU frame %9.3f ms" % (path, lights, points[-1]["frame_ms"]))
+        sweep["paths"][path] = points
+    with open(os.path.join(options.out, "light-sweep.json"), "w") as f:
+        json.dump(sweep, f, indent=1)
+    sys.exit(0)
 
 # ---- Goals: each configuration of docs/PERFORMANCE.md's goal table against its target ----
 if options.goals:
