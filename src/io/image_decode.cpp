@@ -40,6 +40,27 @@ bool declaredPngSize(std::span<const std::uint8_t> bytes, std::uint64_t& width,
     return true;
 }
 
+// Whether every chunk of a PNG (signature already checked) lies within the file, up to IEND.
+// stb_image grows its buffer to a chunk's declared length before it reads the chunk, so one
+// length field of a corrupt file would make it allocate gigabytes.
+bool pngChunksFit(std::span<const std::uint8_t> bytes) {
+    std::size_t at = 8;
+    while (bytes.size() - at >= 8) {
+        const std::uint64_t length =
+            (std::uint64_t(bytes[at]) << 24) | (std::uint64_t(bytes[at + 1]) << 16) |
+            (std::uint64_t(bytes[at + 2]) << 8) | std::uint64_t(bytes[at + 3]);
+        // Length, type, data, CRC.
+        if (length + 12 > bytes.size() - at) {
+            return false;
+        }
+        if (std::memcmp(bytes.data() + at + 4, "IEND", 4) == 0) {
+            return true;
+        }
+        at += std::size_t(length) + 12;
+    }
+    return true;
+}
+
 bool withinLimits(std::uint64_t width, std::uint64_t height) {
     return width <= ImageLimits::kMaxSide && height <= ImageLimits::kMaxSide &&
            width * height <= ImageLimits::kMaxTexels;
@@ -71,6 +92,10 @@ bool decodeImage(std::span<const std::uint8_t> encoded, TextureImage& image, std
         }
         if (!withinLimits(pngWidth, pngHeight)) {
             problem = overLimit(pngWidth, pngHeight);
+            return false;
+        }
+        if (!pngChunksFit(encoded)) {
+            problem = "is truncated or corrupt: a PNG chunk runs past the end of the file";
             return false;
         }
     }

@@ -68,6 +68,15 @@ TEST(ImageDecode, BadImagesAreRefusedWithAReason) {
     std::vector<std::uint8_t> truncated = pngBytes(32, 32, 4, std::vector<std::uint8_t>(4096, 3));
     truncated.resize(truncated.size() - 20);
     EXPECT_NE(problemOf(truncated).find("truncated or corrupt"), std::string::npos);
+    // A chunk claiming more bytes than the file has: refused before stb_image would grow its
+    // buffer to the claimed length (about 1.2 GB here; found by the image fuzzer).
+    std::vector<std::uint8_t> overlong = pngBytes(2, 2, 4, std::vector<std::uint8_t>(16, 3));
+    const std::size_t idat = 8 + 25;  // the chunk after the signature and IHDR
+    ASSERT_EQ(std::memcmp(overlong.data() + idat + 4, "IDAT", 4), 0);
+    overlong[idat] = 0x47;
+    overlong[idat + 1] = 0x0d;
+    EXPECT_EQ(problemOf(overlong),
+              "is truncated or corrupt: a PNG chunk runs past the end of the file");
     std::vector<std::uint8_t> huge = png16Bytes(1, 1, 4, {1, 2, 3, 4});
     huge[18] = 0x75;  // width 30000
     huge[19] = 0x30;
