@@ -291,28 +291,9 @@ VkPipeline EnvironmentResources::computePipeline(VkShaderModule module,
     if (const auto found = pipelines_.find(key); found != pipelines_.end()) {
         return found->second;
     }
-    std::vector<VkSpecializationMapEntry> entries(constants.size());
-    for (std::uint32_t i = 0; i < constants.size(); ++i) {
-        entries[i] = {i, i * std::uint32_t(sizeof(std::uint32_t)), sizeof(std::uint32_t)};
-    }
-    VkSpecializationInfo specialization{};
-    specialization.mapEntryCount = std::uint32_t(entries.size());
-    specialization.pMapEntries = entries.data();
-    specialization.dataSize = constants.size() * sizeof(std::uint32_t);
-    specialization.pData = constants.data();
-    VkComputePipelineCreateInfo info{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
-    info.stage.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;
-    info.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
-    info.stage.module = module;
-    info.stage.pName = "main";
-    info.stage.pSpecializationInfo = constants.empty() ? nullptr : &specialization;
-    info.layout = precomputeLayout_;
-    VkPipeline pipeline = VK_NULL_HANDLE;
-    VK_CHECK(
-        vkCreateComputePipelines(context_.device(), VK_NULL_HANDLE, 1, &info, nullptr, &pipeline));
-    context_.setName(pipeline, name);
-    return pipelines_.emplace(key, vk::Unique<VkPipeline>(context_.device(), pipeline))
-        .first->second;
+    vk::Unique<VkPipeline> pipeline = vk::createComputePipeline(
+        context_, VK_NULL_HANDLE, precomputeLayout_, module, constants, name);
+    return pipelines_.emplace(key, std::move(pipeline)).first->second;
 }
 
 void EnvironmentResources::setMap(const EnvironmentMap& map) {
