@@ -18,6 +18,7 @@
 #include "shared/gpu_types.h"
 #include "vk/barriers.hpp"
 #include "vk/check.hpp"
+#include "vk/commands.hpp"
 #include "vk/context.hpp"
 #include "vk/formats.hpp"
 #include "vk/pipeline.hpp"
@@ -670,11 +671,8 @@ void Renderer::recordScenePass(VkCommandBuffer commands, const FrameSlot& slot,
               VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
           VK_IMAGE_ASPECT_DEPTH_BIT}});
 
-    VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-    color.imageView = hdr_.view;
-    color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-    color.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-    color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    VkRenderingAttachmentInfo color =
+        vk::colorAttachment(hdr_.view, VK_ATTACHMENT_LOAD_OP_CLEAR, VK_ATTACHMENT_STORE_OP_STORE);
     if (msaaColor_.image) {
         // Render the samples, average them into hdr_ at the end of the pass, keep only that.
         color.imageView = msaaColor_.view;
@@ -685,20 +683,8 @@ void Renderer::recordScenePass(VkCommandBuffer commands, const FrameSlot& slot,
     }
     // Alpha 0 marks pixels without geometry (tests use it as a coverage mask).
     color.clearValue.color = {{input.background.r, input.background.g, input.background.b, 0.0f}};
-    VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-    depth.imageView = depth_.view;
-    depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
-    depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-    depth.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
-    depth.clearValue.depthStencil = {1.0f, 0};
-    VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
-    rendering.renderArea = {{0, 0}, hdr_.extent};
-    rendering.layerCount = 1;
-    rendering.colorAttachmentCount = 1;
-    rendering.pColorAttachments = &color;
-    rendering.pDepthAttachment = &depth;
-    vkCmdBeginRendering(commands, &rendering);
-    setSceneViewport(commands, slot);
+    beginScenePass(commands, slot, color, VK_ATTACHMENT_LOAD_OP_CLEAR,
+                   VK_ATTACHMENT_STORE_OP_DONT_CARE);
     if (input.skybox && input.environmentLit && environment_.hasMap() &&
         input.shading.view == View::Final) {
         const VkRect2D everything{{0, 0}, hdr_.extent};
@@ -722,7 +708,24 @@ void Renderer::recordScenePass(VkCommandBuffer commands, const FrameSlot& slot,
     vkCmdEndRendering(commands);
 }
 
-void Renderer::setSceneViewport(VkCommandBuffer commands, const FrameSlot& slot) const {
+// Begins rendering over the whole HDR extent into `color` and the depth image (cleared to
+// 1 where loaded with CLEAR), with the scene's viewport, frame set, vertices and indices bound.
+void Renderer::beginScenePass(VkCommandBuffer commands, const FrameSlot& slot,
+                              const VkRenderingAttachmentInfo& color, VkAttachmentLoadOp depthLoad,
+                              VkAttachmentStoreOp depthStore) const {
+    VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    depth.imageView = depth_.view;
+    depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+    depth.loadOp = depthLoad;
+    depth.storeOp = depthStore;
+    depth.clearValue.depthStencil = {1.0f, 0};
+    VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
+    rendering.renderArea = {{0, 0}, hdr_.extent};
+    rendering.layerCount = 1;
+    rendering.colorAttachmentCount = 1;
+    rendering.pColorAttachments = &color;
+    rendering.pDepthAttachment = &depth;
+    vkCmdBeginRendering(commands, &rendering);
     // A negative viewport height flips Y so that world +Y is up on screen with glm's
     // right-handed, OpenGL-style projection.
     const VkViewport viewport{
@@ -753,11 +756,9 @@ void Renderer::recordOutputPass(VkCommandBuffer commands, const OutputTarget& ta
           VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
           VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT}});
 
-    VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-    color.imageView = target.view;
-    color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-    color.loadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;  // every pixel is written
-    color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    const VkRenderingAttachmentInfo color =  // every pixel is written: nothing to load
+        vk::colorAttachment(target.view, VK_ATTACHMENT_LOAD_OP_DONT_CARE,
+                            VK_ATTACHMENT_STORE_OP_STORE);
     VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
     rendering.renderArea = {{0, 0}, target.extent};
     rendering.layerCount = 1;

@@ -159,7 +159,9 @@ class Renderer {
                                const FrameInput& input);
     void recordForwardOverlay(VkCommandBuffer commands, const FrameSlot& slot,
                               const FrameInput& input);
-    void setSceneViewport(VkCommandBuffer commands, const FrameSlot& slot) const;
+    void beginScenePass(VkCommandBuffer commands, const FrameSlot& slot,
+                        const VkRenderingAttachmentInfo& color, VkAttachmentLoadOp depthLoad,
+                        VkAttachmentStoreOp depthStore) const;
     void retire(vk::Unique<VkPipeline> pipeline);
     void releaseRetired(std::uint32_t slot);
     void writeFrameData(FrameSlot& slot, const FrameInput& input) const;

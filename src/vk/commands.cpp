@@ -41,4 +41,14 @@ void submitAndWait(const Context& context, const std::function<void(VkCommandBuf
     VK_CHECK(vkWaitForFences(context.device(), 1, &rawFence, VK_TRUE, kGpuWaitTimeoutNs));
 }
 
+VkRenderingAttachmentInfo colorAttachment(VkImageView view, VkAttachmentLoadOp load,
+                                          VkAttachmentStoreOp store) {
+    VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    color.imageView = view;
+    color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    color.loadOp = load;
+    color.storeOp = store;
+    return color;
+}
+
 }  // namespace shadelab::vk
