@@ -115,6 +115,7 @@ if options.light_sweep:
             sweep["device"] = report["device"]["name"]
             points.append({"lights": lights,
                            "scene_ms": report["gpu_ms"]["scene_pass"]["median"],
+                           "visibility_ms": report["gpu_ms"]["visibility_pass"]["median"],
                            "frame_ms": report["gpu_ms"]["frame"]["median"]})
             log("%-9s %5d lights  GPU frame %9.3f ms" % (path, lights, points[-1]["frame_ms"]))
         sweep["paths"][path] = points

@@ -26,6 +26,7 @@ namespace {
 
 struct BenchResults {
     Summary gpuScene;
+    Summary gpuVisibility;  // the deferred path's visibility pass (part of gpuScene)
     Summary gpuOutput;
     Summary gpuFrame;
     Summary cpuRecord;
@@ -117,6 +118,7 @@ void writeJson(ReplacingFile& file, const BenchCommand& command, const vk::Conte
     out << "  \"gpu_ms\": ";
     if (results.gpuTimes) {
         out << "{\"scene_pass\": " << jsonSummary(results.gpuScene)
+            << ", \"visibility_pass\": " << jsonSummary(results.gpuVisibility)
             << ", \"output_pass\": " << jsonSummary(results.gpuOutput)
             << ", \"frame\": " << jsonSummary(results.gpuFrame) << "},\n";
     } else {
@@ -172,7 +174,7 @@ void bench(const BenchCommand& command, const std::shared_ptr<vk::ValidationLog>
         environmentLine = line;
     }
     const int total = command.warmup + command.frames;
-    std::vector<double> gpuScene, gpuOutput, gpuFrame, cpuRecord, intervals;
+    std::vector<double> gpuScene, gpuVisibility, gpuOutput, gpuFrame, cpuRecord, intervals;
     std::vector<Clock::time_point> starts;
     starts.reserve(std::size_t(total));
     int lastProgress = -1;
@@ -196,6 +198,7 @@ void bench(const BenchCommand& command, const std::shared_ptr<vk::ValidationLog>
             cpuRecord.push_back(report.cpuMs);
             if (report.gpu) {
                 gpuScene.push_back(report.gpu->scenePass);
+                gpuVisibility.push_back(report.gpu->visibilityPass);
                 gpuOutput.push_back(report.gpu->outputPass);
                 gpuFrame.push_back(report.gpu->total);
             }
@@ -209,6 +212,7 @@ void bench(const BenchCommand& command, const std::shared_ptr<vk::ValidationLog>
     BenchResults results;
     results.gpuTimes = !gpuFrame.empty();
     results.gpuScene = summarize(gpuScene);
+    results.gpuVisibility = summarize(gpuVisibility);
     results.gpuOutput = summarize(gpuOutput);
     results.gpuFrame = summarize(gpuFrame);
     results.cpuRecord = summarize(cpuRecord);
@@ -235,6 +239,9 @@ void bench(const BenchCommand& command, const std::shared_ptr<vk::ValidationLog>
     std::printf("  %-20s %10s %10s\n", "", "median", "p95");
     if (results.gpuTimes) {
         printRow("GPU scene pass ms", results.gpuScene);
+        if (headless.renderer().lastPath() == RenderPath::Deferred) {
+            printRow("  visibility pass ms", results.gpuVisibility);
+        }
         printRow("GPU output pass ms", results.gpuOutput);
         printRow("GPU frame ms", results.gpuFrame);
     } else {

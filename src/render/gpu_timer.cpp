@@ -62,9 +62,9 @@ std::optional<GpuFrameTimes> GpuTimer::collect(std::uint32_t slot) {
         const std::uint64_t delta = (ticks[to] - ticks[from]) & validMask_;
         return double(delta) * nanosecondsPerTick_ * 1e-6;
     };
-    return GpuFrameTimes{milliseconds(kFrameStart, kScenePassEnd),
-                         milliseconds(kScenePassEnd, kOutputPassEnd),
-                         milliseconds(kFrameStart, kOutputPassEnd)};
+    return GpuFrameTimes{
+        milliseconds(kFrameStart, kScenePassEnd), milliseconds(kFrameStart, kVisibilityPassEnd),
+        milliseconds(kScenePassEnd, kOutputPassEnd), milliseconds(kFrameStart, kOutputPassEnd)};
 }
 
 }  // namespace shadelab

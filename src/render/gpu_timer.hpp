@@ -15,6 +15,9 @@ class Context;
 // GPU time of one frame's passes, in milliseconds.
 struct GpuFrameTimes {
     double scenePass = 0.0;
+    // The deferred path's visibility pass, the first part of scenePass (0 on the forward
+    // path): what is left of scenePass is its compute shading and forward overlay.
+    double visibilityPass = 0.0;
     double outputPass = 0.0;
     double total = 0.0;  // first to last timestamp of the frame
 };
@@ -25,7 +28,15 @@ struct GpuFrameTimes {
 // times.
 class GpuTimer {
   public:
-    enum Point : std::uint32_t { kFrameStart, kScenePassEnd, kOutputPassEnd, kPointCount };
+    // kVisibilityPassEnd: after the deferred path's visibility pass; the forward path marks
+    // it at the frame's start, so that every point is written in every frame.
+    enum Point : std::uint32_t {
+        kFrameStart,
+        kVisibilityPassEnd,
+        kScenePassEnd,
+        kOutputPassEnd,
+        kPointCount
+    };
 
     GpuTimer(const vk::Context& context, std::uint32_t framesInFlight);
 

@@ -527,8 +527,12 @@ void Renderer::record(VkCommandBuffer commands, std::uint32_t slotIndex, const F
     countFallback(input.path);
     timer_.begin(commands, slotIndex);
     if (lastPath_ == RenderPath::Deferred) {
-        recordDeferredScene(commands, slot, input);
+        recordVisibilityPass(commands, slot);
+        timer_.mark(commands, slotIndex, GpuTimer::kVisibilityPassEnd);
+        recordDeferredShading(commands, slot, input);
+        recordForwardOverlay(commands, slot, input);
     } else {
+        timer_.mark(commands, slotIndex, GpuTimer::kVisibilityPassEnd);
         recordScenePass(commands, slot, input);
     }
     timer_.mark(commands, slotIndex, GpuTimer::kScenePassEnd);

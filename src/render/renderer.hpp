@@ -152,8 +152,6 @@ class Renderer {
     void writeDeferredSet();
     VkPipeline visibilityPipeline(std::uint32_t textureSlots, bool alphaTest);
     VkPipeline deferredPipeline(const ShadingConfig& config);
-    void recordDeferredScene(VkCommandBuffer commands, const FrameSlot& slot,
-                             const FrameInput& input);
     void recordVisibilityPass(VkCommandBuffer commands, const FrameSlot& slot);
     void recordDeferredShading(VkCommandBuffer commands, const FrameSlot& slot,
                                const FrameInput& input);

@@ -223,13 +223,6 @@ VkPipeline Renderer::deferredPipeline(const ShadingConfig& config) {
     return handle;
 }
 
-void Renderer::recordDeferredScene(VkCommandBuffer commands, const FrameSlot& slot,
-                                   const FrameInput& input) {
-    recordVisibilityPass(commands, slot);
-    recordDeferredShading(commands, slot, input);
-    recordForwardOverlay(commands, slot, input);
-}
-
 void Renderer::recordVisibilityPass(VkCommandBuffer commands, const FrameSlot& slot) {
     vk::barrier(
         commands,

@@ -240,6 +240,26 @@ class CommandLine(common.TempDirTestCase):
         with open(report) as f:
             self.assertFalse(json.load(f)["load"]["cache_hit"])
 
+    def test_bench_reports_the_visibility_pass_of_the_deferred_path(self):
+        report = self.path("bench.json")
+        for path in ("forward", "deferred"):
+            result = run("bench", "--frames", "3", "--warmup", "1", "--size", "48x32", "--path",
+                         path, "--json", report)
+            self.assertEqual(result.returncode, 0, result.stderr)
+            self.assertIn("path " + path, result.stdout)
+            self.assertEqual("visibility pass ms" in result.stdout, path == "deferred")
+            with open(report) as f:
+                gpu = json.load(f)["gpu_ms"]
+            if gpu is None:
+                continue
+            visibility = gpu["visibility_pass"]
+            self.assertEqual(visibility["samples"], 3)
+            if path == "forward":  # marked at the frame's start: nothing in between
+                self.assertLess(visibility["max"], 0.5 * gpu["scene_pass"]["min"])
+            else:
+                self.assertGreater(visibility["min"], 0.0)
+                self.assertLess(visibility["max"], gpu["scene_pass"]["max"])
+
     def test_split_render_halves_match_full_renders(self):
         args = ["render", "--size", "60x40", "--lights", "3", "--camera-pos", "0,6,12",
                 "--camera-target", "0,0,0"]
