@@ -13,6 +13,7 @@
 #include "vk/check.hpp"
 #include "vk/commands.hpp"
 #include "vk/context.hpp"
+#include "vk/descriptors.hpp"
 #include "vk/pipeline.hpp"
 
 namespace shadelab {
@@ -177,32 +178,17 @@ EnvironmentResources::EnvironmentResources(const vk::Context& context, const Sha
 }
 
 void EnvironmentResources::createPrecomputeLayout() {
-    const VkDevice device = context_.device();
     const VkDescriptorSetLayoutBinding bindings[] = {
         {SL_BINDING_PRECOMPUTE_SOURCE, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
          VK_SHADER_STAGE_COMPUTE_BIT, nullptr},
         {SL_BINDING_PRECOMPUTE_OUTPUT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1,
          VK_SHADER_STAGE_COMPUTE_BIT, nullptr},
     };
-    VkDescriptorSetLayoutCreateInfo setInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-    setInfo.bindingCount = 2;
-    setInfo.pBindings = bindings;
-    VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
-    VK_CHECK(vkCreateDescriptorSetLayout(device, &setInfo, nullptr, &setLayout));
-    precomputeSetLayout_ = {device, setLayout};
-    context_.setName(setLayout, "precompute set layout");
-
-    const VkPushConstantRange range{VK_SHADER_STAGE_COMPUTE_BIT, 0,
-                                    sizeof(gpu::PrecomputeConstants)};
-    VkPipelineLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-    layoutInfo.setLayoutCount = 1;
-    layoutInfo.pSetLayouts = &setLayout;
-    layoutInfo.pushConstantRangeCount = 1;
-    layoutInfo.pPushConstantRanges = &range;
-    VkPipelineLayout layout = VK_NULL_HANDLE;
-    VK_CHECK(vkCreatePipelineLayout(device, &layoutInfo, nullptr, &layout));
-    precomputeLayout_ = {device, layout};
-    context_.setName(layout, "precompute pipeline layout");
+    precomputeSetLayout_ = vk::createSetLayout(context_, bindings, "precompute set layout");
+    const VkDescriptorSetLayout sets[] = {precomputeSetLayout_};
+    precomputeLayout_ = vk::createPipelineLayout(
+        context_, sets, {VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(gpu::PrecomputeConstants)},
+        "precompute pipeline layout");
 
     // One set per output (irradiance, each level of each NDF, the tables), written once: the
     // images never change, only their contents.
@@ -211,14 +197,8 @@ void EnvironmentResources::createPrecomputeLayout() {
         {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kSets},
         {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, kSets},
     };
-    VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-    poolInfo.maxSets = kSets;
-    poolInfo.poolSizeCount = 2;
-    poolInfo.pPoolSizes = sizes;
-    VkDescriptorPool pool = VK_NULL_HANDLE;
-    VK_CHECK(vkCreateDescriptorPool(device, &poolInfo, nullptr, &pool));
-    precomputePool_ = {device, pool};
-    context_.setName(pool, "precompute descriptor pool");
+    precomputePool_ =
+        vk::createDescriptorPool(context_, kSets, sizes, "precompute descriptor pool");
 
     irradianceSet_ = allocateSet(irradiance_.view, "irradiance set");
     for (std::uint32_t ndf = 0; ndf < SL_NDF_COUNT; ++ndf) {
@@ -230,14 +210,8 @@ void EnvironmentResources::createPrecomputeLayout() {
 }
 
 VkDescriptorSet EnvironmentResources::allocateSet(VkImageView output, const char* name) {
-    VkDescriptorSetLayout layout = precomputeSetLayout_;
-    VkDescriptorSetAllocateInfo allocateInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-    allocateInfo.descriptorPool = precomputePool_;
-    allocateInfo.descriptorSetCount = 1;
-    allocateInfo.pSetLayouts = &layout;
-    VkDescriptorSet set = VK_NULL_HANDLE;
-    VK_CHECK(vkAllocateDescriptorSets(context_.device(), &allocateInfo, &set));
-    context_.setName(set, name);
+    const VkDescriptorSet set =
+        vk::allocateSet(context_, precomputePool_, precomputeSetLayout_, name);
     const VkDescriptorImageInfo source = environmentImage();
     const VkDescriptorImageInfo target{VK_NULL_HANDLE, output, VK_IMAGE_LAYOUT_GENERAL};
     VkWriteDescriptorSet writes[2]{};

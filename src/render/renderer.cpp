@@ -20,6 +20,7 @@
 #include "vk/check.hpp"
 #include "vk/commands.hpp"
 #include "vk/context.hpp"
+#include "vk/descriptors.hpp"
 #include "vk/formats.hpp"
 #include "vk/pipeline.hpp"
 
@@ -178,7 +179,6 @@ Renderer::~Renderer() {
 }
 
 void Renderer::createLayouts() {
-    const VkDevice device = context_.device();
     // Set 0 of the scene pass: see sceneBindings() for what each binding holds and why.
     sceneSetLayout_ = createSceneSetLayout(context_, sceneBindings_);
     std::vector<VkDescriptorSetLayout> sceneSets = {sceneSetLayout_};
@@ -190,50 +190,22 @@ void Renderer::createLayouts() {
     // The material index changes per draw: a push constant, so no descriptor changes.
     const VkPushConstantRange drawConstants{VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                                             sizeof(gpu::DrawConstants)};
-    VkPipelineLayoutCreateInfo sceneLayoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-    sceneLayoutInfo.setLayoutCount = u32(sceneSets.size());
-    sceneLayoutInfo.pSetLayouts = sceneSets.data();
-    sceneLayoutInfo.pushConstantRangeCount = 1;
-    sceneLayoutInfo.pPushConstantRanges = &drawConstants;
-    VkPipelineLayout sceneLayout = VK_NULL_HANDLE;
-    VK_CHECK(vkCreatePipelineLayout(device, &sceneLayoutInfo, nullptr, &sceneLayout));
-    scenePipelineLayout_ = {device, sceneLayout};
-    context_.setName(sceneLayout, "scene pipeline layout");
+    scenePipelineLayout_ =
+        vk::createPipelineLayout(context_, sceneSets, drawConstants, "scene pipeline layout");
 
     const VkDescriptorSetLayoutBinding outputBinding{SL_BINDING_HDR_IMAGE,
                                                      VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
                                                      VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
-    VkDescriptorSetLayoutCreateInfo outputSetInfo{
-        VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-    outputSetInfo.bindingCount = 1;
-    outputSetInfo.pBindings = &outputBinding;
-    VkDescriptorSetLayout outputSet = VK_NULL_HANDLE;
-    VK_CHECK(vkCreateDescriptorSetLayout(device, &outputSetInfo, nullptr, &outputSet));
-    outputSetLayout_ = {device, outputSet};
-    context_.setName(outputSet, "output set layout");
-
-    const VkPushConstantRange outputConstants{VK_SHADER_STAGE_FRAGMENT_BIT, 0,
-                                              sizeof(gpu::OutputConstants)};
-    VkPipelineLayoutCreateInfo outputLayoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-    outputLayoutInfo.setLayoutCount = 1;
-    outputLayoutInfo.pSetLayouts = &outputSet;
-    outputLayoutInfo.pushConstantRangeCount = 1;
-    outputLayoutInfo.pPushConstantRanges = &outputConstants;
-    VkPipelineLayout outputLayout = VK_NULL_HANDLE;
-    VK_CHECK(vkCreatePipelineLayout(device, &outputLayoutInfo, nullptr, &outputLayout));
-    outputPipelineLayout_ = {device, outputLayout};
-    context_.setName(outputLayout, "output pipeline layout");
+    outputSetLayout_ = vk::createSetLayout(context_, {&outputBinding, 1}, "output set layout");
+    const VkDescriptorSetLayout outputSets[] = {outputSetLayout_};
+    outputPipelineLayout_ = vk::createPipelineLayout(
+        context_, outputSets, {VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(gpu::OutputConstants)},
+        "output pipeline layout");
 
     std::vector<VkDescriptorPoolSize> sizes = {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1}};
     addPoolSizes(sceneBindings_, kFramesInFlight, sizes);
-    VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-    poolInfo.maxSets = kFramesInFlight + 1;
-    poolInfo.poolSizeCount = u32(sizes.size());
-    poolInfo.pPoolSizes = sizes.data();
-    VkDescriptorPool pool = VK_NULL_HANDLE;
-    VK_CHECK(vkCreateDescriptorPool(device, &poolInfo, nullptr, &pool));
-    descriptorPool_ = {device, pool};
-    context_.setName(pool, "renderer descriptor pool");
+    descriptorPool_ =
+        vk::createDescriptorPool(context_, kFramesInFlight + 1, sizes, "renderer descriptor pool");
 }
 
 void Renderer::createFrameSlots() {

@@ -16,6 +16,7 @@
 #include "vk/check.hpp"
 #include "vk/commands.hpp"
 #include "vk/context.hpp"
+#include "vk/descriptors.hpp"
 #include "vk/pipeline.hpp"
 
 namespace shadelab {
@@ -89,7 +90,6 @@ RenderPath Renderer::resolvePath(RenderPath requested, std::size_t lightCount) c
 }
 
 void Renderer::createDeferredLayouts() {
-    const VkDevice device = context_.device();
     const VkDescriptorSetLayoutBinding bindings[] = {
         {SL_BINDING_VISIBILITY, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
          VK_SHADER_STAGE_COMPUTE_BIT, nullptr},
@@ -100,46 +100,19 @@ void Renderer::createDeferredLayouts() {
         {SL_BINDING_INDICES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT,
          nullptr},
     };
-    VkDescriptorSetLayoutCreateInfo setInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-    setInfo.bindingCount = 4;
-    setInfo.pBindings = bindings;
-    VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
-    VK_CHECK(vkCreateDescriptorSetLayout(device, &setInfo, nullptr, &setLayout));
-    deferredSetLayout_ = {device, setLayout};
-    context_.setName(setLayout, "deferred set layout");
+    deferredSetLayout_ = vk::createSetLayout(context_, bindings, "deferred set layout");
 
     // Set 0 is the scene pass's (the model's resources); set 1 the pass's own.
-    const VkDescriptorSetLayout sets[] = {sceneSetLayout_, setLayout};
-    const VkPushConstantRange constants{VK_SHADER_STAGE_COMPUTE_BIT, 0,
-                                        sizeof(gpu::DeferredConstants)};
-    VkPipelineLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-    layoutInfo.setLayoutCount = 2;
-    layoutInfo.pSetLayouts = sets;
-    layoutInfo.pushConstantRangeCount = 1;
-    layoutInfo.pPushConstantRanges = &constants;
-    VkPipelineLayout layout = VK_NULL_HANDLE;
-    VK_CHECK(vkCreatePipelineLayout(device, &layoutInfo, nullptr, &layout));
-    deferredPipelineLayout_ = {device, layout};
-    context_.setName(layout, "deferred pipeline layout");
+    const VkDescriptorSetLayout sets[] = {sceneSetLayout_, deferredSetLayout_};
+    deferredPipelineLayout_ = vk::createPipelineLayout(
+        context_, sets, {VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(gpu::DeferredConstants)},
+        "deferred pipeline layout");
 
     const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1},
                                           {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1},
                                           {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 2}};
-    VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-    poolInfo.maxSets = 1;
-    poolInfo.poolSizeCount = 3;
-    poolInfo.pPoolSizes = sizes;
-    VkDescriptorPool pool = VK_NULL_HANDLE;
-    VK_CHECK(vkCreateDescriptorPool(device, &poolInfo, nullptr, &pool));
-    deferredPool_ = {device, pool};
-    context_.setName(pool, "deferred descriptor pool");
-
-    VkDescriptorSetAllocateInfo allocateInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-    allocateInfo.descriptorPool = pool;
-    allocateInfo.descriptorSetCount = 1;
-    allocateInfo.pSetLayouts = &setLayout;
-    VK_CHECK(vkAllocateDescriptorSets(device, &allocateInfo, &deferredSet_));
-    context_.setName(deferredSet_, "deferred set");
+    deferredPool_ = vk::createDescriptorPool(context_, 1, sizes, "deferred descriptor pool");
+    deferredSet_ = vk::allocateSet(context_, deferredPool_, deferredSetLayout_, "deferred set");
 }
 
 void Renderer::writeDeferredSet() {

@@ -7,6 +7,7 @@
 #include "shared/gpu_types.h"
 #include "vk/check.hpp"
 #include "vk/context.hpp"
+#include "vk/descriptors.hpp"
 
 namespace shadelab {
 
@@ -38,29 +39,13 @@ std::vector<SceneBinding> sceneBindings(const TextureCapacity& capacity) {
     };
 }
 
-namespace {
-
-vk::Unique<VkDescriptorSetLayout> createSetLayout(
-    const vk::Context& context, const std::vector<VkDescriptorSetLayoutBinding>& bindings,
-    const char* name) {
-    VkDescriptorSetLayoutCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-    info.bindingCount = std::uint32_t(bindings.size());
-    info.pBindings = bindings.data();
-    VkDescriptorSetLayout layout = VK_NULL_HANDLE;
-    VK_CHECK(vkCreateDescriptorSetLayout(context.device(), &info, nullptr, &layout));
-    context.setName(layout, name);
-    return {context.device(), layout};
-}
-
-}  // namespace
-
 vk::Unique<VkDescriptorSetLayout> createSceneSetLayout(const vk::Context& context,
                                                        const std::vector<SceneBinding>& bindings) {
     std::vector<VkDescriptorSetLayoutBinding> layoutBindings;
     for (const SceneBinding& b : bindings) {
         layoutBindings.push_back({b.binding, b.type, b.count, b.stages, nullptr});
     }
-    return createSetLayout(context, layoutBindings, "scene set layout");
+    return vk::createSetLayout(context, layoutBindings, "scene set layout");
 }
 
 void addPoolSizes(const std::vector<SceneBinding>& bindings, std::uint32_t setCount,
@@ -141,11 +126,10 @@ void writeSceneSet(VkDevice device, VkDescriptorSet set, const std::vector<Scene
 }
 
 vk::Unique<VkDescriptorSetLayout> createMaterialSetLayout(const vk::Context& context) {
-    return createSetLayout(
-        context,
-        {{SL_BINDING_MATERIAL_TEXTURES, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, SL_SLOT_COUNT,
-          VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}},
-        "material set layout");
+    const VkDescriptorSetLayoutBinding binding{
+        SL_BINDING_MATERIAL_TEXTURES, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, SL_SLOT_COUNT,
+        VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
+    return vk::createSetLayout(context, {&binding, 1}, "material set layout");
 }
 
 MaterialSets createMaterialSets(const vk::Context& context, VkDescriptorSetLayout layout,
@@ -155,19 +139,12 @@ MaterialSets createMaterialSets(const vk::Context& context, VkDescriptorSetLayou
     MaterialSets result;
     const VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
                                     count * SL_SLOT_COUNT};
-    VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-    poolInfo.maxSets = count;
-    poolInfo.poolSizeCount = 1;
-    poolInfo.pPoolSizes = &size;
-    VkDescriptorPool pool = VK_NULL_HANDLE;
-    VK_CHECK(vkCreateDescriptorPool(device, &poolInfo, nullptr, &pool));
-    result.pool = {device, pool};
-    context.setName(pool, "material descriptor pool");
+    result.pool = vk::createDescriptorPool(context, count, {&size, 1}, "material descriptor pool");
 
     const std::vector<VkDescriptorSetLayout> layouts(count, layout);
     result.sets.resize(count);
     VkDescriptorSetAllocateInfo allocateInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-    allocateInfo.descriptorPool = pool;
+    allocateInfo.descriptorPool = result.pool;
     allocateInfo.descriptorSetCount = count;
     allocateInfo.pSetLayouts = layouts.data();
     VK_CHECK(vkAllocateDescriptorSets(device, &allocateInfo, result.sets.data()));

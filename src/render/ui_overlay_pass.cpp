@@ -9,6 +9,7 @@
 #include "vk/check.hpp"
 #include "vk/commands.hpp"
 #include "vk/context.hpp"
+#include "vk/descriptors.hpp"
 
 namespace shadelab {
 
@@ -31,15 +32,9 @@ UiOverlayPass::UiOverlayPass(const vk::Context& context, const Swapchain& swapch
     : context_(context) {
     const VkDevice device = context.device();
     const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 16}};
-    VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-    poolInfo.flags = VK_DESCRIPTOR_POOL_CREATE_FREE_DESCRIPTOR_SET_BIT;  // the backend frees sets
-    poolInfo.maxSets = 16;
-    poolInfo.poolSizeCount = 1;
-    poolInfo.pPoolSizes = sizes;
-    VkDescriptorPool pool = VK_NULL_HANDLE;
-    VK_CHECK(vkCreateDescriptorPool(device, &poolInfo, nullptr, &pool));
-    pool_ = {device, pool};
-    context.setName(pool, "UI descriptor pool");
+    pool_ = vk::createDescriptorPool(context, 16, sizes, "UI descriptor pool",
+                                     // the backend frees sets
+                                     VK_DESCRIPTOR_POOL_CREATE_FREE_DESCRIPTOR_SET_BIT);
 
     // Loads what the output pass wrote and leaves the image ready for the present barrier.
     VkAttachmentDescription attachment{};

@@ -1,0 +1,65 @@
+#include "vk/descriptors.hpp"
+
+#include "vk/check.hpp"
+#include "vk/context.hpp"
+
+namespace shadelab::vk {
+
+Unique<VkDescriptorSetLayout> createSetLayout(
+    const Context& context, std::span<const VkDescriptorSetLayoutBinding> bindings,
+    const std::string& name) {
+    VkDescriptorSetLayoutCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+    info.bindingCount = std::uint32_t(bindings.size());
+    info.pBindings = bindings.data();
+    VkDescriptorSetLayout layout = VK_NULL_HANDLE;
+    VK_CHECK(vkCreateDescriptorSetLayout(context.device(), &info, nullptr, &layout));
+    Unique<VkDescriptorSetLayout> owned(context.device(), layout);
+    context.setName(layout, name);
+    return owned;
+}
+
+Unique<VkPipelineLayout> createPipelineLayout(const Context& context,
+                                              std::span<const VkDescriptorSetLayout> sets,
+                                              const VkPushConstantRange& constants,
+                                              const std::string& name) {
+    VkPipelineLayoutCreateInfo info{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+    info.setLayoutCount = std::uint32_t(sets.size());
+    info.pSetLayouts = sets.data();
+    info.pushConstantRangeCount = 1;
+    info.pPushConstantRanges = &constants;
+    VkPipelineLayout layout = VK_NULL_HANDLE;
+    VK_CHECK(vkCreatePipelineLayout(context.device(), &info, nullptr, &layout));
+    Unique<VkPipelineLayout> owned(context.device(), layout);
+    context.setName(layout, name);
+    return owned;
+}
+
+Unique<VkDescriptorPool> createDescriptorPool(const Context& context, std::uint32_t maxSets,
+                                              std::span<const VkDescriptorPoolSize> sizes,
+                                              const std::string& name,
+                                              VkDescriptorPoolCreateFlags flags) {
+    VkDescriptorPoolCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+    info.flags = flags;
+    info.maxSets = maxSets;
+    info.poolSizeCount = std::uint32_t(sizes.size());
+    info.pPoolSizes = sizes.data();
+    VkDescriptorPool pool = VK_NULL_HANDLE;
+    VK_CHECK(vkCreateDescriptorPool(context.device(), &info, nullptr, &pool));
+    Unique<VkDescriptorPool> owned(context.device(), pool);
+    context.setName(pool, name);
+    return owned;
+}
+
+VkDescriptorSet allocateSet(const Context& context, VkDescriptorPool pool,
+                            VkDescriptorSetLayout layout, const std::string& name) {
+    VkDescriptorSetAllocateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+    info.descriptorPool = pool;
+    info.descriptorSetCount = 1;
+    info.pSetLayouts = &layout;
+    VkDescriptorSet set = VK_NULL_HANDLE;
+    VK_CHECK(vkAllocateDescriptorSets(context.device(), &info, &set));
+    context.setName(set, name);
+    return set;
+}
+
+}  // namespace shadelab::vk
