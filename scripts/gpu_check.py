@@ -18,6 +18,11 @@ parser.add_argument("--skip-tests", action="store_true")
 parser.add_argument("--light-sweep", action="store_true",
                     help="only GPU frame ms against light count (1 to 1024) on each render path, "
                          "into light-sweep.json (scripts/docs/plot_light_sweep.py plots it)")
+parser.add_argument("--assets", action="store_true",
+                    help="only the costs of real assets and lighting: the sky's precomputation "
+                         "per model and NDF, the textured test scene on each path, and loading "
+                         "a Sponza-sized glTF (parse, decode, staging, copies, mips), into "
+                         "assets.json")
 parser.add_argument("--goals", action="store_true",
                     help="only the performance goals (docs/PERFORMANCE.md, Goals), each measured "
                          "against its target")
@@ -121,6 +126,50 @@ if options.light_sweep:
         sweep["paths"][path] = points
     with open(os.path.join(options.out, "light-sweep.json"), "w") as f:
         json.dump(sweep, f, indent=1)
+    sys.exit(0)
+
+# ---- Assets: environment precomputation, textures, a large glTF's load ------------------
+if options.assets:
+    size = "1920x1080" if gpu else "640x360"
+    frames = ["--frames", "100", "--warmup", "10"] if gpu else ["--frames", "5", "--warmup", "2"]
+    assets = {"size": size, "precompute": [], "textured": [], "large_gltf": []}
+    for shading in (["--shading", "pbr"], ["--shading", "pbr-custom", "--ndf", "ggx"],
+                    ["--shading", "pbr-custom", "--ndf", "beckmann"], ["--shading", "blinn-phong"]):
+        name = "sky-" + "-".join(a for a in shading if not a.startswith("--"))
+        result = subprocess.run([options.binary, "bench", "--size", size, "--lights", "1",
+                                 "--environment", "sky", *shading, *frames, "--json",
+                                 os.path.join(options.out, name + ".json")],
+                                env=env, capture_output=True, text=True)
+        line = next((l for l in result.stdout.splitlines() if l.startswith("environment:")), "")
+        steps = dict((k.strip(), float(v)) for k, v in
+                     re.findall(r"([a-z +]+) ([0-9.]+) ms", line.split(":", 1)[-1]))
+        assets["precompute"].append({"configuration": name, "steps_ms": steps})
+        log("%-32s %s" % (name, line or "FAILED: " + result.stderr.strip()[-200:]))
+    texture_dir = os.path.join(work, "texturetest")
+    subprocess.run([options.binary, "generate-texturetest", texture_dir], check=True,
+                   stdout=subprocess.DEVNULL)
+    for path in ("forward", "deferred"):
+        report = bench_report("textured-" + path, os.path.join(texture_dir, "texturetest.obj"),
+                              "--size", size, "--shading", "pbr", "--lights", "8", "--path",
+                              path, *frames)
+        if report and report["gpu_ms"]:
+            assets["textured"].append({"path": report["path"],
+                                       "frame_ms": report["gpu_ms"]["frame"]["median"]})
+            log("textured test scene, %-8s GPU frame %.3f ms" % (
+                report["path"], report["gpu_ms"]["frame"]["median"]))
+    large_dir = os.path.join(work, "large")
+    subprocess.run([sys.executable, os.path.join(os.path.dirname(os.path.abspath(__file__)),
+                                                 "bench", "make_large_gltf.py"), large_dir],
+                   check=True, stdout=subprocess.DEVNULL)
+    for attempt in range(3):
+        report = bench_report("large-gltf-%d" % attempt, os.path.join(large_dir, "large.gltf"),
+                              "--no-cache", "--size", "640x360", "--frames", "3", "--warmup", "1")
+        if report:
+            assets["large_gltf"].append(report["load"])
+            log("large glTF load: " + ", ".join("%s %.0f" % (k, v) for k, v in
+                                                report["load"].items() if k.endswith("_ms")))
+    with open(os.path.join(options.out, "assets.json"), "w") as f:
+        json.dump(assets, f, indent=1)
     sys.exit(0)
 
 # ---- Goals: each configuration of docs/PERFORMANCE.md's goal table against its target ----

@@ -84,6 +84,16 @@ std::string vectorText(const glm::dvec3& v) {
 
 class TexturedShading : public GpuTest {
   protected:
+    void SetUp() override {
+        GpuTest::SetUp();
+        // The deferred path samples textures with a per-pixel index; devices without that
+        // (lavapipe) render textured scenes forward, which RenderPathChoice tests.
+        if (testRenderPath() == RenderPath::Deferred &&
+            !context().info().sampledImageArrayNonUniformIndexing) {
+            GTEST_SKIP() << "the deferred path needs shaderSampledImageArrayNonUniformIndexing";
+        }
+    }
+
     void TearDown() override {
         renderer_.reset();
         GpuTest::TearDown();
