@@ -5,6 +5,18 @@
 
 namespace shadelab::vk {
 
+namespace {
+
+// Takes ownership of a handle just created and names it.
+template <typename T>
+Unique<T> owned(const Context& context, T handle, const std::string& name) {
+    Unique<T> result(context.device(), handle);
+    context.setName(handle, name);
+    return result;
+}
+
+}  // namespace
+
 Unique<VkDescriptorSetLayout> createSetLayout(
     const Context& context, std::span<const VkDescriptorSetLayoutBinding> bindings,
     const std::string& name) {
@@ -13,9 +25,7 @@ Unique<VkDescriptorSetLayout> createSetLayout(
     info.pBindings = bindings.data();
     VkDescriptorSetLayout layout = VK_NULL_HANDLE;
     VK_CHECK(vkCreateDescriptorSetLayout(context.device(), &info, nullptr, &layout));
-    Unique<VkDescriptorSetLayout> owned(context.device(), layout);
-    context.setName(layout, name);
-    return owned;
+    return owned(context, layout, name);
 }
 
 Unique<VkPipelineLayout> createPipelineLayout(const Context& context,
@@ -29,9 +39,7 @@ Unique<VkPipelineLayout> createPipelineLayout(const Context& context,
     info.pPushConstantRanges = &constants;
     VkPipelineLayout layout = VK_NULL_HANDLE;
     VK_CHECK(vkCreatePipelineLayout(context.device(), &info, nullptr, &layout));
-    Unique<VkPipelineLayout> owned(context.device(), layout);
-    context.setName(layout, name);
-    return owned;
+    return owned(context, layout, name);
 }
 
 Unique<VkDescriptorPool> createDescriptorPool(const Context& context, std::uint32_t maxSets,
@@ -45,9 +53,7 @@ Unique<VkDescriptorPool> createDescriptorPool(const Context& context, std::uint3
     info.pPoolSizes = sizes.data();
     VkDescriptorPool pool = VK_NULL_HANDLE;
     VK_CHECK(vkCreateDescriptorPool(context.device(), &info, nullptr, &pool));
-    Unique<VkDescriptorPool> owned(context.device(), pool);
-    context.setName(pool, name);
-    return owned;
+    return owned(context, pool, name);
 }
 
 VkDescriptorSet allocateSet(const Context& context, VkDescriptorPool pool,
