@@ -136,15 +136,12 @@ if options.assets:
     for shading in (["--shading", "pbr"], ["--shading", "pbr-custom", "--ndf", "ggx"],
                     ["--shading", "pbr-custom", "--ndf", "beckmann"], ["--shading", "blinn-phong"]):
         name = "sky-" + "-".join(a for a in shading if not a.startswith("--"))
-        result = subprocess.run([options.binary, "bench", "--size", size, "--lights", "1",
-                                 "--environment", "sky", *shading, *frames, "--json",
-                                 os.path.join(options.out, name + ".json")],
-                                env=env, capture_output=True, text=True)
-        line = next((l for l in result.stdout.splitlines() if l.startswith("environment:")), "")
-        steps = dict((k.strip(), float(v)) for k, v in
-                     re.findall(r"([a-z +]+) ([0-9.]+) ms", line.split(":", 1)[-1]))
-        assets["precompute"].append({"configuration": name, "steps_ms": steps})
-        log("%-32s %s" % (name, line or "FAILED: " + result.stderr.strip()[-200:]))
+        report = bench_report(name, "--size", size, "--lights", "1", "--environment", "sky",
+                              *shading, *frames)
+        if report:
+            steps = report["environment_ms"]
+            assets["precompute"].append({"configuration": name, "steps_ms": steps})
+            log("%-32s %s" % (name, ", ".join("%s %.1f ms" % item for item in steps.items())))
     texture_dir = os.path.join(work, "texturetest")
     subprocess.run([options.binary, "generate-texturetest", texture_dir], check=True,
                    stdout=subprocess.DEVNULL)

@@ -24,7 +24,16 @@ namespace shadelab {
 
 namespace {
 
+// The environment's precomputation steps, timed once before the measured frames.
+struct EnvironmentTimes {
+    double mapMs = 0.0;
+    double uploadMs = 0.0;  // upload + irradiance
+    double prefilterMs = 0.0;
+    double albedoTableMs = 0.0;
+};
+
 struct BenchResults {
+    std::optional<EnvironmentTimes> environment;  // none without an environment
     Summary gpuScene;
     Summary gpuVisibility;  // the deferred path's visibility pass (part of gpuScene)
     Summary gpuOutput;
@@ -115,6 +124,14 @@ void writeJson(ReplacingFile& file, const BenchCommand& command, const vk::Conte
                 ? renderer.gpuScene().textures.timings.gpuMipMs
                 : renderer.gpuScene().textures.timings.cpuMipMs)
         << "},\n";
+    out << "  \"environment_ms\": ";
+    if (const std::optional<EnvironmentTimes>& e = results.environment) {
+        out << "{\"map\": " << e->mapMs << ", \"upload_irradiance\": " << e->uploadMs
+            << ", \"prefilter\": " << e->prefilterMs << ", \"albedo_table\": " << e->albedoTableMs
+            << "},\n";
+    } else {
+        out << "null,\n";
+    }
     out << "  \"gpu_ms\": ";
     if (results.gpuTimes) {
         out << "{\"scene_pass\": " << jsonSummary(results.gpuScene)
@@ -152,7 +169,7 @@ void bench(const BenchCommand& command, const std::shared_ptr<vk::ValidationLog>
 
     using Clock = std::chrono::steady_clock;
     // The environment's precomputation, timed step by step before the measured frames.
-    std::string environmentLine;
+    BenchResults results;
     if (session.environment().kind != EnvironmentKind::None) {
         const auto buildStart = Clock::now();
         const EnvironmentMap map = buildEnvironmentMap(session.environment());
@@ -166,12 +183,8 @@ void bench(const BenchCommand& command, const std::shared_ptr<vk::ValidationLog>
                             : effectiveTerms(shading.model, shading.terms).ndf;
         const double prefilterMs = environment.prefilter(ndf);
         const double tableMs = environment.computeAlbedoTable(shading.model, shading.terms);
-        char line[256];
-        std::snprintf(line, sizeof(line),
-                      "environment: map %.1f ms, upload + irradiance %.1f ms, prefilter %.1f ms, "
-                      "albedo table %.1f ms",
-                      buildMs, environment.lastUploadMilliseconds(), prefilterMs, tableMs);
-        environmentLine = line;
+        results.environment =
+            EnvironmentTimes{buildMs, environment.lastUploadMilliseconds(), prefilterMs, tableMs};
     }
     const int total = command.warmup + command.frames;
     std::vector<double> gpuScene, gpuVisibility, gpuOutput, gpuFrame, cpuRecord, intervals;
@@ -209,7 +222,6 @@ void bench(const BenchCommand& command, const std::shared_ptr<vk::ValidationLog>
             std::chrono::duration<double, std::milli>(starts[i] - starts[i - 1]).count());
     }
 
-    BenchResults results;
     results.gpuTimes = !gpuFrame.empty();
     results.gpuScene = summarize(gpuScene);
     results.gpuVisibility = summarize(gpuVisibility);
@@ -247,8 +259,11 @@ void bench(const BenchCommand& command, const std::shared_ptr<vk::ValidationLog>
     } else {
         std::printf("  GPU times: not available (the queue has no timestamp support)\n");
     }
-    if (!environmentLine.empty()) {
-        std::printf("%s\n", environmentLine.c_str());
+    if (const std::optional<EnvironmentTimes>& e = results.environment) {
+        std::printf(
+            "environment: map %.1f ms, upload + irradiance %.1f ms, prefilter %.1f ms, albedo "
+            "table %.1f ms\n",
+            e->mapMs, e->uploadMs, e->prefilterMs, e->albedoTableMs);
     }
     printRow("CPU record ms", results.cpuRecord);
     printRow("frame interval ms", results.frameInterval);

@@ -230,6 +230,7 @@ class CommandLine(common.TempDirTestCase):
             self.assertIn("name", data["device"])
             self.assertTrue(data["git_commit"])
             self.assertEqual(data["cpu_ms"]["record"]["samples"], 5)
+            self.assertIsNone(data["environment_ms"])  # no environment: nothing precomputed
             if data["gpu_ms"] is not None:  # lavapipe has timestamps too
                 self.assertGreater(data["gpu_ms"]["frame"]["median"], 0.0)
                 self.assertEqual(data["gpu_ms"]["frame"]["samples"], 5)
@@ -259,6 +260,19 @@ class CommandLine(common.TempDirTestCase):
             else:
                 self.assertGreater(visibility["min"], 0.0)
                 self.assertLess(visibility["max"], gpu["scene_pass"]["max"])
+
+    def test_bench_times_the_environment_precomputation_in_both_reports(self):
+        report = self.path("bench.json")
+        result = run("bench", "--frames", "1", "--warmup", "0", "--size", "32x24",
+                     "--environment", "sky", "--json", report)
+        self.assertEqual(result.returncode, 0, result.stderr)
+        with open(report) as f:
+            steps = json.load(f)["environment_ms"]
+        self.assertEqual(sorted(steps), ["albedo_table", "map", "prefilter", "upload_irradiance"])
+        for step in steps.values():
+            self.assertGreater(step, 0.0)
+        line = next(l for l in result.stdout.splitlines() if l.startswith("environment:"))
+        self.assertIn("prefilter %.1f ms" % steps["prefilter"], line)
 
     def test_split_render_halves_match_full_renders(self):
         args = ["render", "--size", "60x40", "--lights", "3", "--camera-pos", "0,6,12",
