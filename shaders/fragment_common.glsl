@@ -38,6 +38,10 @@ layout(set = SL_SET_DEFERRED, binding = SL_BINDING_VERTICES, std430) readonly bu
 layout(set = SL_SET_DEFERRED, binding = SL_BINDING_INDICES, std430) readonly buffer IndexBlock {
     uint indexData[];
 };
+layout(set = SL_SET_DEFERRED, binding = SL_BINDING_TRIANGLE_MATERIALS,
+       std430) readonly buffer TriangleMaterialBlock {
+    uint triangleMaterials[];
+};
 layout(push_constant) uniform DeferredBlock {
     DeferredConstants pass;
 };
@@ -442,8 +446,8 @@ void main() {
         return;
     }
     ivec2 pixel = ivec2(pass.rect.xy + local);
-    uvec2 id = texelFetch(visibility, pixel, 0).xy;
-    if (id.x == 0u) {
+    uint id = texelFetch(visibility, pixel, 0).x;
+    if (id == 0u) {
         // As the forward path's clear and skybox: alpha 0 marks pixels without geometry.
         vec4 background = vec4(pass.background.rgb, 0.0);
         if (pass.skybox != 0u) {
@@ -456,9 +460,10 @@ void main() {
         imageStore(hdrOutput, pixel, background);
         return;
     }
-    draw.materialIndex = id.x - 1u;
+    uint triangle = id - 1u;
+    draw.materialIndex = triangleMaterials[triangle];
     draw.firstTriangle = 0u;
-    interpolateTriangle(id.y, pixel);
+    interpolateTriangle(triangle, pixel);
     shadeFragment();
     imageStore(hdrOutput, pixel, outColor);
 }

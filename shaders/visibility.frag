@@ -8,12 +8,14 @@
 
 layout(constant_id = SL_SPEC_ALPHA_TEST) const uint kAlphaTest = 0u;
 
-// x: material index + 1 (0, the clear value, marks pixels without geometry), y: triangle.
-layout(location = 0) out uvec2 outVisibility;
+// The triangle's index in the scene's index buffer + 1 (0, the clear value, marks pixels
+// without geometry). One 32-bit value a pixel: the compute pass finds the material through
+// the triangle, and the graphics units write half the bytes of an (id, material) pair.
+layout(location = 0) out uint outVisibility;
 
 void main() {
     if (kAlphaTest != 0u) {
         fragmentInputs();
     }
-    outVisibility = uvec2(draw.materialIndex + 1u, draw.firstTriangle + uint(gl_PrimitiveID));
+    outVisibility = draw.firstTriangle + uint(gl_PrimitiveID) + 1u;
 }

@@ -42,10 +42,11 @@ using mat4 = glm::mat4;
 // Set 0 is the scene pass's. The pass shades each pixel of the visibility image: it finds the
 // triangle there, interpolates its vertices at the pixel and runs the model's fragment code.
 #define SL_SET_DEFERRED 1
-#define SL_BINDING_VISIBILITY 0       // usampler2D: (material index + 1, triangle), 0: nothing
+#define SL_BINDING_VISIBILITY 0       // usampler2D: triangle index + 1, 0: nothing
 #define SL_BINDING_DEFERRED_OUTPUT 1  // storage image2D: the HDR scene image
 #define SL_BINDING_VERTICES 2         // storage float[]: the scene's vertices (SL_VERTEX_*)
 #define SL_BINDING_INDICES 3          // storage uint[]: the scene's triangle indices
+#define SL_BINDING_TRIANGLE_MATERIALS 4  // storage uint[]: each triangle's material index
 #define SL_DEFERRED_GROUP_SIZE 8      // local size in x and y
 // shadelab::Vertex as 32-bit floats (render/vertex_layout.cpp static_asserts the offsets).
 #define SL_VERTEX_FLOATS 16

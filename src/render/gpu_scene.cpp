@@ -97,6 +97,12 @@ GpuScene uploadScene(const vk::Context& context, const Scene& scene,
     const VkDeviceSize vertexBytes = scene.vertices.size() * sizeof(Vertex);
     const VkDeviceSize indexBytes = scene.indices.size() * sizeof(std::uint32_t);
     const VkDeviceSize materialBytes = materials.size() * sizeof(gpu::GpuMaterial);
+    std::vector<std::uint32_t> triangleMaterials(scene.indices.size() / 3, 0);
+    for (const DrawRange& draw : scene.draws) {
+        std::fill_n(triangleMaterials.begin() + draw.firstIndex / 3, draw.indexCount / 3,
+                    draw.materialIndex);
+    }
+    const VkDeviceSize triangleMaterialBytes = triangleMaterials.size() * sizeof(std::uint32_t);
 
     // Storage too: the deferred path's compute pass reads the triangles it interpolates.
     gpuScene.vertices =
@@ -113,6 +119,10 @@ GpuScene uploadScene(const vk::Context& context, const Scene& scene,
         vk::createBuffer(context, materialBytes,
                          VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                          vk::MemoryUse::DeviceLocal, scene.name + " materials");
+    gpuScene.triangleMaterials =
+        vk::createBuffer(context, triangleMaterialBytes,
+                         VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                         vk::MemoryUse::DeviceLocal, scene.name + " triangle materials");
     gpuScene.draws = scene.draws;
     for (const DrawRange& draw : scene.draws) {
         Bounds bounds{glm::vec3(std::numeric_limits<float>::max()),
@@ -126,33 +136,46 @@ GpuScene uploadScene(const vk::Context& context, const Scene& scene,
     }
     gpuScene.materialCount = static_cast<std::uint32_t>(materials.size());
 
-    // One staging buffer holds all three arrays back to back.
-    const vk::Buffer staging = vk::createBuffer(context, vertexBytes + indexBytes + materialBytes,
-                                                VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
-                                                vk::MemoryUse::HostUpload, scene.name + " staging");
+    // One staging buffer holds all four arrays back to back.
+    const VkDeviceSize materialOffset = vertexBytes + indexBytes;
+    const VkDeviceSize triangleMaterialOffset = materialOffset + materialBytes;
+    const vk::Buffer staging = vk::createBuffer(
+        context, triangleMaterialOffset + triangleMaterialBytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+        vk::MemoryUse::HostUpload, scene.name + " staging");
     auto* bytes = static_cast<std::byte*>(staging.mapped);
     std::memcpy(bytes, scene.vertices.data(), vertexBytes);
     std::memcpy(bytes + vertexBytes, scene.indices.data(), indexBytes);
-    std::memcpy(bytes + vertexBytes + indexBytes, materials.data(), materialBytes);
+    std::memcpy(bytes + materialOffset, materials.data(), materialBytes);
+    std::memcpy(bytes + triangleMaterialOffset, triangleMaterials.data(), triangleMaterialBytes);
 
     vk::submitAndWait(context, [&](VkCommandBuffer commands) {
         const VkBufferCopy vertexCopy{0, 0, vertexBytes};
         const VkBufferCopy indexCopy{vertexBytes, 0, indexBytes};
-        const VkBufferCopy materialCopy{vertexBytes + indexBytes, 0, materialBytes};
+        const VkBufferCopy materialCopy{materialOffset, 0, materialBytes};
+        const VkBufferCopy triangleMaterialCopy{triangleMaterialOffset, 0, triangleMaterialBytes};
         vkCmdCopyBuffer(commands, staging.get(), gpuScene.vertices.get(), 1, &vertexCopy);
         vkCmdCopyBuffer(commands, staging.get(), gpuScene.indices.get(), 1, &indexCopy);
         vkCmdCopyBuffer(commands, staging.get(), gpuScene.materials.get(), 1, &materialCopy);
+        vkCmdCopyBuffer(commands, staging.get(), gpuScene.triangleMaterials.get(), 1,
+                        &triangleMaterialCopy);
         // The copies must land before any later submission reads the buffers as vertex,
         // index or storage data; a barrier here orders them for all later commands.
+        // The deferred path's compute pass reads all four as storage buffers.
+        constexpr VkPipelineStageFlags2 kShaders =
+            VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
         vk::barrier(
             commands, {},
             {{gpuScene.vertices.get(), VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-              VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT,
-              VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT},
+              VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT |
+                  VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+              VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_READ_BIT},
              {gpuScene.indices.get(), VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-              VK_PIPELINE_STAGE_2_INDEX_INPUT_BIT, VK_ACCESS_2_INDEX_READ_BIT},
+              VK_PIPELINE_STAGE_2_INDEX_INPUT_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+              VK_ACCESS_2_INDEX_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_READ_BIT},
              {gpuScene.materials.get(), VK_PIPELINE_STAGE_2_COPY_BIT,
-              VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+              VK_ACCESS_2_TRANSFER_WRITE_BIT, kShaders, VK_ACCESS_2_SHADER_STORAGE_READ_BIT},
+             {gpuScene.triangleMaterials.get(), VK_PIPELINE_STAGE_2_COPY_BIT,
+              VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
               VK_ACCESS_2_SHADER_STORAGE_READ_BIT}});
     });
     return gpuScene;

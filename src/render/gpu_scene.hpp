@@ -21,6 +21,9 @@ struct GpuScene {
     vk::Buffer vertices;
     vk::Buffer indices;
     vk::Buffer materials;  // GpuMaterial[], all materials in one storage buffer
+    // Each triangle's material index (uint[]): the deferred path finds a pixel's material
+    // through the triangle its visibility pass stored.
+    vk::Buffer triangleMaterials;
     std::vector<DrawRange> draws;
     std::vector<Bounds> drawBounds;  // of each draw's vertices, for front-to-back ordering
     std::uint32_t materialCount = 0;

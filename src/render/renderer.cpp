@@ -297,7 +297,7 @@ void Renderer::ensureTargets(VkExtent2D extent) {
     depth_ =
         vk::createImage(context_, extent, kDepthFormat, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
                         VK_IMAGE_ASPECT_DEPTH_BIT, "depth buffer", 1, 1, samples_);
-    visibility_ = vk::createImage(context_, extent, VK_FORMAT_R32G32_UINT,
+    visibility_ = vk::createImage(context_, extent, VK_FORMAT_R32_UINT,
                                   VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT,
                                   VK_IMAGE_ASPECT_COLOR_BIT, "visibility image");
     targetSamples_ = samples_;

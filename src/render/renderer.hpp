@@ -223,7 +223,7 @@ class Renderer {
     vk::Image hdr_;         // single-sample: what the output pass and the readback read
     vk::Image msaaColor_;   // with MSAA: the multisampled colour target resolved into hdr_
     vk::Image depth_;       // as many samples as the colour target
-    vk::Image visibility_;  // the deferred path's (material + 1, triangle) per pixel
+    vk::Image visibility_;  // the deferred path's triangle + 1 per pixel (R32_UINT)
     VkSampleCountFlagBits targetSamples_ = VK_SAMPLE_COUNT_1_BIT;  // of msaaColor_, depth_
 };
 

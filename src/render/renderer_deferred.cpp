@@ -1,5 +1,5 @@
 // The deferred render path (README, "Render paths"): a visibility pass rasterises the opaque
-// and alpha-masked draws into (material + 1, triangle) per pixel with a trivial fragment
+// and alpha-masked draws into triangle + 1 per pixel with a trivial fragment
 // shader, then one compute dispatch per part of the image shades every pixel once with the
 // model's own fragment code (its .frag compiled as a compute shader, fragment_common.glsl),
 // and blended draws and light markers are drawn forward over the result. On GPUs whose
@@ -99,6 +99,8 @@ void Renderer::createDeferredLayouts() {
          nullptr},
         {SL_BINDING_INDICES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT,
          nullptr},
+        {SL_BINDING_TRIANGLE_MATERIALS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1,
+         VK_SHADER_STAGE_COMPUTE_BIT, nullptr},
     };
     deferredSetLayout_ = vk::createSetLayout(context_, bindings, "deferred set layout");
 
@@ -110,7 +112,7 @@ void Renderer::createDeferredLayouts() {
 
     const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1},
                                           {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1},
-                                          {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 2}};
+                                          {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 3}};
     deferredPool_ = vk::createDescriptorPool(context_, 1, sizes, "deferred descriptor pool");
     deferredSet_ = vk::allocateSet(context_, deferredPool_, deferredSetLayout_, "deferred set");
 }
@@ -126,7 +128,9 @@ void Renderer::writeDeferredSet() {
     const VkDescriptorImageInfo output{VK_NULL_HANDLE, hdr_.view, VK_IMAGE_LAYOUT_GENERAL};
     const VkDescriptorBufferInfo vertices{scene_.vertices.get(), 0, VK_WHOLE_SIZE};
     const VkDescriptorBufferInfo indices{scene_.indices.get(), 0, VK_WHOLE_SIZE};
-    VkWriteDescriptorSet writes[4]{};
+    const VkDescriptorBufferInfo triangleMaterials{scene_.triangleMaterials.get(), 0,
+                                                   VK_WHOLE_SIZE};
+    VkWriteDescriptorSet writes[5]{};
     for (VkWriteDescriptorSet& write : writes) {
         write.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
         write.dstSet = deferredSet_;
@@ -144,7 +148,10 @@ void Renderer::writeDeferredSet() {
     writes[3].dstBinding = SL_BINDING_INDICES;
     writes[3].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
     writes[3].pBufferInfo = &indices;
-    vkUpdateDescriptorSets(context_.device(), 4, writes, 0, nullptr);
+    writes[4].dstBinding = SL_BINDING_TRIANGLE_MATERIALS;
+    writes[4].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+    writes[4].pBufferInfo = &triangleMaterials;
+    vkUpdateDescriptorSets(context_.device(), 5, writes, 0, nullptr);
 }
 
 VkPipeline Renderer::visibilityPipeline(std::uint32_t textureSlots, bool alphaTest) {
@@ -165,7 +172,7 @@ VkPipeline Renderer::visibilityPipeline(std::uint32_t textureSlots, bool alphaTe
     desc.vertexBindings = {{0, meshVertexStride(), VK_VERTEX_INPUT_RATE_VERTEX}};
     desc.vertexAttributes = meshVertexAttributes();
     desc.dynamicCullMode = true;
-    desc.colorFormat = VK_FORMAT_R32G32_UINT;
+    desc.colorFormat = VK_FORMAT_R32_UINT;
     desc.depthFormat = kDepthFormat;
     auto pipeline = vk::createGraphicsPipeline(context_, pipelineCache_, desc,
                                                std::string("visibility pipeline") +
@@ -217,7 +224,6 @@ void Renderer::recordVisibilityPass(VkCommandBuffer commands, const FrameSlot& s
     VkRenderingAttachmentInfo color = vk::colorAttachment(
         visibility_.view, VK_ATTACHMENT_LOAD_OP_CLEAR, VK_ATTACHMENT_STORE_OP_STORE);
     color.clearValue.color.uint32[0] = 0;  // no geometry
-    color.clearValue.color.uint32[1] = 0;
     // The depth is kept: the forward overlay tests against it.
     beginScenePass(commands, slot, color, VK_ATTACHMENT_LOAD_OP_CLEAR,
                    VK_ATTACHMENT_STORE_OP_STORE);
