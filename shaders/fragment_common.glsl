@@ -42,6 +42,9 @@ layout(set = SL_SET_DEFERRED, binding = SL_BINDING_TRIANGLE_MATERIALS,
        std430) readonly buffer TriangleMaterialBlock {
     uint triangleMaterials[];
 };
+layout(set = SL_SET_DEFERRED, binding = SL_BINDING_DISPLAY_OUTPUT,
+       rgba8) writeonly uniform image2D displayOutput;
+layout(constant_id = SL_SPEC_DISPLAY_OUTPUT) const uint kDisplayOutput = 0u;
 layout(push_constant) uniform DeferredBlock {
     DeferredConstants pass;
 };
@@ -372,6 +375,19 @@ void shadeFragment();
 
 #if defined(SL_DEFERRED)
 #include "environment.glsl"
+#include "display_mapping.glsl"
+
+// The pixel's radiance into the HDR image and, when the output pass is fused into this one,
+// its display value (sRGB-encoded here: the display image is UNORM) into the display image.
+void storePixel(ivec2 pixel, vec4 radiance) {
+    imageStore(hdrOutput, pixel, radiance);
+    if (kDisplayOutput != 0u) {
+        OutputConstants display =
+            OutputConstants(pass.dividerX, kDisplayOutput - 1u, pass.exposureScale);
+        vec3 value = encodeSrgb(displayValue(radiance.rgb, pixel.x, display, kDisplayOutput - 1u));
+        imageStore(displayOutput, pixel, vec4(pass.swapRedBlue != 0u ? value.bgr : value, 1.0));
+    }
+}
 
 // The weights b (summing to 1) of triangle (p0, p1, p2) at the pixel whose normalized device
 // coordinates are `ndc`: the perspective-correct weights the rasteriser interpolates with.
@@ -457,7 +473,7 @@ void main() {
             vec3 direction = normalize(point.xyz / point.w - frame.cameraPosition.xyz);
             background = vec4(environmentRadiance(direction), 0.0);
         }
-        imageStore(hdrOutput, pixel, background);
+        storePixel(pixel, background);
         return;
     }
     uint triangle = id - 1u;
@@ -465,7 +481,7 @@ void main() {
     draw.firstTriangle = 0u;
     interpolateTriangle(triangle, pixel);
     shadeFragment();
-    imageStore(hdrOutput, pixel, outColor);
+    storePixel(pixel, outColor);
 }
 #elif !defined(SL_VISIBILITY_PASS)
 void main() {

@@ -1,11 +1,9 @@
 #version 460
-// Output pass: turns the linear HDR scene image into what is displayed. The radiance is
-// scaled by the exposure 2^EV, tone mapped (README, "Tone mapping and exposure"), clamped to
-// [0, 1] and sRGB-encoded, by the hardware when the target format is *_SRGB, else here.
-// The window and the headless PNG both come from this shader, so they are identical; the
-// PFM is the scene image itself, before exposure. src/shading/tone_mapping.cpp is the CPU
-// counterpart the tests compare against.
-#include "shared/gpu_types.h"
+// Output pass: turns the linear HDR scene image into what is displayed (display_mapping.glsl),
+// sRGB-encoded by the hardware when the target format is *_SRGB, else here. The window and the
+// headless PNG both come from this mapping; the PFM is the scene image itself, before
+// exposure.
+#include "display_mapping.glsl"
 
 layout(set = 0, binding = SL_BINDING_HDR_IMAGE) uniform sampler2D hdrImage;
 layout(constant_id = SL_SPEC_ENCODE_SRGB) const uint kEncodeSrgb = 0u;
@@ -16,64 +14,8 @@ layout(push_constant) uniform OutputBlock {
 
 layout(location = 0) out vec4 outColor;
 
-// The largest half float: above it the rational operators would overflow to inf / inf.
-const float kMaxDisplayInput = 65504.0;
-
-vec3 encodeSrgb(vec3 linear) {
-    vec3 low = linear * 12.92;
-    vec3 high = 1.055 * pow(linear, vec3(1.0 / 2.4)) - 0.055;
-    return mix(high, low, lessThanEqual(linear, vec3(0.0031308)));
-}
-
-// Narkowicz 2015, "ACES Filmic Tone Mapping Curve": a rational fit of the ACES reference
-// rendering and output transforms, per channel.
-vec3 acesNarkowicz(vec3 x) {
-    const float a = 2.51, b = 0.03, c = 2.43, d = 0.59, e = 0.14;
-    return (x * (a * x + b)) / (x * (c * x + d) + e);
-}
-
-// Khronos PBR Neutral tone mapper (2024), as published in
-// github.com/KhronosGroup/ToneMapping, PBR_Neutral.
-vec3 pbrNeutral(vec3 color) {
-    const float startCompression = 0.8 - 0.04;
-    const float desaturation = 0.15;
-    float x = min(color.r, min(color.g, color.b));
-    float offset = x < 0.08 ? x - 6.25 * x * x : 0.04;
-    color -= offset;
-    float peak = max(color.r, max(color.g, color.b));
-    if (peak < startCompression) {
-        return color;
-    }
-    const float d = 1.0 - startCompression;
-    float newPeak = 1.0 - d * d / (peak + d - startCompression);
-    color *= newPeak / peak;
-    float g = 1.0 - 1.0 / (desaturation * (peak - newPeak) + 1.0);
-    return mix(color, vec3(newPeak), g);
-}
-
-vec3 toneMap(vec3 x) {
-    switch (kToneMapper) {
-        case SL_TONEMAP_REINHARD:
-            return x / (1.0 + x);
-        case SL_TONEMAP_ACES:
-            return acesNarkowicz(x);
-        case SL_TONEMAP_PBR_NEUTRAL:
-            return pbrNeutral(x);
-        default:  // SL_TONEMAP_CLAMP: the clamp below is all
-            return x;
-    }
-}
-
 void main() {
     vec3 linear = texelFetch(hdrImage, ivec2(gl_FragCoord.xy), 0).rgb;
-    // NaN compares false everywhere; map it to 0 so it cannot reach the display.
-    linear = clamp(mix(linear, vec3(0.0), isnan(linear)), 0.0, kMaxDisplayInput);
-    linear = clamp(toneMap(linear * constants.exposureScale), 0.0, 1.0);
-    // The split view's divider: two pixel columns, drawn on the display only (the linear
-    // image stays the two halves' radiance).
-    int x = int(gl_FragCoord.x);
-    if (constants.dividerX >= 0 && (x == constants.dividerX || x == constants.dividerX - 1)) {
-        linear = vec3(1.0);
-    }
-    outColor = vec4(kEncodeSrgb != 0u ? encodeSrgb(linear) : linear, 1.0);
+    vec3 display = displayValue(linear, int(gl_FragCoord.x), constants, kToneMapper);
+    outColor = vec4(kEncodeSrgb != 0u ? encodeSrgb(display) : display, 1.0);
 }

@@ -47,6 +47,7 @@ using mat4 = glm::mat4;
 #define SL_BINDING_VERTICES 2         // storage float[]: the scene's vertices (SL_VERTEX_*)
 #define SL_BINDING_INDICES 3          // storage uint[]: the scene's triangle indices
 #define SL_BINDING_TRIANGLE_MATERIALS 4  // storage uint[]: each triangle's material index
+#define SL_BINDING_DISPLAY_OUTPUT 5  // storage rgba8 image2D: the display image (fused output)
 #define SL_DEFERRED_GROUP_SIZE 8      // local size in x and y
 // shadelab::Vertex as 32-bit floats (render/vertex_layout.cpp static_asserts the offsets).
 #define SL_VERTEX_FLOATS 16
@@ -86,6 +87,9 @@ using mat4 = glm::mat4;
 #define SL_SPEC_ENVIRONMENT 7
 // Visibility pass: 1 for the pipeline of alpha-masked materials, which runs the alpha test.
 #define SL_SPEC_ALPHA_TEST 8
+// Deferred compute pass: 0 writes the HDR image only; 1 + SL_TONEMAP_* also writes each
+// pixel's display value (the output pass fused into it, with that tone mapper).
+#define SL_SPEC_DISPLAY_OUTPUT 9
 #define SL_SPEC_ENCODE_SRGB 0  // output pass: 1 when the target format is UNORM, not SRGB
 // Output pass: the tone mapper (SL_TONEMAP_*), one pipeline each, so that CPU devices do not
 // evaluate all of them for every pixel.
@@ -189,9 +193,11 @@ struct DeferredConstants {
     uvec4 rect;       // xy: the part's first pixel, zw: its size
     vec4 background;  // rgb: the clear colour of pixels without geometry
     uint skybox;      // 1: pixels without geometry show the environment instead
-    uint reserved0;
-    uint reserved1;
-    uint reserved2;
+    // With SL_SPEC_DISPLAY_OUTPUT, the output pass's constants (OutputConstants), and 1 where
+    // the target stores blue first (B8G8R8A8), which the display image's copy keeps.
+    int dividerX;
+    float exposureScale;
+    uint swapRedBlue;
 };
 
 // Environment precomputation push constants (one struct for the three compute shaders).

@@ -70,6 +70,12 @@ std::string jsonSummary(const Summary& s) {
     return buffer;
 }
 
+// How the last frame's display image was made: by the output pass, or by the deferred
+// compute pass itself and copied in ("GPU output pass ms" is then the copy).
+const char* outputName(const Renderer& renderer) {
+    return renderer.lastOutputFused() ? "fused" : "pass";
+}
+
 const char* renderPathName(RenderPath path) {
     return path == RenderPath::Deferred ? "deferred" : "forward";
 }
@@ -104,7 +110,7 @@ void writeJson(ReplacingFile& file, const BenchCommand& command, const vk::Conte
     out << "  \"msaa\": " << renderer.sampleCount()
         << ",\n  \"hdr_format\": " << jsonString(hdrFormatName(renderer.hdrPrecision()))
         << ",\n  \"path\": " << jsonString(renderPathName(renderer.lastPath()))
-        << ",\n  \"backface_culling\": "
+        << ",\n  \"output\": " << jsonString(outputName(renderer)) << ",\n  \"backface_culling\": "
         << jsonString(backfaceCullingName(session.backfaceCulling()))
         << ",\n  \"closed_draws\": " << closedDrawCount(scene) << ",\n";
     out << "  \"scene\": {\"name\": " << jsonString(scene.name)
@@ -242,9 +248,10 @@ void bench(const BenchCommand& command, const std::shared_ptr<vk::ValidationLog>
     std::printf("scene: %zu vertices, %zu triangles, %zu materials, %zu draw calls\n",
                 scene.vertices.size(), scene.triangleCount(), scene.materials.size(),
                 scene.draws.size());
-    std::printf("targets: MSAA %ux, HDR %s, path %s\n", headless.renderer().sampleCount(),
+    std::printf("targets: MSAA %ux, HDR %s, path %s, output %s\n",
+                headless.renderer().sampleCount(),
                 hdrFormatName(headless.renderer().hdrPrecision()),
-                renderPathName(headless.renderer().lastPath()));
+                renderPathName(headless.renderer().lastPath()), outputName(headless.renderer()));
     std::printf("back-face culling: %s (%zu of %zu draws closed)\n",
                 backfaceCullingName(session.backfaceCulling()), closedDrawCount(scene),
                 scene.draws.size());

@@ -48,6 +48,7 @@ struct SceneOptions {
     bool lightMarkers = false;              // draw a dot at each active light
     HdrPrecision hdrPrecision = HdrPrecision::Float32;        // --hdr-format
     BackfaceCulling backfaceCulling = BackfaceCulling::Auto;  // --backface-culling
+    FusedOutput fusedOutput = FusedOutput::Auto;              // --fused-output
     RenderPath path = RenderPath::Auto;                       // --path
     std::filesystem::path shaderDir;  // --shader-dir: GLSL compiled at run time; empty: built in
     glm::vec3 background{0.015f, 0.015f, 0.02f};

@@ -33,6 +33,7 @@ Session::Session(const SceneOptions& options)
       ambient_(options.ambient),
       background_(options.background),
       backfaceCulling_(options.backfaceCulling),
+      fusedOutput_(options.fusedOutput),
       path_(options.path),
       display_(options.display),
       msaa_(options.msaa) {
@@ -150,6 +151,7 @@ FrameInput Session::frameInput(float aspect) const {
     input.skybox = environment_.skybox;
     input.display = display_;
     input.backfaceCulling = backfaceCulling_;
+    input.fusedOutput = fusedOutput_;
     input.path = path_;
     return input;
 }

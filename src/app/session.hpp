@@ -106,6 +106,7 @@ class Session {
     glm::vec3 ambient_;
     glm::vec3 background_;
     BackfaceCulling backfaceCulling_;
+    FusedOutput fusedOutput_;
     RenderPath path_;
     DisplaySettings display_;
     std::uint32_t msaa_;

@@ -37,13 +37,18 @@ namespace {
 constexpr std::uint32_t kViewerMsaa = 4;
 
 // " - MSAA 4x - aces, +1.00 EV": the anti-aliasing and output settings of the title, with
-// " - deferred" before them where the last frame took the deferred path.
-std::string displayTitle(const Session& session, RenderPath path) {
-    return std::string(path == RenderPath::Deferred ? " - deferred" : "") + " - MSAA " +
-           std::to_string(session.msaa()) + "x - " + describeDisplay(session.display());
+// " - deferred" before them where the last frame took the deferred path (" - deferred, fused
+// output" where its compute pass also wrote the display image).
+std::string displayTitle(const Session& session, const Renderer& renderer) {
+    std::string path;
+    if (renderer.lastPath() == RenderPath::Deferred) {
+        path = renderer.lastOutputFused() ? " - deferred, fused output" : " - deferred";
+    }
+    return path + " - MSAA " + std::to_string(session.msaa()) + "x - " +
+           describeDisplay(session.display());
 }
 
-std::string titleFor(const Session& session, RenderPath path, double fps) {
+std::string titleFor(const Session& session, const Renderer& renderer, double fps) {
     const std::size_t lights = session.lights().size();
     std::string model = describeModel(session.shading().model, session.shading().terms);
     if (session.splitRight()) {
@@ -54,7 +59,7 @@ std::string titleFor(const Session& session, RenderPath path, double fps) {
         buffer, sizeof(buffer), "shadelab - %s - %s - view %s - %zu light%s%s%s - %.0f fps",
         session.scene().name.c_str(), model.c_str(),
         std::string(rowOf(session.shading().view).name).c_str(), lights, lights == 1 ? "" : "s",
-        session.animating() ? "" : " (paused)", displayTitle(session, path).c_str(), fps);
+        session.animating() ? "" : " (paused)", displayTitle(session, renderer).c_str(), fps);
     return buffer;
 }
 
@@ -160,7 +165,7 @@ void view(const ViewCommand& command, const std::shared_ptr<vk::ValidationLog>& 
     int framesSinceTitle = 0;
     double fps = 0.0;
     FrameStats stats;
-    window.setTitle(titleFor(session, renderer.lastPath(), fps));
+    window.setTitle(titleFor(session, renderer, fps));
     while (!window.shouldClose()) {
         Window::pollEvents();
         const auto now = Clock::now();
@@ -281,9 +286,9 @@ void view(const ViewCommand& command, const std::shared_ptr<vk::ValidationLog>& 
             fps = framesSinceTitle / sinceTitle;
             titleTime = now;
             framesSinceTitle = 0;
-            window.setTitle(titleFor(session, renderer.lastPath(), fps));
+            window.setTitle(titleFor(session, renderer, fps));
         } else if (input.consumeStateChanged()) {
-            window.setTitle(titleFor(session, renderer.lastPath(), fps));
+            window.setTitle(titleFor(session, renderer, fps));
         }
     }
     frames.waitAll();

@@ -62,6 +62,7 @@ struct SceneTexts {
     std::string splitAt = "0.5";
     std::string hdrFormat = "rgba32f";
     std::string backfaceCulling = "auto";
+    std::string fusedOutput = "auto";
     std::string path = "auto";
     std::string shaderDir;
     std::string msaa;  // empty: the command's default
@@ -253,6 +254,10 @@ void addSceneOptions(CLI::App* command, SceneTexts& texts) {
                         "auto (default): also cull the back faces of closed meshes seen from "
                         "outside, which cannot change the image; off: cull only those of "
                         "single-sided glTF materials, for comparisons");
+    command->add_option("--fused-output", texts.fusedOutput,
+                        "auto (default): deferred frames with nothing drawn forward over them "
+                        "write the display image in their compute pass; off: always run the "
+                        "output pass, for comparisons");
     command->add_option("--path", texts.path,
                         "auto (default), forward or deferred: how the scene is shaded "
                         "(README, \"Render paths\"); deferred shades each pixel once in a "
@@ -395,6 +400,11 @@ SceneOptions toSceneOptions(const SceneTexts& texts, bool markersByDefault,
         options.backfaceCulling = BackfaceCulling::Off;
     } else if (texts.backfaceCulling != "auto") {
         throw UsageError("--backface-culling " + texts.backfaceCulling + ": expected auto or off");
+    }
+    if (texts.fusedOutput == "off") {
+        options.fusedOutput = FusedOutput::Off;
+    } else if (texts.fusedOutput != "auto") {
+        throw UsageError("--fused-output " + texts.fusedOutput + ": expected auto or off");
     }
     if (texts.path == "forward") {
         options.path = RenderPath::Forward;

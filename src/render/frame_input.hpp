@@ -26,10 +26,16 @@ inline constexpr std::size_t kMaxLights = SL_MAX_LIGHTS;
 enum class BackfaceCulling { Auto, Off };
 
 // How the scene pass shades (README, "Render paths"). Forward: every draw's fragments run the
-// model's fragment shader. Deferred: a visibility pass stores the triangle of each pixel, and a compute pass shades each pixel once, interpolating that triangle (no
-// MSAA; blended materials and light markers are still drawn forward over it). Auto is for the
-// renderer to pick per device and frame (Renderer::resolvePath).
+// model's fragment shader. Deferred: a visibility pass stores the triangle of each pixel, and a
+// compute pass shades each pixel once, interpolating that triangle (no MSAA; blended materials and
+// light markers are still drawn forward over it). Auto is for the renderer to pick per device and
+// frame (Renderer::resolvePath).
 enum class RenderPath { Auto, Forward, Deferred };
+
+// Whether a deferred frame may write its display image in the compute pass (Auto, where the
+// frame and target allow it; README, "Render paths") or always runs the output pass (Off, for
+// comparisons).
+enum class FusedOutput { Auto, Off };
 
 struct PointLight {
     glm::vec3 position{0.0f};
@@ -57,6 +63,7 @@ struct FrameInput {
     bool skybox = false;  // draw the environment where no geometry is (final view only)
     BackfaceCulling backfaceCulling = BackfaceCulling::Auto;
     RenderPath path = RenderPath::Forward;
+    FusedOutput fusedOutput = FusedOutput::Auto;
 };
 
 }  // namespace shadelab

@@ -300,6 +300,12 @@ void Renderer::ensureTargets(VkExtent2D extent) {
     visibility_ = vk::createImage(context_, extent, VK_FORMAT_R32_UINT,
                                   VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT,
                                   VK_IMAGE_ASPECT_COLOR_BIT, "visibility image");
+    // Every device can store to R8G8B8A8_UNORM (a format Vulkan requires for storage images).
+    display_ = hdrStorage_
+                   ? vk::createImage(context_, extent, VK_FORMAT_R8G8B8A8_UNORM,
+                                     VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                                     VK_IMAGE_ASPECT_COLOR_BIT, "display image")
+                   : vk::Image{};
     targetSamples_ = samples_;
     writeDeferredSet();
     const VkDescriptorImageInfo imageInfo{hdrSampler_, hdr_.view,
@@ -415,19 +421,23 @@ void Renderer::replaceShaders(
     // Scene pipelines are created on first use, as at start-up: the next record() builds
     // the ones it needs from the new modules. The deferred pass's compute pipelines are the
     // same models' (their .frag compiled as compute shaders).
-    for (auto* pipelines : {&scenePipelines_, &deferredPipelines_}) {
-        for (auto entry = pipelines->begin(); entry != pipelines->end();) {
-            const ShadingModel model = std::get<0>(entry->first);
+    const auto retireAffected = [&](auto& pipelines, auto modelOf) {
+        for (auto entry = pipelines.begin(); entry != pipelines.end();) {
+            const ShadingModel model = modelOf(entry->first);
             const std::uint32_t uses = sceneShader(model, ".vert").info().pipelines |
                                        sceneFragmentShader(model).info().pipelines;
             if (uses & affected) {
                 retire(std::move(entry->second));
-                entry = pipelines->erase(entry);
+                entry = pipelines.erase(entry);
             } else {
                 ++entry;
             }
         }
-    }
+    };
+    retireAffected(scenePipelines_, [](const PipelineKey& key) { return std::get<0>(key); });
+    retireAffected(deferredPipelines_, [](const std::pair<PipelineKey, std::uint32_t>& key) {
+        return std::get<0>(key.first);
+    });
     if (affected & shaders::kVisibilityPipelines) {
         for (auto& entry : visibilityPipelines_) {
             retire(std::move(entry.second));
@@ -497,18 +507,24 @@ void Renderer::record(VkCommandBuffer commands, std::uint32_t slotIndex, const F
     environmentLit_ = input.environmentLit && environment_.hasMap();
     lastPath_ = resolvePath(input.path, input.lights.size());
     countFallback(input.path);
+    lastOutputFused_ = lastPath_ == RenderPath::Deferred && canFuseOutput(input, target);
     timer_.begin(commands, slotIndex);
     if (lastPath_ == RenderPath::Deferred) {
         recordVisibilityPass(commands, slot);
         timer_.mark(commands, slotIndex, GpuTimer::kVisibilityPassEnd);
-        recordDeferredShading(commands, slot, input);
+        recordDeferredShading(commands, slot, input, target, lastOutputFused_);
         recordForwardOverlay(commands, slot, input);
     } else {
         timer_.mark(commands, slotIndex, GpuTimer::kVisibilityPassEnd);
         recordScenePass(commands, slot, input);
     }
     timer_.mark(commands, slotIndex, GpuTimer::kScenePassEnd);
-    recordOutputPass(commands, target, input.splitRight ? splitColumn(input) : -1, input.display);
+    if (lastOutputFused_) {
+        recordDisplayCopy(commands, target);
+    } else {
+        recordOutputPass(commands, target, input.splitRight ? splitColumn(input) : -1,
+                         input.display);
+    }
     timer_.mark(commands, slotIndex, GpuTimer::kOutputPassEnd);
 }
 

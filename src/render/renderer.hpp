@@ -32,6 +32,10 @@ struct OutputTarget {
     // Stages of the image's previous use that the output pass must wait for: the
     // swapchain's acquire-semaphore wait stage, or the headless readback copy.
     VkPipelineStageFlags2 previousUseStages = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
+    // The image's format, and whether it may be a copy's destination: then the deferred path
+    // can write the display values itself and copy them in (Renderer::fusedOutputTarget).
+    VkFormat format = VK_FORMAT_UNDEFINED;
+    bool copyDestination = false;
 };
 
 // Records a frame: the scene pass renders linear radiance (or a debug view) into an HDR
@@ -54,7 +58,9 @@ class Renderer {
 
     // Records both passes into `commands` for frame slot `slot` (< kFramesInFlight). The
     // caller has waited for that slot's previous frame. After this the HDR image is in
-    // SHADER_READ_ONLY_OPTIMAL and the target in COLOR_ATTACHMENT_OPTIMAL.
+    // SHADER_READ_ONLY_OPTIMAL and the target in COLOR_ATTACHMENT_OPTIMAL, ready for the
+    // stages of the output pass's writes (COLOR_ATTACHMENT_OUTPUT) and reads (FRAGMENT_SHADER)
+    // to be waited for.
     void record(VkCommandBuffer commands, std::uint32_t slot, const FrameInput& input,
                 const OutputTarget& target);
 
@@ -100,6 +106,9 @@ class Renderer {
     static std::uint64_t deferredFallbacks();
     // The path of the frame last recorded.
     RenderPath lastPath() const { return lastPath_; }
+    // Whether the frame last recorded had its output pass fused into the deferred compute
+    // pass (README, "Render paths"), its display values copied into the target.
+    bool lastOutputFused() const { return lastOutputFused_; }
 
     VkExtent2D extent() const { return hdr_.extent; }
     HdrPrecision hdrPrecision() const { return precision_; }
@@ -151,10 +160,18 @@ class Renderer {
     void countFallback(RenderPath requested) const;
     void writeDeferredSet();
     VkPipeline visibilityPipeline(std::uint32_t textureSlots, bool alphaTest);
-    VkPipeline deferredPipeline(const ShadingConfig& config);
+    // `displayOutput`: SL_SPEC_DISPLAY_OUTPUT (0, or 1 + the fused output's tone mapper).
+    VkPipeline deferredPipeline(const ShadingConfig& config, std::uint32_t displayOutput);
+    bool needsForwardOverlay(const FrameInput& input) const;
+    // Whether this deferred frame can write the display image in its compute pass instead of
+    // running the output pass: nothing is drawn forward over it, and the target takes a copy
+    // of an 8-bit RGBA or BGRA image.
+    bool canFuseOutput(const FrameInput& input, const OutputTarget& target) const;
     void recordVisibilityPass(VkCommandBuffer commands, const FrameSlot& slot);
+    // With `fused`, also writes the display image and copies it into `target`.
     void recordDeferredShading(VkCommandBuffer commands, const FrameSlot& slot,
-                               const FrameInput& input);
+                               const FrameInput& input, const OutputTarget& target, bool fused);
+    void recordDisplayCopy(VkCommandBuffer commands, const OutputTarget& target);
     void recordForwardOverlay(VkCommandBuffer commands, const FrameSlot& slot,
                               const FrameInput& input);
     void beginScenePass(VkCommandBuffer commands, const FrameSlot& slot,
@@ -198,11 +215,12 @@ class Renderer {
     vk::Unique<VkPipelineLayout> deferredPipelineLayout_;
     vk::Unique<VkDescriptorPool> deferredPool_;
     VkDescriptorSet deferredSet_ = VK_NULL_HANDLE;
-    std::map<PipelineKey, vk::Unique<VkPipeline>> deferredPipelines_;
+    std::map<std::pair<PipelineKey, std::uint32_t>, vk::Unique<VkPipeline>> deferredPipelines_;
     std::map<std::pair<std::uint32_t, bool>, vk::Unique<VkPipeline>> visibilityPipelines_;
     bool hdrStorage_ = false;  // the HDR format supports storage writes (the compute pass's)
     std::uint32_t sceneTextureSlots_ = 0;  // the union of the scene's materials' slots
     RenderPath lastPath_ = RenderPath::Forward;
+    bool lastOutputFused_ = false;
     vk::Unique<VkPipeline> lightMarkerPipeline_;
     vk::Unique<VkPipeline> skyboxPipeline_;
     std::map<PipelineKey, vk::Unique<VkPipeline>> scenePipelines_;
@@ -224,6 +242,7 @@ class Renderer {
     vk::Image msaaColor_;   // with MSAA: the multisampled colour target resolved into hdr_
     vk::Image depth_;       // as many samples as the colour target
     vk::Image visibility_;  // the deferred path's triangle + 1 per pixel (R32_UINT)
+    vk::Image display_;     // the fused output's display values (R8G8B8A8_UNORM, sRGB-encoded)
     VkSampleCountFlagBits targetSamples_ = VK_SAMPLE_COUNT_1_BIT;  // of msaaColor_, depth_
 };
 

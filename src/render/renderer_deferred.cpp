@@ -6,6 +6,7 @@
 // graphics work runs on a few of their units (the NVIDIA H100), the shading then runs on all
 // of them, and no fragment is shaded that a nearer one hides.
 #include <atomic>
+#include <cmath>
 #include <string>
 
 #include "render/renderer.hpp"
@@ -101,6 +102,8 @@ void Renderer::createDeferredLayouts() {
          nullptr},
         {SL_BINDING_TRIANGLE_MATERIALS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1,
          VK_SHADER_STAGE_COMPUTE_BIT, nullptr},
+        {SL_BINDING_DISPLAY_OUTPUT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1,
+         VK_SHADER_STAGE_COMPUTE_BIT, nullptr},
     };
     deferredSetLayout_ = vk::createSetLayout(context_, bindings, "deferred set layout");
 
@@ -111,7 +114,7 @@ void Renderer::createDeferredLayouts() {
         "deferred pipeline layout");
 
     const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1},
-                                          {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1},
+                                          {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 2},
                                           {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 3}};
     deferredPool_ = vk::createDescriptorPool(context_, 1, sizes, "deferred descriptor pool");
     deferredSet_ = vk::allocateSet(context_, deferredPool_, deferredSetLayout_, "deferred set");
@@ -126,11 +129,12 @@ void Renderer::writeDeferredSet() {
     const VkDescriptorImageInfo visibility{hdrSampler_, visibility_.view,
                                            VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
     const VkDescriptorImageInfo output{VK_NULL_HANDLE, hdr_.view, VK_IMAGE_LAYOUT_GENERAL};
+    const VkDescriptorImageInfo display{VK_NULL_HANDLE, display_.view, VK_IMAGE_LAYOUT_GENERAL};
     const VkDescriptorBufferInfo vertices{scene_.vertices.get(), 0, VK_WHOLE_SIZE};
     const VkDescriptorBufferInfo indices{scene_.indices.get(), 0, VK_WHOLE_SIZE};
     const VkDescriptorBufferInfo triangleMaterials{scene_.triangleMaterials.get(), 0,
                                                    VK_WHOLE_SIZE};
-    VkWriteDescriptorSet writes[5]{};
+    VkWriteDescriptorSet writes[6]{};
     for (VkWriteDescriptorSet& write : writes) {
         write.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
         write.dstSet = deferredSet_;
@@ -151,7 +155,10 @@ void Renderer::writeDeferredSet() {
     writes[4].dstBinding = SL_BINDING_TRIANGLE_MATERIALS;
     writes[4].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
     writes[4].pBufferInfo = &triangleMaterials;
-    vkUpdateDescriptorSets(context_.device(), 5, writes, 0, nullptr);
+    writes[5].dstBinding = SL_BINDING_DISPLAY_OUTPUT;
+    writes[5].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
+    writes[5].pImageInfo = &display;
+    vkUpdateDescriptorSets(context_.device(), 6, writes, 0, nullptr);
 }
 
 VkPipeline Renderer::visibilityPipeline(std::uint32_t textureSlots, bool alphaTest) {
@@ -183,21 +190,26 @@ VkPipeline Renderer::visibilityPipeline(std::uint32_t textureSlots, bool alphaTe
     return handle;
 }
 
-VkPipeline Renderer::deferredPipeline(const ShadingConfig& config) {
+VkPipeline Renderer::deferredPipeline(const ShadingConfig& config, std::uint32_t displayOutput) {
     const PbrTerms terms = effectiveTerms(config.model, config.terms);
-    const PipelineKey key{
-        config.model,       config.view,           terms.ndf, terms.masking,      terms.diffuse,
-        terms.multiscatter, VK_SAMPLE_COUNT_1_BIT, false,     sceneTextureSlots_, environmentLit_};
+    const std::pair key{PipelineKey{config.model, config.view, terms.ndf, terms.masking,
+                                    terms.diffuse, terms.multiscatter, VK_SAMPLE_COUNT_1_BIT, false,
+                                    sceneTextureSlots_, environmentLit_},
+                        displayOutput};
     if (const auto found = deferredPipelines_.find(key); found != deferredPipelines_.end()) {
         return found->second;
     }
     // The scene's materials may use any of its slots at any pixel: the union of them.
-    auto pipeline =
-        vk::createComputePipeline(context_, pipelineCache_, deferredPipelineLayout_,
-                                  modules_[deferredShader(config.model).index],
-                                  shadingConstants(config.view, terms, sceneTextureSlots_),
-                                  "deferred " + describeModel(config.model, terms) + " view " +
-                                      std::string(rowOf(config.view).name) + " pipeline");
+    std::vector<std::uint32_t> constants = shadingConstants(config.view, terms, sceneTextureSlots_);
+    constants.resize(SL_SPEC_DISPLAY_OUTPUT + 1, 0u);
+    constants[SL_SPEC_DISPLAY_OUTPUT] = displayOutput;
+    auto pipeline = vk::createComputePipeline(
+        context_, pipelineCache_, deferredPipelineLayout_,
+        modules_[deferredShader(config.model).index], constants,
+        "deferred " + describeModel(config.model, terms) + " view " +
+            std::string(rowOf(config.view).name) +
+            (displayOutput != 0 ? " fused output " + std::to_string(displayOutput - 1) : "") +
+            " pipeline");
     const VkPipeline handle = pipeline;
     deferredPipelines_.emplace(key, std::move(pipeline));
     return handle;
@@ -235,20 +247,58 @@ void Renderer::recordVisibilityPass(VkCommandBuffer commands, const FrameSlot& s
     vkCmdEndRendering(commands);
 }
 
+bool Renderer::needsForwardOverlay(const FrameInput& input) const {
+    return opaqueDrawCount_ < drawOrder_.size() || (input.lightMarkers && !input.lights.empty());
+}
+
+bool Renderer::canFuseOutput(const FrameInput& input, const OutputTarget& target) const {
+    if (input.fusedOutput == FusedOutput::Off || !display_.image || !target.copyDestination ||
+        needsForwardOverlay(input) || target.extent.width != hdr_.extent.width ||
+        target.extent.height != hdr_.extent.height) {
+        return false;
+    }
+    // The display image holds sRGB-encoded bytes in RGBA order: copied as they are, they are
+    // what the output pass would write into these formats.
+    switch (target.format) {
+        case VK_FORMAT_R8G8B8A8_UNORM:
+        case VK_FORMAT_R8G8B8A8_SRGB:
+        case VK_FORMAT_B8G8R8A8_UNORM:
+        case VK_FORMAT_B8G8R8A8_SRGB:
+            return true;
+        default:
+            return false;
+    }
+}
+
 void Renderer::recordDeferredShading(VkCommandBuffer commands, const FrameSlot& slot,
-                                     const FrameInput& input) {
-    vk::barrier(
-        commands,
-        {// The visibility pass's writes, read by the compute pass.
-         {visibility_.get(), VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-          VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-          VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-          VK_ACCESS_2_SHADER_SAMPLED_READ_BIT},
-         // The previous frame's output pass (and any readback copy) read the HDR image:
-         // wait for those reads before the compute pass overwrites it.
-         {hdr_.get(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL,
-          VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_NONE,
-          VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT}});
+                                     const FrameInput& input, const OutputTarget& target,
+                                     bool fused) {
+    // The visibility pass's writes, read by the compute pass.
+    const vk::ImageBarrier visibility{visibility_.get(),
+                                      VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                                      VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                                      VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                                      VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+                                      VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                                      VK_ACCESS_2_SHADER_SAMPLED_READ_BIT};
+    // The previous frame's output pass (and any readback copy) read the HDR image: wait for
+    // those reads before the compute pass overwrites it.
+    const vk::ImageBarrier hdr{
+        hdr_.get(),
+        VK_IMAGE_LAYOUT_UNDEFINED,
+        VK_IMAGE_LAYOUT_GENERAL,
+        VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COPY_BIT,
+        VK_ACCESS_2_NONE,
+        VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+        VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT};
+    // An earlier fused frame's copy read the display image. Frames that do not write it
+    // still bind it, and a bound storage image must be in its declared layout.
+    vk::barrier(commands,
+                {visibility,
+                 hdr,
+                 {display_.get(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL,
+                  VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_NONE,
+                  VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT}});
 
     const VkDescriptorSet sets[] = {slot.set, deferredSet_};
     vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_COMPUTE, deferredPipelineLayout_, 0, 2,
@@ -256,22 +306,42 @@ void Renderer::recordDeferredShading(VkCommandBuffer commands, const FrameSlot& 
     // As the forward path: the environment behind the scene in the final view only.
     const bool skybox = input.skybox && input.environmentLit && environment_.hasMap() &&
                         input.shading.view == View::Final;
+    const std::uint32_t displayOutput = fused ? 1u + std::uint32_t(input.display.toneMapper) : 0u;
     Parts parts{};
     const std::size_t partCount = imageParts(input, parts);
     for (std::size_t p = 0; p < partCount; ++p) {
         const VkRect2D& rect = parts[p].scissor;
         vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_COMPUTE,
-                          deferredPipeline(*parts[p].config));
+                          deferredPipeline(*parts[p].config, displayOutput));
         gpu::DeferredConstants constants{};
         constants.rect = {std::uint32_t(rect.offset.x), std::uint32_t(rect.offset.y),
                           rect.extent.width, rect.extent.height};
         constants.background = glm::vec4(input.background, 0.0f);
         constants.skybox = skybox ? 1u : 0u;
+        // The output pass's constants (recordOutputPass), for the fused output.
+        constants.dividerX = input.splitRight ? splitColumn(input) : -1;
+        constants.exposureScale = std::exp2(input.display.exposure);
+        constants.swapRedBlue =
+            target.format == VK_FORMAT_B8G8R8A8_UNORM || target.format == VK_FORMAT_B8G8R8A8_SRGB
+                ? 1u
+                : 0u;
         vkCmdPushConstants(commands, deferredPipelineLayout_, VK_SHADER_STAGE_COMPUTE_BIT, 0,
                            sizeof(constants), &constants);
         vkCmdDispatch(commands, groupsFor(rect.extent.width), groupsFor(rect.extent.height), 1);
     }
 
+    if (fused) {
+        vk::barrier(commands,
+                    {// The HDR image as the output pass leaves it (record()), for readback.
+                     {hdr_.get(), VK_IMAGE_LAYOUT_GENERAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                      VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                      VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT},
+                     // The display values, copied into the target.
+                     {display_.get(), VK_IMAGE_LAYOUT_GENERAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                      VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                      VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT}});
+        return;
+    }
     vk::barrier(commands,
                 {// The compute pass's writes, then blended over (and read by the output pass).
                  {hdr_.get(), VK_IMAGE_LAYOUT_GENERAL, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
@@ -289,13 +359,36 @@ void Renderer::recordDeferredShading(VkCommandBuffer commands, const FrameSlot& 
                   VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT, VK_IMAGE_ASPECT_DEPTH_BIT}});
 }
 
+void Renderer::recordDisplayCopy(VkCommandBuffer commands, const OutputTarget& target) {
+    vk::barrier(commands,
+                {// As the output pass: the target's previous use must be over; its old
+                 // contents are discarded.
+                 {target.image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                  target.previousUseStages, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COPY_BIT,
+                  VK_ACCESS_2_TRANSFER_WRITE_BIT}});
+    VkImageCopy region{};
+    region.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    region.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    region.extent = {target.extent.width, target.extent.height, 1};
+    vkCmdCopyImage(commands, display_.get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, target.image,
+                   VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
+    vk::barrier(commands,
+                {// The target as the output pass leaves it: what follows draws over it
+                 // (the viewer's panel), presents it or copies it out, after the stage of
+                 // the output pass's writes.
+                 {target.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                  VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT,
+                  VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                  VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT}});
+}
+
 void Renderer::recordForwardOverlay(VkCommandBuffer commands, const FrameSlot& slot,
                                     const FrameInput& input) {
-    const bool blended = opaqueDrawCount_ < drawOrder_.size();
-    const bool markers = input.lightMarkers && !input.lights.empty();
-    if (!blended && !markers) {
+    if (!needsForwardOverlay(input)) {
         return;
     }
+    const bool blended = opaqueDrawCount_ < drawOrder_.size();
+    const bool markers = input.lightMarkers && !input.lights.empty();
     beginScenePass(
         commands, slot,
         vk::colorAttachment(hdr_.view, VK_ATTACHMENT_LOAD_OP_LOAD, VK_ATTACHMENT_STORE_OP_STORE),

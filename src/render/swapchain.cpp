@@ -103,6 +103,12 @@ bool Swapchain::recreate() {
     info.imageExtent = extent;
     info.imageArrayLayers = 1;
     info.imageUsage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+    // Where the surface allows it, the deferred path copies its display image in instead of
+    // running the output pass (Renderer::canFuseOutput).
+    copyDestination_ = (caps.supportedUsageFlags & VK_IMAGE_USAGE_TRANSFER_DST_BIT) != 0;
+    if (copyDestination_) {
+        info.imageUsage |= VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+    }
     info.imageSharingMode = VK_SHARING_MODE_EXCLUSIVE;
     info.preTransform = caps.currentTransform;
     info.compositeAlpha = VK_COMPOSITE_ALPHA_OPAQUE_BIT_KHR;
@@ -167,8 +173,9 @@ std::optional<Swapchain::Acquired> Swapchain::acquire(VkSemaphore acquired) {
     }
     Acquired image;
     image.index = index;
-    image.target = {images_[index], views_[index], extent_,
-                    VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT};
+    image.target = {images_[index], views_[index],
+                    extent_,        VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                    format_,        copyDestination_};
     image.renderFinished = renderFinished_[index];
     return image;
 }

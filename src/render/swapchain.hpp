@@ -54,6 +54,7 @@ class Swapchain {
     VkFormat format_ = VK_FORMAT_UNDEFINED;
     VkColorSpaceKHR colorSpace_ = VK_COLOR_SPACE_SRGB_NONLINEAR_KHR;
     VkExtent2D extent_{};
+    bool copyDestination_ = false;  // the images take transfer writes
     vk::Unique<VkSwapchainKHR> swapchain_;
     std::vector<VkImage> images_;
     std::vector<vk::Unique<VkImageView>> views_;

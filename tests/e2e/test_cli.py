@@ -261,6 +261,22 @@ class CommandLine(common.TempDirTestCase):
                 self.assertGreater(visibility["min"], 0.0)
                 self.assertLess(visibility["max"], gpu["scene_pass"]["max"])
 
+    def test_bench_reports_whether_the_output_pass_was_fused(self):
+        report = self.path("bench.json")
+        cases = [(["--path", "forward"], "pass"), (["--path", "deferred"], "fused"),
+                 (["--path", "deferred", "--fused-output", "off"], "pass"),
+                 (["--path", "deferred", "--light-markers"], "pass")]
+        for options, output in cases:
+            result = run("bench", "--frames", "2", "--warmup", "0", "--size", "40x24", "--json",
+                         report, *options)
+            self.assertEqual(result.returncode, 0, result.stderr)
+            self.assertIn(", output " + output + "\n", result.stdout, options)
+            with open(report) as f:
+                self.assertEqual(json.load(f)["output"], output, options)
+        bad = run("bench", "--frames", "1", "--fused-output", "on")
+        self.assertEqual(bad.returncode, 2)
+        self.assertIn("--fused-output on: expected auto or off", bad.stderr)
+
     def test_bench_times_the_environment_precomputation_in_both_reports(self):
         report = self.path("bench.json")
         result = run("bench", "--frames", "1", "--warmup", "0", "--size", "32x24",

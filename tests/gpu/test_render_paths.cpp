@@ -129,6 +129,59 @@ TEST_F(RenderPaths, BlendedMaterialsAndLightMarkersAreDrawnOverTheShadedImage) {
     EXPECT_GT(compare(without, with, kTolerance).outOfTolerance, 1000);
 }
 
+// The largest difference, in 8-bit levels, between two display images.
+int worstDisplayLevels(const FrameImages& a, const FrameImages& b) {
+    int worst = 0;
+    for (std::size_t i = 0; i < a.display.size(); ++i) {
+        worst = std::max(worst, std::abs(int(a.display[i]) - int(b.display[i])));
+    }
+    return worst;
+}
+
+TEST_F(RenderPaths, AFusedOutputShowsWhatTheOutputPassWould) {
+    SceneOptions options;
+    options.lightCount = 3;
+    Session session(options);
+    HeadlessRenderer renderer(context(), session.scene(), {kWidth, kHeight});
+    session.setTime(0.5);
+    FrameInput input = session.frameInput(float(kWidth) / kHeight);
+    input.path = RenderPath::Deferred;
+    // Every display operation of the output pass: exposure, a tone mapper, the divider.
+    input.shading = {ShadingModel::Pbr, View::Final, {}};
+    input.splitRight = ShadingConfig{ShadingModel::BlinnPhong, View::Final, {}};
+    input.splitPosition = 0.4f;
+    for (const ToneMapper mapper : {ToneMapper::Clamp, ToneMapper::Aces, ToneMapper::PbrNeutral}) {
+        input.display = {1.5f, mapper};
+        input.fusedOutput = FusedOutput::Off;
+        const FrameImages separate = renderer.render(input);
+        EXPECT_FALSE(renderer.renderer().lastOutputFused());
+        input.fusedOutput = FusedOutput::Auto;
+        const FrameImages fused = renderer.render(input);
+        EXPECT_TRUE(renderer.renderer().lastOutputFused());
+        // The same radiance; the display values apart only by the sRGB encoding's rounding
+        // (the hardware's for the separate pass into the sRGB target, the shader's here).
+        EXPECT_EQ(fused.linear, separate.linear);
+        EXPECT_LE(worstDisplayLevels(fused, separate), 1) << int(mapper);
+        // The divider is there: two white columns left of the split.
+        const int divider = int(std::lround(0.4f * kWidth));
+        for (const int x : {divider - 1, divider}) {
+            const std::uint8_t* pixel = &fused.display[(std::size_t(kHeight / 2) * kWidth + x) * 4];
+            EXPECT_EQ(pixel[0] + pixel[1] + pixel[2], 3 * 255) << "column " << x;
+        }
+    }
+    // Light markers are drawn forward over the shaded image, before the output pass: such
+    // frames keep it.
+    input.lightMarkers = true;
+    renderer.render(input);
+    EXPECT_EQ(renderer.renderer().lastPath(), RenderPath::Deferred);
+    EXPECT_FALSE(renderer.renderer().lastOutputFused());
+    // And forward frames always run it.
+    input.lightMarkers = false;
+    input.path = RenderPath::Forward;
+    renderer.render(input);
+    EXPECT_FALSE(renderer.renderer().lastOutputFused());
+}
+
 TEST_F(RenderPaths, AlphaMaskedMaterialsAreTestedInTheVisibilityPass) {
     Material kept;
     kept.name = "kept";

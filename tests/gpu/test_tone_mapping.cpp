@@ -2,7 +2,9 @@
 // (src/shading/tone_mapping.cpp) on an emissive ramp of known radiance: the PNG (display)
 // image must be the CPU operator applied to the PFM (linear) image of the same frame, within
 // 1/255 after sRGB encoding, for every operator at two exposures; the PFM stays the scene
-// radiance before exposure.
+// radiance before exposure. On the deferred path (SHADELAB_TEST_PATH=deferred) the compute
+// pass writes the display image itself (the output pass fused into it), and is held to the
+// same operator.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -74,7 +76,11 @@ class ToneMapping : public GpuTest {
         input.viewProjection = glm::mat4(1.0f);  // the strips are in clip space
         input.shading = {ShadingModel::BlinnPhong, View::Final, {}};
         input.display = display;
-        return renderer_->render(input);
+        input.path = testRenderPath();
+        FrameImages images = renderer_->render(input);
+        // Nothing is drawn over the strips: a deferred frame writes its own display image.
+        EXPECT_EQ(renderer_->renderer().lastOutputFused(), input.path == RenderPath::Deferred);
+        return images;
     }
 
     Scene scene_ = makeEmissiveRamp();

@@ -244,6 +244,29 @@ class ViewerWindow(common.TempDirTestCase):
         self.assertEqual([line for line in viewer.stderr if "validation" in line], [])
         self.assertEqual(common.read_pfm(linear)[:2], (320, 240))
 
+    def test_deferred_frames_copy_their_display_image_into_the_swapchain(self):
+        # One sample and no light markers: the deferred path writes the display image in its
+        # compute pass and copies it into the swapchain image, through resizes and screenshots.
+        with Viewer(self.display.display, "--size", "320x240", "--msaa", "1", "--path",
+                    "deferred", "--no-light-markers", cwd=self.temp) as viewer:
+            window = viewer.window()
+            viewer.wait_for_title(window, r" - deferred, fused output - MSAA 1x - ", timeout=60)
+            for width, height in ((400, 300), (97, 61), (360, 200)):
+                viewer.xdotool("windowsize", "--sync", window, str(width), str(height))
+                time.sleep(0.4)
+            viewer.key(window, "F12")
+            shot = viewer.wait_for_line(r"^shadelab: screenshot .*\.png$").split(" ", 2)[2]
+            viewer.key(window, "l")  # light markers are drawn forward: the output pass runs
+            viewer.wait_for_line(r"markers=on")
+            viewer.wait_for_title(window, r" - deferred - MSAA 1x - ", timeout=60)
+            viewer.key(window, "Escape")
+            code = viewer.finish()
+        self.assertEqual(code, 0, viewer.stderr)
+        self.assertEqual([line for line in viewer.stderr if "validation" in line], [])
+        width, height, rows = common.read_png(shot)
+        self.assertEqual((width, height), (360, 200))
+        self.assertGreater(len({pixel for row in rows for pixel in row}), 50)  # a real image
+
 
 if __name__ == "__main__":
     common.main()
