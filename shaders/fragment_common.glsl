@@ -378,14 +378,21 @@ void shadeFragment();
 #include "display_mapping.glsl"
 
 // The pixel's radiance into the HDR image and, when the output pass is fused into this one,
-// its display value (sRGB-encoded here: the display image is UNORM) into the display image.
+// its display value (sRGB-encoded here: the display image is UNORM) into the display image,
+// mapped from the radiance as the HDR image holds it, as the output pass would read it.
 void storePixel(ivec2 pixel, vec4 radiance) {
     imageStore(hdrOutput, pixel, radiance);
     if (kDisplayOutput != 0u) {
+        vec3 stored = radiance.rgb;
+        if ((pass.displayFlags & SL_DISPLAY_HALF_HDR) != 0u) {
+            stored = vec3(unpackHalf2x16(packHalf2x16(stored.rg)),
+                          unpackHalf2x16(packHalf2x16(vec2(stored.b, 0.0))).x);
+        }
         OutputConstants display =
             OutputConstants(pass.dividerX, kDisplayOutput - 1u, pass.exposureScale);
-        vec3 value = encodeSrgb(displayValue(radiance.rgb, pixel.x, display, kDisplayOutput - 1u));
-        imageStore(displayOutput, pixel, vec4(pass.swapRedBlue != 0u ? value.bgr : value, 1.0));
+        vec3 value = encodeSrgb(displayValue(stored, pixel.x, display, kDisplayOutput - 1u));
+        bool swap = (pass.displayFlags & SL_DISPLAY_SWAP_RED_BLUE) != 0u;
+        imageStore(displayOutput, pixel, vec4(swap ? value.bgr : value, 1.0));
     }
 }
 

@@ -193,12 +193,14 @@ struct DeferredConstants {
     uvec4 rect;       // xy: the part's first pixel, zw: its size
     vec4 background;  // rgb: the clear colour of pixels without geometry
     uint skybox;      // 1: pixels without geometry show the environment instead
-    // With SL_SPEC_DISPLAY_OUTPUT, the output pass's constants (OutputConstants), and 1 where
-    // the target stores blue first (B8G8R8A8), which the display image's copy keeps.
+    // With SL_SPEC_DISPLAY_OUTPUT, the output pass's constants (OutputConstants), and
+    // SL_DISPLAY_* flags.
     int dividerX;
     float exposureScale;
-    uint swapRedBlue;
+    uint displayFlags;
 };
+#define SL_DISPLAY_SWAP_RED_BLUE 1u  // the target stores blue first (B8G8R8A8): swap, then copy
+#define SL_DISPLAY_HALF_HDR 2u  // the HDR image is rgba16f: map the radiance as rounded there
 
 // Environment precomputation push constants (one struct for the three compute shaders).
 struct PrecomputeConstants {

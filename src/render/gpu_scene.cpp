@@ -74,7 +74,7 @@ gpu::GpuMaterial toGpu(const Material& material, const std::vector<std::uint32_t
 
 GpuScene uploadScene(const vk::Context& context, const Scene& scene,
                      const TextureCapacity& capacity) {
-    if (scene.indices.empty() || scene.materials.empty()) {
+    if (scene.triangleCount() == 0 || scene.materials.empty()) {
         throw UserError(scene.name + ": nothing to render");
     }
     GpuScene gpuScene;

@@ -52,7 +52,7 @@ static_assert(offsetof(DeferredConstants, background) == 16);
 static_assert(offsetof(DeferredConstants, skybox) == 32);
 static_assert(offsetof(DeferredConstants, dividerX) == 36);
 static_assert(offsetof(DeferredConstants, exposureScale) == 40);
-static_assert(offsetof(DeferredConstants, swapRedBlue) == 44);
+static_assert(offsetof(DeferredConstants, displayFlags) == 44);
 static_assert(sizeof(DeferredConstants) == 48);
 static_assert(offsetof(OutputConstants, dividerX) == 0);
 static_assert(offsetof(OutputConstants, toneMapper) == 4);

@@ -301,7 +301,9 @@ void Renderer::ensureTargets(VkExtent2D extent) {
                                   VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT,
                                   VK_IMAGE_ASPECT_COLOR_BIT, "visibility image");
     // Every device can store to R8G8B8A8_UNORM (a format Vulkan requires for storage images).
-    display_ = hdrStorage_
+    // Only where the deferred path can run: it has no MSAA (a sample count change recreates
+    // the targets).
+    display_ = hdrStorage_ && samples_ == VK_SAMPLE_COUNT_1_BIT
                    ? vk::createImage(context_, extent, VK_FORMAT_R8G8B8A8_UNORM,
                                      VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
                                      VK_IMAGE_ASPECT_COLOR_BIT, "display image")
@@ -744,7 +746,7 @@ void Renderer::recordOutputPass(VkCommandBuffer commands, const OutputTarget& ta
          // The target's previous use (presentation, readback) must be over before
          // it is overwritten; its old contents are discarded.
          {target.image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-          target.previousUseStages, VK_ACCESS_2_NONE,
+          target.previousUseStages, target.previousWrites(),
           VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
           VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT}});
 

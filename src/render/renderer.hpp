@@ -36,6 +36,20 @@ struct OutputTarget {
     // can write the display values itself and copy them in (Renderer::fusedOutputTarget).
     VkFormat format = VK_FORMAT_UNDEFINED;
     bool copyDestination = false;
+
+    // The writes of an earlier frame into the image within previousUseStages (its output pass
+    // or display copy), which a new frame's writes must follow: a memory dependency, not
+    // only an execution one, or the older writes could land after the newer.
+    VkAccessFlags2 previousWrites() const {
+        VkAccessFlags2 access = VK_ACCESS_2_NONE;
+        if (previousUseStages & VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT) {
+            access |= VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
+        }
+        if (previousUseStages & VK_PIPELINE_STAGE_2_COPY_BIT) {
+            access |= VK_ACCESS_2_TRANSFER_WRITE_BIT;
+        }
+        return access;
+    }
 };
 
 // Records a frame: the scene pass renders linear radiance (or a debug view) into an HDR

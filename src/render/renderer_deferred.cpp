@@ -123,7 +123,7 @@ void Renderer::createDeferredLayouts() {
 void Renderer::writeDeferredSet() {
     // Called with the device idle (resize, scene change). Before the first frame's targets
     // exist there are no images to write, and no frame reads the set.
-    if (!visibility_.image || !hdrStorage_) {
+    if (!visibility_.image || !display_.image) {  // (display_ exists where the path can run)
         return;
     }
     const VkDescriptorImageInfo visibility{hdrSampler_, visibility_.view,
@@ -321,10 +321,10 @@ void Renderer::recordDeferredShading(VkCommandBuffer commands, const FrameSlot& 
         // The output pass's constants (recordOutputPass), for the fused output.
         constants.dividerX = input.splitRight ? splitColumn(input) : -1;
         constants.exposureScale = std::exp2(input.display.exposure);
-        constants.swapRedBlue =
-            target.format == VK_FORMAT_B8G8R8A8_UNORM || target.format == VK_FORMAT_B8G8R8A8_SRGB
-                ? 1u
-                : 0u;
+        const bool blueFirst =
+            target.format == VK_FORMAT_B8G8R8A8_UNORM || target.format == VK_FORMAT_B8G8R8A8_SRGB;
+        constants.displayFlags = (blueFirst ? SL_DISPLAY_SWAP_RED_BLUE : 0u) |
+                                 (precision_ == HdrPrecision::Float16 ? SL_DISPLAY_HALF_HDR : 0u);
         vkCmdPushConstants(commands, deferredPipelineLayout_, VK_SHADER_STAGE_COMPUTE_BIT, 0,
                            sizeof(constants), &constants);
         vkCmdDispatch(commands, groupsFor(rect.extent.width), groupsFor(rect.extent.height), 1);
@@ -364,7 +364,7 @@ void Renderer::recordDisplayCopy(VkCommandBuffer commands, const OutputTarget& t
                 {// As the output pass: the target's previous use must be over; its old
                  // contents are discarded.
                  {target.image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                  target.previousUseStages, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COPY_BIT,
+                  target.previousUseStages, target.previousWrites(), VK_PIPELINE_STAGE_2_COPY_BIT,
                   VK_ACCESS_2_TRANSFER_WRITE_BIT}});
     VkImageCopy region{};
     region.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};

@@ -422,7 +422,9 @@ std::optional<Scene> MeshCache::load(const std::filesystem::path& objPath, std::
     for (const DrawRange& draw : scene.draws) {
         if (draw.firstIndex > scene.indices.size() ||
             draw.indexCount > scene.indices.size() - draw.firstIndex ||
-            draw.materialIndex >= scene.materials.size()) {
+            draw.materialIndex >= scene.materials.size() || draw.firstIndex % 3 != 0 ||
+            draw.indexCount % 3 != 0) {
+            // Whole triangles: the deferred path numbers them from the index buffer's start.
             return fail("corrupt (draw out of range)");
         }
     }
