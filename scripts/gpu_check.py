@@ -177,7 +177,15 @@ if options.goals:
         # The deferred path at one sample (the compute shading built for these goals), the
         # forward path with MSAA (the only one that has it) and, for comparison, without.
         hd = ["--size", "1920x1080", "--shading", "pbr"] + frames
-        eight = bench_median("goal-8-lights", *hd, "--lights", "8", "--path", "deferred")
+        eight_report = bench_report("goal-8-lights", *hd, "--lights", "8", "--path", "deferred")
+        eight = (eight_report["gpu_ms"]["frame"]["median"]
+                 if eight_report and eight_report["gpu_ms"] else None)
+        # What the goal frame's parts cost: its visibility pass (on the graphics units), and
+        # the same frame with the output pass instead of the fused output.
+        eight_visibility = (eight_report["gpu_ms"]["visibility_pass"]["median"]
+                            if eight_report and eight_report["gpu_ms"] else None)
+        eight_unfused = bench_median("goal-8-lights-output-pass", *hd, "--lights", "8", "--path",
+                                     "deferred", "--fused-output", "off")
         many = bench_median("goal-1024-lights", *hd, "--lights", "1024", "--path", "deferred")
         msaa = bench_median("goal-8-lights-msaa4", *hd, "--lights", "8", "--msaa", "4")
         eight_forward = bench_median("goal-8-lights-forward", *hd, "--lights", "8", "--path",
@@ -187,7 +195,10 @@ if options.goals:
                     ("4x MSAA costs <= 25%% (8 lights): %s" % (
                         "%.2fx" % (msaa / eight) if msaa and eight else "-"), msaa,
                      msaa is not None and eight is not None and msaa <= 1.25 * eight),
-                    ("  (8 lights on the forward path)", eight_forward, None)]
+                    ("  (8 lights on the forward path)", eight_forward, None),
+                    ("  (8 lights deferred: its visibility pass)", eight_visibility, None),
+                    ("  (8 lights deferred, output %s; with the pass:)" % (
+                        eight_report["output"] if eight_report else "-"), eight_unfused, None)]
     else:
         hd = ["--size", "1280x720", "--shading", "pbr", "--lights", "1"] + frames
         # The goal is a ratio against an older build: run both alternately (see Goals).
