@@ -214,18 +214,11 @@ VkDescriptorSet EnvironmentResources::allocateSet(VkImageView output, const char
         vk::allocateSet(context_, precomputePool_, precomputeSetLayout_, name);
     const VkDescriptorImageInfo source = environmentImage();
     const VkDescriptorImageInfo target{VK_NULL_HANDLE, output, VK_IMAGE_LAYOUT_GENERAL};
-    VkWriteDescriptorSet writes[2]{};
-    for (auto& write : writes) {
-        write.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
-        write.dstSet = set;
-        write.descriptorCount = 1;
-    }
-    writes[0].dstBinding = SL_BINDING_PRECOMPUTE_SOURCE;
-    writes[0].descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-    writes[0].pImageInfo = &source;
-    writes[1].dstBinding = SL_BINDING_PRECOMPUTE_OUTPUT;
-    writes[1].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
-    writes[1].pImageInfo = &target;
+    const VkWriteDescriptorSet writes[] = {
+        vk::imageWrite(set, SL_BINDING_PRECOMPUTE_SOURCE, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                       source),
+        vk::imageWrite(set, SL_BINDING_PRECOMPUTE_OUTPUT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE,
+                       target)};
     vkUpdateDescriptorSets(context_.device(), 2, writes, 0, nullptr);
     return set;
 }

@@ -312,12 +312,8 @@ void Renderer::ensureTargets(VkExtent2D extent) {
     writeDeferredSet();
     const VkDescriptorImageInfo imageInfo{hdrSampler_, hdr_.view,
                                           VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-    VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-    write.dstSet = outputSet_;
-    write.dstBinding = SL_BINDING_HDR_IMAGE;
-    write.descriptorCount = 1;
-    write.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-    write.pImageInfo = &imageInfo;
+    const VkWriteDescriptorSet write = vk::imageWrite(
+        outputSet_, SL_BINDING_HDR_IMAGE, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, imageInfo);
     vkUpdateDescriptorSets(context_.device(), 1, &write, 0, nullptr);
 }
 

@@ -7,6 +7,7 @@
 // of them, and no fragment is shaded that a nearer one hides.
 #include <atomic>
 #include <cmath>
+#include <iterator>
 #include <string>
 
 #include "render/renderer.hpp"
@@ -134,31 +135,18 @@ void Renderer::writeDeferredSet() {
     const VkDescriptorBufferInfo indices{scene_.indices.get(), 0, VK_WHOLE_SIZE};
     const VkDescriptorBufferInfo triangleMaterials{scene_.triangleMaterials.get(), 0,
                                                    VK_WHOLE_SIZE};
-    VkWriteDescriptorSet writes[6]{};
-    for (VkWriteDescriptorSet& write : writes) {
-        write.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
-        write.dstSet = deferredSet_;
-        write.descriptorCount = 1;
-    }
-    writes[0].dstBinding = SL_BINDING_VISIBILITY;
-    writes[0].descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-    writes[0].pImageInfo = &visibility;
-    writes[1].dstBinding = SL_BINDING_DEFERRED_OUTPUT;
-    writes[1].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
-    writes[1].pImageInfo = &output;
-    writes[2].dstBinding = SL_BINDING_VERTICES;
-    writes[2].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-    writes[2].pBufferInfo = &vertices;
-    writes[3].dstBinding = SL_BINDING_INDICES;
-    writes[3].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-    writes[3].pBufferInfo = &indices;
-    writes[4].dstBinding = SL_BINDING_TRIANGLE_MATERIALS;
-    writes[4].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-    writes[4].pBufferInfo = &triangleMaterials;
-    writes[5].dstBinding = SL_BINDING_DISPLAY_OUTPUT;
-    writes[5].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
-    writes[5].pImageInfo = &display;
-    vkUpdateDescriptorSets(context_.device(), 6, writes, 0, nullptr);
+    constexpr VkDescriptorType kStorageImage = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
+    constexpr VkDescriptorType kStorageBuffer = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+    const VkWriteDescriptorSet writes[] = {
+        vk::imageWrite(deferredSet_, SL_BINDING_VISIBILITY,
+                       VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, visibility),
+        vk::imageWrite(deferredSet_, SL_BINDING_DEFERRED_OUTPUT, kStorageImage, output),
+        vk::bufferWrite(deferredSet_, SL_BINDING_VERTICES, kStorageBuffer, vertices),
+        vk::bufferWrite(deferredSet_, SL_BINDING_INDICES, kStorageBuffer, indices),
+        vk::bufferWrite(deferredSet_, SL_BINDING_TRIANGLE_MATERIALS, kStorageBuffer,
+                        triangleMaterials),
+        vk::imageWrite(deferredSet_, SL_BINDING_DISPLAY_OUTPUT, kStorageImage, display)};
+    vkUpdateDescriptorSets(context_.device(), std::uint32_t(std::size(writes)), writes, 0, nullptr);
 }
 
 VkPipeline Renderer::visibilityPipeline(std::uint32_t textureSlots, bool alphaTest) {

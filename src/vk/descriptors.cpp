@@ -68,4 +68,30 @@ VkDescriptorSet allocateSet(const Context& context, VkDescriptorPool pool,
     return set;
 }
 
+namespace {
+VkWriteDescriptorSet oneDescriptor(VkDescriptorSet set, std::uint32_t binding,
+                                   VkDescriptorType type) {
+    VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+    write.dstSet = set;
+    write.dstBinding = binding;
+    write.descriptorCount = 1;
+    write.descriptorType = type;
+    return write;
+}
+}  // namespace
+
+VkWriteDescriptorSet imageWrite(VkDescriptorSet set, std::uint32_t binding, VkDescriptorType type,
+                                const VkDescriptorImageInfo& info) {
+    VkWriteDescriptorSet write = oneDescriptor(set, binding, type);
+    write.pImageInfo = &info;
+    return write;
+}
+
+VkWriteDescriptorSet bufferWrite(VkDescriptorSet set, std::uint32_t binding, VkDescriptorType type,
+                                 const VkDescriptorBufferInfo& info) {
+    VkWriteDescriptorSet write = oneDescriptor(set, binding, type);
+    write.pBufferInfo = &info;
+    return write;
+}
+
 }  // namespace shadelab::vk

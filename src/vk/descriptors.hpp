@@ -33,4 +33,11 @@ Unique<VkDescriptorPool> createDescriptorPool(const Context& context, std::uint3
 VkDescriptorSet allocateSet(const Context& context, VkDescriptorPool pool,
                             VkDescriptorSetLayout layout, const std::string& name);
 
+// A write of one descriptor of `set` at `binding`, for vkUpdateDescriptorSets; `info` must
+// outlive that call.
+VkWriteDescriptorSet imageWrite(VkDescriptorSet set, std::uint32_t binding, VkDescriptorType type,
+                                const VkDescriptorImageInfo& info);
+VkWriteDescriptorSet bufferWrite(VkDescriptorSet set, std::uint32_t binding, VkDescriptorType type,
+                                 const VkDescriptorBufferInfo& info);
+
 }  // namespace shadelab::vk
