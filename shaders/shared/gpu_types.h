@@ -42,13 +42,13 @@ using mat4 = glm::mat4;
 // Set 0 is the scene pass's. The pass shades each pixel of the visibility image: it finds the
 // triangle there, interpolates its vertices at the pixel and runs the model's fragment code.
 #define SL_SET_DEFERRED 1
-#define SL_BINDING_VISIBILITY 0       // usampler2D: triangle index + 1, 0: nothing
-#define SL_BINDING_DEFERRED_OUTPUT 1  // storage image2D: the HDR scene image
-#define SL_BINDING_VERTICES 2         // storage float[]: the scene's vertices (SL_VERTEX_*)
-#define SL_BINDING_INDICES 3          // storage uint[]: the scene's triangle indices
+#define SL_BINDING_VISIBILITY 0          // usampler2D: triangle index + 1, 0: nothing
+#define SL_BINDING_DEFERRED_OUTPUT 1     // storage image2D: the HDR scene image
+#define SL_BINDING_VERTICES 2            // storage float[]: the scene's vertices (SL_VERTEX_*)
+#define SL_BINDING_INDICES 3             // storage uint[]: the scene's triangle indices
 #define SL_BINDING_TRIANGLE_MATERIALS 4  // storage uint[]: each triangle's material index
-#define SL_BINDING_DISPLAY_OUTPUT 5  // storage rgba8 image2D: the display image (fused output)
-#define SL_DEFERRED_GROUP_SIZE 8      // local size in x and y
+#define SL_BINDING_DISPLAY_OUTPUT 5      // storage rgba8 image2D: the display image (fused output)
+#define SL_DEFERRED_GROUP_SIZE 8         // local size in x and y
 // shadelab::Vertex as 32-bit floats (render/vertex_layout.cpp static_asserts the offsets).
 #define SL_VERTEX_FLOATS 16
 #define SL_VERTEX_POSITION 0
@@ -200,7 +200,7 @@ struct DeferredConstants {
     uint displayFlags;
 };
 #define SL_DISPLAY_SWAP_RED_BLUE 1u  // the target stores blue first (B8G8R8A8): swap, then copy
-#define SL_DISPLAY_HALF_HDR 2u  // the HDR image is rgba16f: map the radiance as rounded there
+#define SL_DISPLAY_HALF_HDR 2u       // the HDR image is rgba16f: map the radiance as rounded there
 
 // Environment precomputation push constants (one struct for the three compute shaders).
 struct PrecomputeConstants {
