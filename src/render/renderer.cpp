@@ -520,8 +520,7 @@ void Renderer::record(VkCommandBuffer commands, std::uint32_t slotIndex, const F
     if (lastOutputFused_) {
         recordDisplayCopy(commands, target);
     } else {
-        recordOutputPass(commands, target, input.splitRight ? splitColumn(input) : -1,
-                         input.display);
+        recordOutputPass(commands, target, outputConstants(input));
     }
     timer_.mark(commands, slotIndex, GpuTimer::kOutputPassEnd);
 }
@@ -604,6 +603,11 @@ void Renderer::recordDraws(VkCommandBuffer commands, const ShadingConfig* config
 int Renderer::splitColumn(const FrameInput& input) const {
     const float position = std::clamp(input.splitPosition, 0.0f, 1.0f);
     return int(std::lround(position * float(hdr_.extent.width)));
+}
+
+gpu::OutputConstants Renderer::outputConstants(const FrameInput& input) const {
+    return {input.splitRight ? splitColumn(input) : -1, std::uint32_t(input.display.toneMapper),
+            std::exp2(input.display.exposure)};
 }
 
 std::size_t Renderer::imageParts(const FrameInput& input, Parts& parts) const {
@@ -731,7 +735,7 @@ void Renderer::beginScenePass(VkCommandBuffer commands, const FrameSlot& slot,
 }
 
 void Renderer::recordOutputPass(VkCommandBuffer commands, const OutputTarget& target,
-                                int dividerColumn, const DisplaySettings& display) {
+                                const gpu::OutputConstants& output) {
     vk::barrier(
         commands,
         {// The scene pass's colour writes must be visible to the output pass's reads.
@@ -761,13 +765,11 @@ void Renderer::recordOutputPass(VkCommandBuffer commands, const OutputTarget& ta
     vkCmdSetViewport(commands, 0, 1, &viewport);
     vkCmdSetScissor(commands, 0, 1, &scissor);
     vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS,
-                      outputPipelines_.at(std::uint32_t(display.toneMapper)));
+                      outputPipelines_.at(output.toneMapper));
     vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, outputPipelineLayout_, 0, 1,
                             &outputSet_, 0, nullptr);
-    const gpu::OutputConstants constants{dividerColumn, std::uint32_t(display.toneMapper),
-                                         std::exp2(display.exposure)};
     vkCmdPushConstants(commands, outputPipelineLayout_, VK_SHADER_STAGE_FRAGMENT_BIT, 0,
-                       sizeof(constants), &constants);
+                       sizeof(output), &output);
     vkCmdDraw(commands, 3, 1, 0, 0);
     vkCmdEndRendering(commands);
 }

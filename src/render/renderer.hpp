@@ -33,7 +33,7 @@ struct OutputTarget {
     // swapchain's acquire-semaphore wait stage, or the headless readback copy.
     VkPipelineStageFlags2 previousUseStages = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
     // The image's format, and whether it may be a copy's destination: then the deferred path
-    // can write the display values itself and copy them in (Renderer::fusedOutputTarget).
+    // can write the display values itself and copy them in (Renderer::canFuseOutput).
     VkFormat format = VK_FORMAT_UNDEFINED;
     bool copyDestination = false;
 
@@ -176,7 +176,11 @@ class Renderer {
     VkPipeline visibilityPipeline(std::uint32_t textureSlots, bool alphaTest);
     // `displayOutput`: SL_SPEC_DISPLAY_OUTPUT (0, or 1 + the fused output's tone mapper).
     VkPipeline deferredPipeline(const ShadingConfig& config, std::uint32_t displayOutput);
-    bool needsForwardOverlay(const FrameInput& input) const;
+    // What the forward overlay draws over the deferred image: blended draws, light markers.
+    bool hasBlendedDraws() const { return opaqueDrawCount_ < drawOrder_.size(); }
+    static bool drawsLightMarkers(const FrameInput& input) {
+        return input.lightMarkers && !input.lights.empty();
+    }
     // Whether this deferred frame can write the display image in its compute pass instead of
     // running the output pass: nothing is drawn forward over it, and the target takes a copy
     // of an 8-bit RGBA or BGRA image.
@@ -195,9 +199,12 @@ class Renderer {
     void releaseRetired(std::uint32_t slot);
     void writeFrameData(FrameSlot& slot, const FrameInput& input) const;
     void recordScenePass(VkCommandBuffer commands, const FrameSlot& slot, const FrameInput& input);
-    void recordOutputPass(VkCommandBuffer commands, const OutputTarget& target, int dividerColumn,
-                          const DisplaySettings& display);
+    void recordOutputPass(VkCommandBuffer commands, const OutputTarget& target,
+                          const gpu::OutputConstants& output);
     int splitColumn(const FrameInput& input) const;
+    // The display mapping of this frame (exposure, tone mapper, the split view's divider), as
+    // the output pass and the fused output apply it.
+    gpu::OutputConstants outputConstants(const FrameInput& input) const;
 
     const vk::Context& context_;
     VkFormat outputFormat_;

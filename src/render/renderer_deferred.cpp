@@ -6,7 +6,6 @@
 // graphics work runs on a few of their units (the NVIDIA H100), the shading then runs on all
 // of them, and no fragment is shaded that a nearer one hides.
 #include <atomic>
-#include <cmath>
 #include <iterator>
 #include <string>
 
@@ -235,13 +234,9 @@ void Renderer::recordVisibilityPass(VkCommandBuffer commands, const FrameSlot& s
     vkCmdEndRendering(commands);
 }
 
-bool Renderer::needsForwardOverlay(const FrameInput& input) const {
-    return opaqueDrawCount_ < drawOrder_.size() || (input.lightMarkers && !input.lights.empty());
-}
-
 bool Renderer::canFuseOutput(const FrameInput& input, const OutputTarget& target) const {
     if (input.fusedOutput == FusedOutput::Off || !display_.image || !target.copyDestination ||
-        needsForwardOverlay(input) || target.extent.width != hdr_.extent.width ||
+        hasBlendedDraws() || drawsLightMarkers(input) || target.extent.width != hdr_.extent.width ||
         target.extent.height != hdr_.extent.height) {
         return false;
     }
@@ -294,7 +289,8 @@ void Renderer::recordDeferredShading(VkCommandBuffer commands, const FrameSlot& 
     // As the forward path: the environment behind the scene in the final view only.
     const bool skybox = input.skybox && input.environmentLit && environment_.hasMap() &&
                         input.shading.view == View::Final;
-    const std::uint32_t displayOutput = fused ? 1u + std::uint32_t(input.display.toneMapper) : 0u;
+    const gpu::OutputConstants output = outputConstants(input);
+    const std::uint32_t displayOutput = fused ? 1u + output.toneMapper : 0u;
     Parts parts{};
     const std::size_t partCount = imageParts(input, parts);
     for (std::size_t p = 0; p < partCount; ++p) {
@@ -307,8 +303,8 @@ void Renderer::recordDeferredShading(VkCommandBuffer commands, const FrameSlot& 
         constants.background = glm::vec4(input.background, 0.0f);
         constants.skybox = skybox ? 1u : 0u;
         // The output pass's constants (recordOutputPass), for the fused output.
-        constants.dividerX = input.splitRight ? splitColumn(input) : -1;
-        constants.exposureScale = std::exp2(input.display.exposure);
+        constants.dividerX = output.dividerX;
+        constants.exposureScale = output.exposureScale;
         const bool blueFirst =
             target.format == VK_FORMAT_B8G8R8A8_UNORM || target.format == VK_FORMAT_B8G8R8A8_SRGB;
         constants.displayFlags = (blueFirst ? SL_DISPLAY_SWAP_RED_BLUE : 0u) |
@@ -372,11 +368,11 @@ void Renderer::recordDisplayCopy(VkCommandBuffer commands, const OutputTarget& t
 
 void Renderer::recordForwardOverlay(VkCommandBuffer commands, const FrameSlot& slot,
                                     const FrameInput& input) {
-    if (!needsForwardOverlay(input)) {
+    const bool blended = hasBlendedDraws();
+    const bool markers = drawsLightMarkers(input);
+    if (!blended && !markers) {
         return;
     }
-    const bool blended = opaqueDrawCount_ < drawOrder_.size();
-    const bool markers = input.lightMarkers && !input.lights.empty();
     beginScenePass(
         commands, slot,
         vk::colorAttachment(hdr_.view, VK_ATTACHMENT_LOAD_OP_LOAD, VK_ATTACHMENT_STORE_OP_STORE),
