@@ -9,14 +9,24 @@
 //   that triangle's vertices at the pixel centre (and at its neighbours, for derivatives)
 //   into the same inputs before calling shadeFragment(), then stores its outColor;
 // - with SL_DEFERRED_UNTEXTURED, that compute shader without texture lookups, for devices that
-//   cannot index the texture array per pixel (untextured scenes only).
+//   cannot index the texture array per pixel (untextured scenes only);
+// - with SL_DEFERRED_MSAA (and SL_DEFERRED_MSAA_UNTEXTURED), the compute shader for a
+//   multisampled visibility image: it shades each triangle among a pixel's samples once and
+//   averages them, as the forward path's resolve does.
 // A model writes its code once, against the inputs below, and every path runs it.
 #ifndef FRAGMENT_COMMON_GLSL
 #define FRAGMENT_COMMON_GLSL
 
+#ifdef SL_DEFERRED_MSAA_UNTEXTURED
+#define SL_DEFERRED_MSAA
+#define SL_NO_TEXTURES
+#endif
 #ifdef SL_DEFERRED_UNTEXTURED
 #define SL_DEFERRED
 #define SL_NO_TEXTURES
+#endif
+#ifdef SL_DEFERRED_MSAA
+#define SL_DEFERRED
 #endif
 #if defined(SL_DEFERRED) && !defined(SL_NO_TEXTURES)
 // Neighbouring pixels may show different materials: the texture index is not uniform.
@@ -29,7 +39,12 @@
 #ifdef SL_DEFERRED
 layout(local_size_x = SL_DEFERRED_GROUP_SIZE, local_size_y = SL_DEFERRED_GROUP_SIZE) in;
 // What the visibility pass wrote, and the scene's geometry to interpolate.
-layout(set = SL_SET_DEFERRED, binding = SL_BINDING_VISIBILITY) uniform usampler2D visibility;
+#ifdef SL_DEFERRED_MSAA
+layout(set = SL_SET_DEFERRED, binding = SL_BINDING_VISIBILITY) uniform sampler2DMS visibility;
+layout(constant_id = SL_SPEC_VISIBILITY_SAMPLES) const uint kVisibilitySamples = 4u;
+#else
+layout(set = SL_SET_DEFERRED, binding = SL_BINDING_VISIBILITY) uniform sampler2D visibility;
+#endif
 layout(set = SL_SET_DEFERRED, binding = SL_BINDING_DEFERRED_OUTPUT) writeonly uniform image2D
     hdrOutput;
 layout(set = SL_SET_DEFERRED, binding = SL_BINDING_VERTICES, std430) readonly buffer VertexBlock {
@@ -463,13 +478,8 @@ void interpolateTriangle(uint triangle, ivec2 pixel) {
               b.z * vertexVec4(i2, SL_VERTEX_COLOR);
 }
 
-void main() {
-    uvec2 local = gl_GlobalInvocationID.xy;
-    if (any(greaterThanEqual(local, pass.rect.zw))) {
-        return;
-    }
-    ivec2 pixel = ivec2(pass.rect.xy + local);
-    uint id = texelFetch(visibility, pixel, 0).x;
+// The radiance of what the visibility pass stored at `pixel` (`id`: triangle + 1, 0: none).
+vec4 shadeVisible(uint id, ivec2 pixel) {
     if (id == 0u) {
         // As the forward path's clear and skybox: alpha 0 marks pixels without geometry.
         vec4 background = vec4(pass.background.rgb, 0.0);
@@ -480,15 +490,50 @@ void main() {
             vec3 direction = normalize(point.xyz / point.w - frame.cameraPosition.xyz);
             background = vec4(environmentRadiance(direction), 0.0);
         }
-        storePixel(pixel, background);
-        return;
+        return background;
     }
     uint triangle = id - 1u;
     draw.materialIndex = triangleMaterials[triangle];
     draw.firstTriangle = 0u;
     interpolateTriangle(triangle, pixel);
     shadeFragment();
-    storePixel(pixel, outColor);
+    return outColor;
+}
+
+void main() {
+    uvec2 local = gl_GlobalInvocationID.xy;
+    if (any(greaterThanEqual(local, pass.rect.zw))) {
+        return;
+    }
+    ivec2 pixel = ivec2(pass.rect.xy + local);
+#ifdef SL_DEFERRED_MSAA
+    // The forward path's MSAA shades each triangle that covers some of a pixel's samples
+    // once, at the pixel centre (no sample-rate shading), stores that value in the samples
+    // it covers, and its resolve averages the samples. The same here: each distinct triangle
+    // (or none) among the samples is shaded once and weighted by its samples. A pixel inside
+    // one triangle is shaded once, and its average (4 c / 4) is exactly the 1x value.
+    uint ids[SL_MAX_VISIBILITY_SAMPLES];
+    for (uint s = 0u; s < kVisibilitySamples; ++s) {
+        ids[s] = uint(texelFetch(visibility, pixel, int(s)).x);
+    }
+    vec4 sum = vec4(0.0);
+    uint remaining = (1u << kVisibilitySamples) - 1u;  // the samples not yet shaded
+    // A loop rather than a branch per sample: CPU devices (lavapipe) run both sides of a
+    // branch for all pixels of a SIMD group, but leave a loop once all of them are done,
+    // after one iteration where none of them is on an edge.
+    while (remaining != 0u) {
+        uint id = ids[findLSB(remaining)];
+        uint same = 0u;
+        for (uint j = 0u; j < kVisibilitySamples; ++j) {
+            same |= ids[j] == id ? 1u << j : 0u;
+        }
+        remaining &= ~same;
+        sum += float(bitCount(same)) * shadeVisible(id, pixel);
+    }
+    storePixel(pixel, sum / float(kVisibilitySamples));
+#else
+    storePixel(pixel, shadeVisible(uint(texelFetch(visibility, pixel, 0).x), pixel));
+#endif
 }
 #elif !defined(SL_VISIBILITY_PASS)
 void main() {

@@ -37,6 +37,9 @@ struct ShaderModuleInfo {
 // a per-pixel index (shaderSampledImageArrayNonUniformIndexing).
 inline constexpr std::string_view kDeferred = "SL_DEFERRED";
 inline constexpr std::string_view kDeferredUntextured = "SL_DEFERRED_UNTEXTURED";
+// The same two for a multisampled visibility image (MSAA).
+inline constexpr std::string_view kDeferredMsaa = "SL_DEFERRED_MSAA";
+inline constexpr std::string_view kDeferredMsaaUntextured = "SL_DEFERRED_MSAA_UNTEXTURED";
 
 // The fragment shaders' variant that indexes the texture array with constants only, for
 // devices without shaderSampledImageArrayDynamicIndexing (src/render/gpu_textures.hpp).
@@ -58,11 +61,15 @@ inline constexpr std::array kShaderModules = {
     ShaderModuleInfo{"BlinnPhong.frag", ShaderStage::Fragment, kBlinnPhongScenePipelines, "SL_CONSTANT_TEXTURE_INDICES"},
     ShaderModuleInfo{"BlinnPhong.frag", ShaderStage::Compute, kBlinnPhongScenePipelines, "SL_DEFERRED"},
     ShaderModuleInfo{"BlinnPhong.frag", ShaderStage::Compute, kBlinnPhongScenePipelines, "SL_DEFERRED_UNTEXTURED"},
+    ShaderModuleInfo{"BlinnPhong.frag", ShaderStage::Compute, kBlinnPhongScenePipelines, "SL_DEFERRED_MSAA"},
+    ShaderModuleInfo{"BlinnPhong.frag", ShaderStage::Compute, kBlinnPhongScenePipelines, "SL_DEFERRED_MSAA_UNTEXTURED"},
     ShaderModuleInfo{"PBR.vert", ShaderStage::Vertex, kPbrScenePipelines},
     ShaderModuleInfo{"PBR.frag", ShaderStage::Fragment, kPbrScenePipelines},
     ShaderModuleInfo{"PBR.frag", ShaderStage::Fragment, kPbrScenePipelines, "SL_CONSTANT_TEXTURE_INDICES"},
     ShaderModuleInfo{"PBR.frag", ShaderStage::Compute, kPbrScenePipelines, "SL_DEFERRED"},
     ShaderModuleInfo{"PBR.frag", ShaderStage::Compute, kPbrScenePipelines, "SL_DEFERRED_UNTEXTURED"},
+    ShaderModuleInfo{"PBR.frag", ShaderStage::Compute, kPbrScenePipelines, "SL_DEFERRED_MSAA"},
+    ShaderModuleInfo{"PBR.frag", ShaderStage::Compute, kPbrScenePipelines, "SL_DEFERRED_MSAA_UNTEXTURED"},
     ShaderModuleInfo{"fullscreen.vert", ShaderStage::Vertex, kOutputPipeline | kSkyboxPipeline},
     ShaderModuleInfo{"output.frag", ShaderStage::Fragment, kOutputPipeline},
     ShaderModuleInfo{"light_marker.vert", ShaderStage::Vertex, kLightMarkerPipeline},

@@ -29,7 +29,7 @@ gtest_discover_tests(shadelab_gpu_tests PROPERTIES LABELS gpu TIMEOUT 300 DISCOV
 # those of every model and of multiple scattering: the 24 cases of pbr-custom's term
 # combinations test the terms' tables, which do not depend on the path.
 set(SHADELAB_DEFERRED_SUITES
-    "*ShadingModels*:*ComponentViews*:*RegistryViews*:DebugViews.*:SplitView.*:*LightLinearity*:*WhiteFurnace*/blinn_phong_*:*WhiteFurnace*/pbr_*:*WhiteFurnace*/custom_default_*:*WhiteFurnace*/multiscatter_*:*SplitSumError*:EnvironmentLighting.SkyboxShowsTheMapWhereNothingIsDrawn:EnvironmentLighting.UnlitFramesKeepTheConstantAmbient:BackfaceCulling.*:SteadyState.FramesAllocateNothingWriteNoDescriptorsCreateNoPipelines:SteadyState.EnvironmentFramesAllocateNothingWriteNoDescriptorsCreateNoPipelines:RenderPaths.*:ToneMapping.*"
+    "*ShadingModels*:*ComponentViews*:*RegistryViews*:DebugViews.*:SplitView.*:*LightLinearity*:*WhiteFurnace*/blinn_phong_*:*WhiteFurnace*/pbr_*:*WhiteFurnace*/custom_default_*:*WhiteFurnace*/multiscatter_*:*SplitSumError*:EnvironmentLighting.SkyboxShowsTheMapWhereNothingIsDrawn:EnvironmentLighting.UnlitFramesKeepTheConstantAmbient:BackfaceCulling.*:SteadyState.FramesAllocateNothingWriteNoDescriptorsCreateNoPipelines:SteadyState.EnvironmentFramesAllocateNothingWriteNoDescriptorsCreateNoPipelines:RenderPaths.*:ToneMapping.*:Msaa.*:SteadyState.HoldsWithMsaaAndChangingToneMapping"
     CACHE INTERNAL "the GPU tests run on both render paths")
 gtest_discover_tests(shadelab_gpu_tests TEST_PREFIX "deferred." TEST_FILTER "${SHADELAB_DEFERRED_SUITES}"
                      PROPERTIES LABELS gpu TIMEOUT 300 ENVIRONMENT "SHADELAB_TEST_PATH=deferred"

@@ -42,7 +42,7 @@ using mat4 = glm::mat4;
 // Set 0 is the scene pass's. The pass shades each pixel of the visibility image: it finds the
 // triangle there, interpolates its vertices at the pixel and runs the model's fragment code.
 #define SL_SET_DEFERRED 1
-#define SL_BINDING_VISIBILITY 0          // usampler2D: triangle index + 1, 0: nothing
+#define SL_BINDING_VISIBILITY 0          // sampler2D(MS): float(triangle index + 1), 0: none
 #define SL_BINDING_DEFERRED_OUTPUT 1     // storage image2D: the HDR scene image
 #define SL_BINDING_VERTICES 2            // storage float[]: the scene's vertices (SL_VERTEX_*)
 #define SL_BINDING_INDICES 3             // storage uint[]: the scene's triangle indices
@@ -90,6 +90,10 @@ using mat4 = glm::mat4;
 // Deferred compute pass: 0 writes the HDR image only; 1 + SL_TONEMAP_* also writes each
 // pixel's display value (the output pass fused into it, with that tone mapper).
 #define SL_SPEC_DISPLAY_OUTPUT 9
+// Deferred compute pass with MSAA (SL_DEFERRED_MSAA): the visibility image's samples per
+// pixel, at most SL_MAX_VISIBILITY_SAMPLES.
+#define SL_SPEC_VISIBILITY_SAMPLES 10
+#define SL_MAX_VISIBILITY_SAMPLES 8
 #define SL_SPEC_ENCODE_SRGB 0  // output pass: 1 when the target format is UNORM, not SRGB
 // Output pass: the tone mapper (SL_TONEMAP_*), one pipeline each, so that CPU devices do not
 // evaluate all of them for every pixel.

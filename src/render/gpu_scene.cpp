@@ -135,6 +135,7 @@ GpuScene uploadScene(const vk::Context& context, const Scene& scene,
         gpuScene.drawBounds.push_back(bounds);
     }
     gpuScene.materialCount = static_cast<std::uint32_t>(materials.size());
+    gpuScene.triangleCount = scene.triangleCount();
 
     // One staging buffer holds all four arrays back to back.
     const VkDeviceSize materialOffset = vertexBytes + indexBytes;

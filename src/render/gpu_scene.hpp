@@ -27,6 +27,7 @@ struct GpuScene {
     std::vector<DrawRange> draws;
     std::vector<Bounds> drawBounds;  // of each draw's vertices, for front-to-back ordering
     std::uint32_t materialCount = 0;
+    std::uint64_t triangleCount = 0;
     // What the draw loop needs of each material: the pipeline (blended or not) and culling.
     struct DrawState {
         AlphaMode alphaMode = AlphaMode::Opaque;

@@ -48,6 +48,15 @@ std::vector<std::uint32_t> supportedSampleCounts(const vk::Context& context, Hdr
     return supported;
 }
 
+bool supportsVisibilitySamples(const vk::Context& context, VkFormat format, std::uint32_t samples) {
+    const VkPhysicalDeviceLimits& limits = context.info().limits;
+    const VkSampleCountFlags counts =
+        limits.framebufferColorSampleCounts & limits.sampledImageColorSampleCounts &
+        attachmentSampleCounts(context.physicalDevice(), format,
+                               VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT);
+    return samples == 1 || (counts & samples) != 0;
+}
+
 void requireSampleCount(const vk::Context& context, HdrPrecision precision, VkFormat depthFormat,
                         std::uint32_t samples) {
     const std::vector<std::uint32_t> supported =

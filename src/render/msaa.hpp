@@ -31,6 +31,10 @@ const char* hdrFormatName(HdrPrecision precision);
 std::vector<std::uint32_t> supportedSampleCounts(const vk::Context& context, HdrPrecision precision,
                                                  VkFormat depthFormat);
 
+// Whether the deferred path's visibility image (`format`, rendered to and then read per
+// sample by the compute pass) can have `samples` samples on this device.
+bool supportsVisibilitySamples(const vk::Context& context, VkFormat format, std::uint32_t samples);
+
 // Throws UserError, naming the device and what it supports, if `samples` is not supported.
 void requireSampleCount(const vk::Context& context, HdrPrecision precision, VkFormat depthFormat,
                         std::uint32_t samples);

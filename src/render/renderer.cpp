@@ -102,9 +102,7 @@ Renderer::Renderer(const vk::Context& context, const Scene& scene, VkFormat outp
     VkFormatProperties hdrProperties{};
     vkGetPhysicalDeviceFormatProperties(context.physicalDevice(), hdrFormat_, &hdrProperties);
     hdrStorage_ = (hdrProperties.optimalTilingFeatures & VK_FORMAT_FEATURE_STORAGE_IMAGE_BIT) != 0;
-    for (const GpuScene::DrawState& state : scene_.materialStates) {
-        sceneTextureSlots_ |= state.textureSlots;
-    }
+    summarizeScene();
 
     createLayouts();
     createDeferredLayouts();
@@ -167,6 +165,7 @@ void Renderer::setSampleCount(std::uint32_t samples) {
     context_.waitIdle();
     samples_ = VkSampleCountFlagBits(samples);
     scenePipelines_.clear();  // recreated on first use, for the new count
+    visibilityPipelines_.clear();
     createLightMarkerPipeline();
     createSkyboxPipeline();
     // The targets follow in ensureTargets() at the next record(), whose check sees that
@@ -245,6 +244,17 @@ void Renderer::setEnvironment(const EnvironmentMap& map) {
     environment_.setMap(map);
 }
 
+void Renderer::summarizeScene() {
+    sceneTextureSlots_ = 0;
+    for (const GpuScene::DrawState& state : scene_.materialStates) {
+        sceneTextureSlots_ |= state.textureSlots;
+    }
+    sceneHasBlendedDraws_ =
+        std::any_of(scene_.draws.begin(), scene_.draws.end(), [&](const DrawRange& draw) {
+            return scene_.materialStates[draw.materialIndex].alphaMode == AlphaMode::Blend;
+        });
+}
+
 void Renderer::setScene(const Scene& scene) {
     // Upload first: if it fails (out of memory) the current scene stays intact.
     GpuScene replacement = timedUpload(context_, scene, textureCapacity_, uploadMs_);
@@ -257,10 +267,7 @@ void Renderer::setScene(const Scene& scene) {
     if (!textureCapacity_.dynamicIndexing) {
         materialSets_ = createMaterialSets(context_, materialSetLayout_, scene_);
     }
-    sceneTextureSlots_ = 0;
-    for (const GpuScene::DrawState& state : scene_.materialStates) {
-        sceneTextureSlots_ |= state.textureSlots;
-    }
+    summarizeScene();
     // The compute pipelines are specialised for the scene's texture slots.
     deferredPipelines_.clear();
     writeDeferredSet();
@@ -297,13 +304,16 @@ void Renderer::ensureTargets(VkExtent2D extent) {
     depth_ =
         vk::createImage(context_, extent, kDepthFormat, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
                         VK_IMAGE_ASPECT_DEPTH_BIT, "depth buffer", 1, 1, samples_);
-    visibility_ = vk::createImage(context_, extent, VK_FORMAT_R32_UINT,
-                                  VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT,
-                                  VK_IMAGE_ASPECT_COLOR_BIT, "visibility image");
+    // With the scene pass's samples: the compute pass shades what each sample shows.
+    visibility_ =
+        supportsVisibilitySamples(context_, kVisibilityFormat, std::uint32_t(samples_))
+            ? vk::createImage(context_, extent, kVisibilityFormat,
+                              VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT,
+                              VK_IMAGE_ASPECT_COLOR_BIT, "visibility image", 1, 1, samples_)
+            : vk::Image{};
     // Every device can store to R8G8B8A8_UNORM (a format Vulkan requires for storage images).
-    // Only where the deferred path can run: it has no MSAA (a sample count change recreates
-    // the targets).
-    display_ = hdrStorage_ && samples_ == VK_SAMPLE_COUNT_1_BIT
+    // Only where the deferred path can run (it writes hdr_ as a storage image).
+    display_ = hdrStorage_ && visibility_.image
                    ? vk::createImage(context_, extent, VK_FORMAT_R8G8B8A8_UNORM,
                                      VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
                                      VK_IMAGE_ASPECT_COLOR_BIT, "display image")
@@ -356,10 +366,13 @@ VkPipeline Renderer::scenePipeline(const ShadingConfig& config, bool blended,
 shaders::ShaderId Renderer::deferredShader(ShadingModel model) const {
     // Per-pixel texture indices need the device's support; without it, the variant without
     // textures (deferredUnavailableReason() keeps textured scenes forward then).
+    const bool textured = context_.info().sampledImageArrayNonUniformIndexing;
+    if (samples_ != VK_SAMPLE_COUNT_1_BIT) {
+        return sceneShader(model, ".frag",
+                           textured ? shaders::kDeferredMsaa : shaders::kDeferredMsaaUntextured);
+    }
     return sceneShader(model, ".frag",
-                       context_.info().sampledImageArrayNonUniformIndexing
-                           ? shaders::kDeferred
-                           : shaders::kDeferredUntextured);
+                       textured ? shaders::kDeferred : shaders::kDeferredUntextured);
 }
 
 shaders::ShaderId Renderer::visibilityShader() const {
@@ -503,7 +516,7 @@ void Renderer::record(VkCommandBuffer commands, std::uint32_t slotIndex, const F
     sortDraws(input.cameraPosition);
     chooseCullModes(input);
     environmentLit_ = input.environmentLit && environment_.hasMap();
-    lastPath_ = resolvePath(input.path, input.lights.size());
+    lastPath_ = resolvePath(input.path, input);
     countFallback(input.path);
     lastOutputFused_ = lastPath_ == RenderPath::Deferred && canFuseOutput(input, target);
     timer_.begin(commands, slotIndex);

@@ -59,6 +59,10 @@ struct OutputTarget {
 class Renderer {
   public:
     static constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
+    // The deferred path's visibility image: float(triangle + 1) per sample, exact for scenes
+    // of fewer than kMaxVisibilityId triangles (larger ones render forward).
+    static constexpr VkFormat kVisibilityFormat = VK_FORMAT_R32_SFLOAT;
+    static constexpr std::uint64_t kMaxVisibilityId = std::uint64_t(1) << 24;
 
     // `code`: the SPIR-V of every shader module (embedded, or compiled from --shader-dir).
     // `samples`: MSAA samples per pixel of the scene pass; throws UserError if the device
@@ -113,7 +117,7 @@ class Renderer {
     // (A literal: frames ask every time, and allocate nothing.)
     std::string_view deferredUnavailableReason() const;
     // The path a frame asking for `requested` renders with.
-    RenderPath resolvePath(RenderPath requested, std::size_t lightCount) const;
+    RenderPath resolvePath(RenderPath requested, const FrameInput& input) const;
     // Throws UserError if `requested` is Deferred and deferredUnavailableReason() is not empty.
     void requirePath(RenderPath requested) const;
     // Frames (of every renderer) that asked for the deferred path and rendered forward.
@@ -177,6 +181,8 @@ class Renderer {
     // `displayOutput`: SL_SPEC_DISPLAY_OUTPUT (0, or 1 + the fused output's tone mapper).
     VkPipeline deferredPipeline(const ShadingConfig& config, std::uint32_t displayOutput);
     // What the forward overlay draws over the deferred image: blended draws, light markers.
+    // Sets sceneTextureSlots_ and sceneHasBlendedDraws_ for the scene just uploaded.
+    void summarizeScene();
     bool hasBlendedDraws() const { return opaqueDrawCount_ < drawOrder_.size(); }
     static bool drawsLightMarkers(const FrameInput& input) {
         return input.lightMarkers && !input.lights.empty();
@@ -240,6 +246,7 @@ class Renderer {
     std::map<std::pair<std::uint32_t, bool>, vk::Unique<VkPipeline>> visibilityPipelines_;
     bool hdrStorage_ = false;  // the HDR format supports storage writes (the compute pass's)
     std::uint32_t sceneTextureSlots_ = 0;  // the union of the scene's materials' slots
+    bool sceneHasBlendedDraws_ = false;    // some draw's material blends (AlphaMode::Blend)
     RenderPath lastPath_ = RenderPath::Forward;
     bool lastOutputFused_ = false;
     vk::Unique<VkPipeline> lightMarkerPipeline_;
@@ -262,7 +269,7 @@ class Renderer {
     vk::Image hdr_;         // single-sample: what the output pass and the readback read
     vk::Image msaaColor_;   // with MSAA: the multisampled colour target resolved into hdr_
     vk::Image depth_;       // as many samples as the colour target
-    vk::Image visibility_;  // the deferred path's triangle + 1 per pixel (R32_UINT)
+    vk::Image visibility_;  // the deferred path's triangle + 1 per sample (kVisibilityFormat)
     vk::Image display_;     // the fused output's display values (R8G8B8A8_UNORM, sRGB-encoded)
     VkSampleCountFlagBits targetSamples_ = VK_SAMPLE_COUNT_1_BIT;  // of msaaColor_, depth_
 };

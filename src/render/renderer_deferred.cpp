@@ -1,14 +1,16 @@
 // The deferred render path (README, "Render paths"): a visibility pass rasterises the opaque
-// and alpha-masked draws into triangle + 1 per pixel with a trivial fragment
-// shader, then one compute dispatch per part of the image shades every pixel once with the
-// model's own fragment code (its .frag compiled as a compute shader, fragment_common.glsl),
-// and blended draws and light markers are drawn forward over the result. On GPUs whose
-// graphics work runs on a few of their units (the NVIDIA H100), the shading then runs on all
-// of them, and no fragment is shaded that a nearer one hides.
+// and alpha-masked draws into triangle + 1 per pixel (per sample, with MSAA) with a trivial
+// fragment shader, then one compute dispatch per part of the image shades every pixel once
+// (with MSAA, once per triangle among its samples) with the model's own fragment code (its
+// .frag compiled as a compute shader, fragment_common.glsl), and blended draws and light markers
+// are drawn forward over the result. On GPUs whose graphics work runs on a few of their units (the
+// NVIDIA H100), the shading then runs on all of them, and no fragment is shaded that a nearer one
+// hides.
 #include <atomic>
 #include <iterator>
 #include <string>
 
+#include "render/msaa.hpp"
 #include "render/renderer.hpp"
 #include "render/vertex_layout.hpp"
 #include "shared/gpu_types.h"
@@ -32,8 +34,17 @@ std::uint32_t groupsFor(std::uint32_t pixels) {
 
 std::string_view Renderer::deferredUnavailableReason() const {
     const vk::DeviceInfo& device = context_.info();
-    if (samples_ != VK_SAMPLE_COUNT_1_BIT) {
-        return "it shades one sample per pixel, so it has no MSAA (use --msaa 1)";
+    if (!supportsVisibilitySamples(context_, kVisibilityFormat, std::uint32_t(samples_))) {
+        return "the device cannot render and sample the visibility image with this many "
+               "samples (use --msaa 1)";
+    }
+    if (samples_ != VK_SAMPLE_COUNT_1_BIT && sceneHasBlendedDraws_) {
+        return "with MSAA, its blended materials would be drawn over the shaded image without "
+               "the samples (use --msaa 1)";
+    }
+    if (scene_.triangleCount >= kMaxVisibilityId) {
+        return "the scene has more triangles than the visibility image's IDs hold exactly "
+               "(2^24 - 1)";
     }
     if (!device.geometryShader) {
         return "the device lacks geometryShader, which the visibility pass's primitive ID needs";
@@ -75,8 +86,13 @@ void Renderer::requirePath(RenderPath requested) const {
     }
 }
 
-RenderPath Renderer::resolvePath(RenderPath requested, std::size_t lightCount) const {
+RenderPath Renderer::resolvePath(RenderPath requested, const FrameInput& input) const {
     if (requested == RenderPath::Forward || !deferredUnavailableReason().empty()) {
+        return RenderPath::Forward;
+    }
+    // Light markers are drawn over the shaded image; with MSAA that needs the samples the
+    // compute pass has resolved, so such frames render forward.
+    if (samples_ != VK_SAMPLE_COUNT_1_BIT && drawsLightMarkers(input)) {
         return RenderPath::Forward;
     }
     if (requested == RenderPath::Deferred) {
@@ -86,7 +102,6 @@ RenderPath Renderer::resolvePath(RenderPath requested, std::size_t lightCount) c
     // fragment and compute shaders on the same cores, and front-to-back drawing already
     // shades each pixel about once); on GPUs it has not yet been measured or run against the
     // references (docs/PERFORMANCE.md, "Render paths"), so it is asked for by name.
-    (void)lightCount;
     return RenderPath::Forward;
 }
 
@@ -166,8 +181,9 @@ VkPipeline Renderer::visibilityPipeline(std::uint32_t textureSlots, bool alphaTe
     desc.vertexBindings = {{0, meshVertexStride(), VK_VERTEX_INPUT_RATE_VERTEX}};
     desc.vertexAttributes = meshVertexAttributes();
     desc.dynamicCullMode = true;
-    desc.colorFormat = VK_FORMAT_R32_UINT;
+    desc.colorFormat = kVisibilityFormat;
     desc.depthFormat = kDepthFormat;
+    desc.samples = samples_;
     auto pipeline = vk::createGraphicsPipeline(context_, pipelineCache_, desc,
                                                std::string("visibility pipeline") +
                                                    (alphaTest ? " alpha-tested slots " : " ") +
@@ -179,23 +195,25 @@ VkPipeline Renderer::visibilityPipeline(std::uint32_t textureSlots, bool alphaTe
 
 VkPipeline Renderer::deferredPipeline(const ShadingConfig& config, std::uint32_t displayOutput) {
     const PbrTerms terms = effectiveTerms(config.model, config.terms);
-    const std::pair key{PipelineKey{config.model, config.view, terms.ndf, terms.masking,
-                                    terms.diffuse, terms.multiscatter, VK_SAMPLE_COUNT_1_BIT, false,
-                                    sceneTextureSlots_, environmentLit_},
-                        displayOutput};
+    const std::pair key{
+        PipelineKey{config.model, config.view, terms.ndf, terms.masking, terms.diffuse,
+                    terms.multiscatter, samples_, false, sceneTextureSlots_, environmentLit_},
+        displayOutput};
     if (const auto found = deferredPipelines_.find(key); found != deferredPipelines_.end()) {
         return found->second;
     }
     // The scene's materials may use any of its slots at any pixel: the union of them.
     std::vector<std::uint32_t> constants = shadingConstants(config.view, terms, sceneTextureSlots_);
-    constants.resize(SL_SPEC_DISPLAY_OUTPUT + 1, 0u);
+    constants.resize(SL_SPEC_VISIBILITY_SAMPLES + 1, 0u);
     constants[SL_SPEC_DISPLAY_OUTPUT] = displayOutput;
+    constants[SL_SPEC_VISIBILITY_SAMPLES] = std::uint32_t(samples_);
     auto pipeline = vk::createComputePipeline(
         context_, pipelineCache_, deferredPipelineLayout_,
         modules_[deferredShader(config.model).index], constants,
         "deferred " + describeModel(config.model, terms) + " view " +
             std::string(rowOf(config.view).name) +
             (displayOutput != 0 ? " fused output " + std::to_string(displayOutput - 1) : "") +
+            (samples_ != VK_SAMPLE_COUNT_1_BIT ? " " + std::to_string(samples_) + " samples" : "") +
             " pipeline");
     const VkPipeline handle = pipeline;
     deferredPipelines_.emplace(key, std::move(pipeline));
@@ -222,7 +240,7 @@ void Renderer::recordVisibilityPass(VkCommandBuffer commands, const FrameSlot& s
 
     VkRenderingAttachmentInfo color = vk::colorAttachment(
         visibility_.view, VK_ATTACHMENT_LOAD_OP_CLEAR, VK_ATTACHMENT_STORE_OP_STORE);
-    color.clearValue.color.uint32[0] = 0;  // no geometry
+    color.clearValue.color.float32[0] = 0.0f;  // no geometry
     // The depth is kept: the forward overlay tests against it.
     beginScenePass(commands, slot, color, VK_ATTACHMENT_LOAD_OP_CLEAR,
                    VK_ATTACHMENT_STORE_OP_STORE);

@@ -51,6 +51,11 @@ Difference compare(const FrameImages& forward, const FrameImages& deferred, doub
 // footprint; the sharpest highlights (alpha_p in the thousands) turn that into relative
 // changes of a few 1e-3. Most pixels agree exactly.
 constexpr double kTolerance = 1e-2;
+// With MSAA, a triangle that covers some of a pixel's samples but not its centre is shaded
+// at the centre all the same, both paths extrapolating its vertices there; for the thin
+// triangles at a sphere's outline that multiplies the two interpolations' rounding
+// differences. Pixels of one triangle are the 1x values (compared above at kTolerance).
+constexpr double kMsaaTolerance = 5e-2;
 
 class RenderPaths : public GpuTest {
   protected:
@@ -65,9 +70,15 @@ class RenderPaths : public GpuTest {
                          const std::string& what) {
         const FrameImages forward = render(renderer, input, RenderPath::Forward);
         const FrameImages deferred = render(renderer, input, RenderPath::Deferred);
-        const Difference d = compare(forward, deferred, kTolerance);
+        const bool msaa = renderer.renderer().sampleCount() > 1;
+        const Difference d = compare(forward, deferred, msaa ? kMsaaTolerance : kTolerance);
         EXPECT_EQ(d.coverageMismatches, 0) << what;
         EXPECT_EQ(d.outOfTolerance, 0) << what << ": worst relative " << d.worstRelative;
+        if (msaa) {
+            // Beyond kTolerance only where triangles meet inside a pixel: a few channels.
+            const int loose = compare(forward, deferred, kTolerance).outOfTolerance;
+            EXPECT_LE(loose, int(kWidth * kHeight * 4 / 1000)) << what;
+        }
         std::printf("%s: worst relative difference %.3g\n", what.c_str(), d.worstRelative);
     }
 };
@@ -127,6 +138,61 @@ TEST_F(RenderPaths, BlendedMaterialsAndLightMarkersAreDrawnOverTheShadedImage) {
     const FrameImages with = render(renderer, input, RenderPath::Deferred);
     const FrameImages without = render(withoutGlass, input, RenderPath::Deferred);
     EXPECT_GT(compare(without, with, kTolerance).outOfTolerance, 1000);
+}
+
+// With MSAA the compute pass shades each triangle among a pixel's samples once and averages
+// them by coverage, as the forward path's resolve does: the same image, edges included, and
+// with the output fused into the compute pass.
+TEST_F(RenderPaths, WithMsaaBothPathsShowTheSameImageEdgesIncluded) {
+    const auto counts =
+        supportedSampleCounts(context(), HdrPrecision::Float32, Renderer::kDepthFormat);
+    if (std::find(counts.begin(), counts.end(), 4u) == counts.end() ||
+        !supportsVisibilitySamples(context(), Renderer::kVisibilityFormat, 4)) {
+        GTEST_SKIP() << "the device has no 4x MSAA for the HDR target or the visibility image";
+    }
+    SceneOptions options;
+    options.lightCount = 3;
+    Session session(options);
+    HeadlessRenderer renderer(context(), session.scene(), {kWidth, kHeight}, HdrPrecision::Float32,
+                              embeddedShaderCode(), 4);
+    session.setTime(0.75);
+    int edgePixels = 0;
+    for (const auto& [shading, what] :
+         {std::pair{ShadingConfig{ShadingModel::Pbr, View::Final, {}}, "pbr final"},
+          std::pair{ShadingConfig{ShadingModel::BlinnPhong, View::Normal, {}}, "normal view"},
+          std::pair{ShadingConfig{ShadingModel::PbrCustom,
+                                  View::Final,
+                                  {Ndf::Ggx, Masking::SmithGgx, DiffuseTerm::Burley}},
+                    "pbr-custom final"}}) {
+        FrameInput input = session.frameInput(float(kWidth) / kHeight);
+        input.shading = shading;
+        expectSameImage(renderer, input, std::string("4x MSAA ") + what);
+        EXPECT_TRUE(renderer.renderer().lastOutputFused());
+    }
+    FrameInput split = session.frameInput(float(kWidth) / kHeight);
+    split.shading = {ShadingModel::BlinnPhong, View::Final, {}};
+    split.splitRight = ShadingConfig{ShadingModel::Pbr, View::Final, {}};
+    split.splitPosition = 0.45f;
+    expectSameImage(renderer, split, "4x MSAA split view");
+    // The images are anti-aliased: pixels on the spheres' outlines are partly covered.
+    const FrameImages deferred = render(renderer, split, RenderPath::Deferred);
+    for (std::uint32_t y = 0; y < kHeight; ++y) {
+        for (std::uint32_t x = 0; x < kWidth; ++x) {
+            const float coverage = linearAt(deferred, x, y).a;
+            edgePixels += coverage > 0.0f && coverage < 1.0f;
+        }
+    }
+    EXPECT_GT(edgePixels, 50);
+    // The fused output against the output pass, as at one sample.
+    split.fusedOutput = FusedOutput::Off;
+    const FrameImages separate = render(renderer, split, RenderPath::Deferred);
+    EXPECT_FALSE(renderer.renderer().lastOutputFused());
+    EXPECT_EQ(separate.linear, deferred.linear);
+    int worst = 0;
+    for (std::size_t i = 0; i < deferred.display.size(); ++i) {
+        worst = std::max(worst, std::abs(int(deferred.display[i]) - int(separate.display[i])));
+    }
+    EXPECT_LE(worst, 1);
 }
 
 // The largest difference, in 8-bit levels, between two display images.
@@ -211,41 +277,63 @@ TEST_F(RenderPaths, AlphaMaskedMaterialsAreTestedInTheVisibilityPass) {
     EXPECT_EQ(plane.a, 1.0f);
 }
 
-// Not in the deferred CTest run: these frames fall back to the forward path on purpose.
+// Not in the deferred CTest run: some of these frames fall back to the forward path on purpose.
 class RenderPathChoice : public GpuTest {};
 
-TEST_F(RenderPathChoice, MsaaFramesRenderForwardAndAnExplicitRequestIsAnError) {
+TEST_F(RenderPathChoice, MsaaFramesWithMarkersOrBlendedMaterialsRenderForward) {
     const auto counts =
         supportedSampleCounts(context(), HdrPrecision::Float32, Renderer::kDepthFormat);
-    if (std::find(counts.begin(), counts.end(), 4u) == counts.end()) {
-        GTEST_SKIP() << "the device has no 4x MSAA for the HDR target";
+    if (std::find(counts.begin(), counts.end(), 4u) == counts.end() ||
+        !supportsVisibilitySamples(context(), Renderer::kVisibilityFormat, 4)) {
+        GTEST_SKIP() << "the device has no 4x MSAA for the HDR target or the visibility image";
     }
     SceneOptions options;
     Session session(options);
     HeadlessRenderer renderer(context(), session.scene(), {kWidth, kHeight}, HdrPrecision::Float32,
                               embeddedShaderCode(), 4);
-    EXPECT_NE(renderer.renderer().deferredUnavailableReason().find("MSAA"), std::string::npos);
-    EXPECT_THROW(renderer.renderer().requirePath(RenderPath::Deferred), UserError);
+    EXPECT_EQ(renderer.renderer().deferredUnavailableReason(), "");
+    EXPECT_NO_THROW(renderer.renderer().requirePath(RenderPath::Deferred));
     FrameInput input = session.frameInput(float(kWidth) / kHeight);
     input.path = RenderPath::Deferred;
-    const std::uint64_t before = Renderer::deferredFallbacks();
+    input.lightMarkers = false;
+    std::uint64_t before = Renderer::deferredFallbacks();
+    renderer.render(input);
+    EXPECT_EQ(renderer.renderer().lastPath(), RenderPath::Deferred);
+    EXPECT_EQ(Renderer::deferredFallbacks(), before);
+    // Light markers are drawn over the shaded image, which with MSAA has no samples left.
+    input.lightMarkers = true;
+    before = Renderer::deferredFallbacks();
     renderer.render(input);
     EXPECT_EQ(renderer.renderer().lastPath(), RenderPath::Forward);
     EXPECT_EQ(Renderer::deferredFallbacks(), before + 1);
-    // At one sample the same renderer can.
+    // At one sample they are drawn over it.
     renderer.renderer().setSampleCount(1);
-    EXPECT_EQ(renderer.renderer().deferredUnavailableReason(), "");
     renderer.render(input);
     EXPECT_EQ(renderer.renderer().lastPath(), RenderPath::Deferred);
+
+    // Blended materials likewise: with MSAA an explicit request is an error.
+    Material glass;
+    glass.name = "glass";
+    glass.opacity = 0.4f;
+    glass.alphaMode = AlphaMode::Blend;
+    Scene scene = makeSphereAndPlane({}, glass, glass);
+    HeadlessRenderer blended(context(), scene, {kWidth, kHeight}, HdrPrecision::Float32,
+                             embeddedShaderCode(), 4);
+    EXPECT_NE(blended.renderer().deferredUnavailableReason().find("MSAA"), std::string::npos);
+    EXPECT_THROW(blended.renderer().requirePath(RenderPath::Deferred), UserError);
+    blended.renderer().setSampleCount(1);
+    EXPECT_EQ(blended.renderer().deferredUnavailableReason(), "");
 }
 
 TEST_F(RenderPathChoice, AutoIsForwardAndAnExplicitChoiceIsKept) {
     SceneOptions options;
+    options.lightCount = 8;
     Session session(options);
     HeadlessRenderer renderer(context(), session.scene(), {kWidth, kHeight});
-    EXPECT_EQ(renderer.renderer().resolvePath(RenderPath::Auto, 8), RenderPath::Forward);
-    EXPECT_EQ(renderer.renderer().resolvePath(RenderPath::Forward, 8), RenderPath::Forward);
-    EXPECT_EQ(renderer.renderer().resolvePath(RenderPath::Deferred, 8), RenderPath::Deferred);
+    const FrameInput input = session.frameInput(float(kWidth) / kHeight);
+    EXPECT_EQ(renderer.renderer().resolvePath(RenderPath::Auto, input), RenderPath::Forward);
+    EXPECT_EQ(renderer.renderer().resolvePath(RenderPath::Forward, input), RenderPath::Forward);
+    EXPECT_EQ(renderer.renderer().resolvePath(RenderPath::Deferred, input), RenderPath::Deferred);
 }
 
 TEST_F(RenderPathChoice, TexturedScenesNeedPerPixelTextureIndexing) {

@@ -82,7 +82,9 @@ TEST(ShaderTable, ListsEveryShaderOfTheFolderOnce) {
         // The extension names the stage, but for the models' deferred variants: their .frag
         // compiled as a compute shader.
         const shaders::ShaderStage stage =
-            row.define == shaders::kDeferred || row.define == shaders::kDeferredUntextured
+            row.define == shaders::kDeferred || row.define == shaders::kDeferredUntextured ||
+                    row.define == shaders::kDeferredMsaa ||
+                    row.define == shaders::kDeferredMsaaUntextured
                 ? shaders::ShaderStage::Compute
             : row.file.ends_with(".vert") ? shaders::ShaderStage::Vertex
             : row.file.ends_with(".frag") ? shaders::ShaderStage::Fragment
@@ -202,13 +204,16 @@ TEST(ShaderReloader, RecompilesTheModulesOfASavedFile) {
     EXPECT_TRUE(update->errors.empty());
     EXPECT_EQ(update->files, std::vector<std::string>{"PBR.frag"});
     // Every row of the file: the plain one, its constant-texture-index variant, and the
-    // deferred path's compute shaders.
-    ASSERT_EQ(update->replacements.size(), 4u);
+    // deferred path's compute shaders (at one sample and with MSAA).
+    ASSERT_EQ(update->replacements.size(), 6u);
     EXPECT_EQ(update->replacements[0].first, shaderId("PBR.frag"));
     EXPECT_EQ(update->replacements[1].first,
               shaderId("PBR.frag", shaders::kConstantTextureIndices));
     EXPECT_EQ(update->replacements[2].first, shaderId("PBR.frag", shaders::kDeferred));
     EXPECT_EQ(update->replacements[3].first, shaderId("PBR.frag", shaders::kDeferredUntextured));
+    EXPECT_EQ(update->replacements[4].first, shaderId("PBR.frag", shaders::kDeferredMsaa));
+    EXPECT_EQ(update->replacements[5].first,
+              shaderId("PBR.frag", shaders::kDeferredMsaaUntextured));
     EXPECT_FALSE(update->replacements[0].second.empty());
     EXPECT_NE(update->replacements[0].second, update->replacements[1].second);
     EXPECT_FALSE(reloader.poll(later()));
@@ -247,7 +252,7 @@ TEST(ShaderReloader, KeepsTheLastGoodCodeUntilTheErrorIsFixed) {
     update = reloader.poll(later());
     ASSERT_TRUE(update);
     EXPECT_TRUE(update->errors.empty());
-    EXPECT_EQ(update->replacements.size(), 4u);  // PBR.frag's rows
+    EXPECT_EQ(update->replacements.size(), 6u);  // PBR.frag's rows
     EXPECT_TRUE(reloader.errors().empty());
 }
 
@@ -266,7 +271,7 @@ TEST(ShaderReloader, WaitsUntilAFileHasStoppedChanging) {
     const auto update = reloader.poll(later());
     ASSERT_TRUE(update);
     EXPECT_TRUE(update->errors.empty());
-    EXPECT_EQ(update->replacements.size(), 4u);
+    EXPECT_EQ(update->replacements.size(), 6u);
     EXPECT_FALSE(reloader.poll(later()));
 }
 
