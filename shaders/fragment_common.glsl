@@ -37,6 +37,7 @@
 #include "brdf.glsl"
 
 #ifdef SL_DEFERRED
+#include "light_marker.glsl"
 layout(local_size_x = SL_DEFERRED_GROUP_SIZE, local_size_y = SL_DEFERRED_GROUP_SIZE) in;
 // What the visibility pass wrote, and the scene's geometry to interpolate.
 #ifdef SL_DEFERRED_MSAA
@@ -478,7 +479,8 @@ void interpolateTriangle(uint triangle, ivec2 pixel) {
               b.z * vertexVec4(i2, SL_VERTEX_COLOR);
 }
 
-// The radiance of what the visibility pass stored at `pixel` (`id`: triangle + 1, 0: none).
+// The radiance of what the visibility pass stored at `pixel` (`id`: triangle + 1, 0: none, or
+// a light marker's SL_MARKER_ID).
 vec4 shadeVisible(uint id, ivec2 pixel) {
     if (id == 0u) {
         // As the forward path's clear and skybox: alpha 0 marks pixels without geometry.
@@ -491,6 +493,12 @@ vec4 shadeVisible(uint id, ivec2 pixel) {
             background = vec4(environmentRadiance(direction), 0.0);
         }
         return background;
+    }
+    if (id >= SL_MARKER_ID_BASE) {
+        // A light marker, coloured as light_marker.frag colours it on the forward path.
+        uint marker = id - SL_MARKER_ID_BASE;
+        vec3 hue = markerHue(lights[marker >> 1u].color.rgb);
+        return vec4(markerColor(hue, (marker & 1u) != 0u), 1.0);
     }
     uint triangle = id - 1u;
     draw.materialIndex = triangleMaterials[triangle];

@@ -2,9 +2,11 @@
 // A dot at each active light (one instance per light), so lights can be seen and told apart:
 // a camera-facing square of fixed size in pixels, turned into a disc by the fragment shader.
 #include "scene_interface.glsl"
+#include "light_marker.glsl"
 
 layout(location = 0) out vec2 outCorner;
 layout(location = 1) flat out vec3 outColor;
+layout(location = 2) flat out uint outLight;
 
 const float kRadiusPixels = 5.0;
 const vec2 kCorners[6] =
@@ -18,6 +20,6 @@ void main() {
     clip.xy += corner * kRadiusPixels * 2.0 * frame.viewport.zw * clip.w;
     gl_Position = clip;
     outCorner = corner;
-    vec3 c = light.color.rgb;
-    outColor = c / max(max(c.r, max(c.g, c.b)), 1e-6);  // full brightness, the light's hue
+    outColor = markerHue(light.color.rgb);
+    outLight = uint(gl_InstanceIndex);
 }

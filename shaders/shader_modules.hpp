@@ -45,6 +45,9 @@ inline constexpr std::string_view kDeferredMsaaUntextured = "SL_DEFERRED_MSAA_UN
 // devices without shaderSampledImageArrayDynamicIndexing (src/render/gpu_textures.hpp).
 inline constexpr std::string_view kConstantTextureIndices = "SL_CONSTANT_TEXTURE_INDICES";
 
+// light_marker.frag as the deferred path's visibility pass draws the markers: their IDs.
+inline constexpr std::string_view kMarkerVisibility = "SL_MARKER_VISIBILITY";
+
 // Every shader module, one row each. This table is the only list: the build reads the file
 // names from it (shaders/CMakeLists.txt and premake5.lua match the rows by the pattern
 // `{"FILE", ShaderStage::`, one row per line), embeds the SPIR-V of each row in table order
@@ -74,6 +77,7 @@ inline constexpr std::array kShaderModules = {
     ShaderModuleInfo{"output.frag", ShaderStage::Fragment, kOutputPipeline},
     ShaderModuleInfo{"light_marker.vert", ShaderStage::Vertex, kLightMarkerPipeline},
     ShaderModuleInfo{"light_marker.frag", ShaderStage::Fragment, kLightMarkerPipeline},
+    ShaderModuleInfo{"light_marker.frag", ShaderStage::Fragment, kLightMarkerPipeline, "SL_MARKER_VISIBILITY"},
     ShaderModuleInfo{"skybox.frag", ShaderStage::Fragment, kSkyboxPipeline},
     ShaderModuleInfo{"visibility.vert", ShaderStage::Vertex, kVisibilityPipelines},
     ShaderModuleInfo{"visibility.frag", ShaderStage::Fragment, kVisibilityPipelines},

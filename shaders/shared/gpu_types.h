@@ -49,6 +49,11 @@ using mat4 = glm::mat4;
 #define SL_BINDING_TRIANGLE_MATERIALS 4  // storage uint[]: each triangle's material index
 #define SL_BINDING_DISPLAY_OUTPUT 5      // storage rgba8 image2D: the display image (fused output)
 #define SL_DEFERRED_GROUP_SIZE 8         // local size in x and y
+// The visibility image's IDs at and above SL_MARKER_ID_BASE are light markers (drawn into it
+// where the scene has no blended draws): light index and whether on its rim. All IDs are below
+// 2^24, exact as the image's floats; scenes with more triangles render forward.
+#define SL_MARKER_ID_BASE (16777216u - 2u * SL_MAX_LIGHTS)
+#define SL_MARKER_ID(light, rim) (SL_MARKER_ID_BASE + 2u * (light) + ((rim) ? 1u : 0u))
 // shadelab::Vertex as 32-bit floats (render/vertex_layout.cpp static_asserts the offsets).
 #define SL_VERTEX_FLOATS 16
 #define SL_VERTEX_POSITION 0

@@ -140,6 +140,17 @@ void Renderer::createLightMarkerPipeline() {
     markers.samples = samples_;
     lightMarkerPipeline_ =
         vk::createGraphicsPipeline(context_, pipelineCache_, markers, "light marker pipeline");
+    // The same markers into the deferred path's visibility image, where it can have these
+    // samples: the same coverage and depth test, their IDs for colours. (Callers have retired
+    // the old pipelines or wait for an idle device.)
+    markerVisibilityPipeline_ = {};
+    if (supportsVisibilitySamples(context_, kVisibilityFormat, std::uint32_t(samples_))) {
+        markers.fragmentShader =
+            modules_[shaders::shaderId("light_marker.frag", shaders::kMarkerVisibility).index];
+        markers.colorFormat = kVisibilityFormat;
+        markerVisibilityPipeline_ = vk::createGraphicsPipeline(context_, pipelineCache_, markers,
+                                                               "light marker visibility pipeline");
+    }
 }
 
 void Renderer::createSkyboxPipeline() {
@@ -420,6 +431,7 @@ void Renderer::replaceShaders(
     }
     if (affected & shaders::kLightMarkerPipeline) {
         retire(std::move(lightMarkerPipeline_));
+        retire(std::move(markerVisibilityPipeline_));
         createLightMarkerPipeline();
     }
     if (affected & shaders::kSkyboxPipeline) {
@@ -521,7 +533,7 @@ void Renderer::record(VkCommandBuffer commands, std::uint32_t slotIndex, const F
     lastOutputFused_ = lastPath_ == RenderPath::Deferred && canFuseOutput(input, target);
     timer_.begin(commands, slotIndex);
     if (lastPath_ == RenderPath::Deferred) {
-        recordVisibilityPass(commands, slot);
+        recordVisibilityPass(commands, slot, input);
         timer_.mark(commands, slotIndex, GpuTimer::kVisibilityPassEnd);
         recordDeferredShading(commands, slot, input, target, lastOutputFused_);
         recordForwardOverlay(commands, slot, input);

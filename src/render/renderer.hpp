@@ -12,6 +12,7 @@
 #include "render/gpu_timer.hpp"
 #include "render/scene_descriptors.hpp"
 #include "render/shader_compiler.hpp"
+#include "shared/gpu_types.h"
 #include "vk/handles.hpp"
 #include "vk/memory.hpp"
 
@@ -59,10 +60,11 @@ struct OutputTarget {
 class Renderer {
   public:
     static constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
-    // The deferred path's visibility image: float(triangle + 1) per sample, exact for scenes
-    // of fewer than kMaxVisibilityId triangles (larger ones render forward).
+    // The deferred path's visibility image: float(triangle + 1) per sample, or a light
+    // marker's ID (SL_MARKER_ID), exact below 2^24; scenes of kMaxDeferredTriangles or more
+    // triangles, whose IDs would reach the markers', render forward.
     static constexpr VkFormat kVisibilityFormat = VK_FORMAT_R32_SFLOAT;
-    static constexpr std::uint64_t kMaxVisibilityId = std::uint64_t(1) << 24;
+    static constexpr std::uint64_t kMaxDeferredTriangles = SL_MARKER_ID_BASE;
 
     // `code`: the SPIR-V of every shader module (embedded, or compiled from --shader-dir).
     // `samples`: MSAA samples per pixel of the scene pass; throws UserError if the device
@@ -187,11 +189,18 @@ class Renderer {
     static bool drawsLightMarkers(const FrameInput& input) {
         return input.lightMarkers && !input.lights.empty();
     }
+    // Whether the deferred path draws this frame's light markers forward over the shaded
+    // image: where the scene has blended draws, which the forward path draws before them. Else
+    // its visibility pass draws them, and the compute pass colours them.
+    bool markersInOverlay(const FrameInput& input) const {
+        return drawsLightMarkers(input) && sceneHasBlendedDraws_;
+    }
     // Whether this deferred frame can write the display image in its compute pass instead of
     // running the output pass: nothing is drawn forward over it, and the target takes a copy
     // of an 8-bit RGBA or BGRA image.
     bool canFuseOutput(const FrameInput& input, const OutputTarget& target) const;
-    void recordVisibilityPass(VkCommandBuffer commands, const FrameSlot& slot);
+    void recordVisibilityPass(VkCommandBuffer commands, const FrameSlot& slot,
+                              const FrameInput& input);
     // With `fused`, also writes the display image and copies it into `target`.
     void recordDeferredShading(VkCommandBuffer commands, const FrameSlot& slot,
                                const FrameInput& input, const OutputTarget& target, bool fused);
@@ -250,6 +259,7 @@ class Renderer {
     RenderPath lastPath_ = RenderPath::Forward;
     bool lastOutputFused_ = false;
     vk::Unique<VkPipeline> lightMarkerPipeline_;
+    vk::Unique<VkPipeline> markerVisibilityPipeline_;  // empty where there is no visibility image
     vk::Unique<VkPipeline> skyboxPipeline_;
     std::map<PipelineKey, vk::Unique<VkPipeline>> scenePipelines_;
     // Whether this frame is lit by an environment (set by record(); selects the pipelines).

@@ -42,9 +42,9 @@ std::string_view Renderer::deferredUnavailableReason() const {
         return "with MSAA, its blended materials would be drawn over the shaded image without "
                "the samples (use --msaa 1)";
     }
-    if (scene_.triangleCount >= kMaxVisibilityId) {
-        return "the scene has more triangles than the visibility image's IDs hold exactly "
-               "(2^24 - 1)";
+    if (scene_.triangleCount >= kMaxDeferredTriangles) {
+        return "the scene has more triangles than the visibility image's IDs number "
+               "(16,775,167)";
     }
     if (!device.geometryShader) {
         return "the device lacks geometryShader, which the visibility pass's primitive ID needs";
@@ -87,12 +87,8 @@ void Renderer::requirePath(RenderPath requested) const {
 }
 
 RenderPath Renderer::resolvePath(RenderPath requested, const FrameInput& input) const {
+    (void)input;  // (for the choice of Auto, once it depends on the frame)
     if (requested == RenderPath::Forward || !deferredUnavailableReason().empty()) {
-        return RenderPath::Forward;
-    }
-    // Light markers are drawn over the shaded image; with MSAA that needs the samples the
-    // compute pass has resolved, so such frames render forward.
-    if (samples_ != VK_SAMPLE_COUNT_1_BIT && drawsLightMarkers(input)) {
         return RenderPath::Forward;
     }
     if (requested == RenderPath::Deferred) {
@@ -220,7 +216,8 @@ VkPipeline Renderer::deferredPipeline(const ShadingConfig& config, std::uint32_t
     return handle;
 }
 
-void Renderer::recordVisibilityPass(VkCommandBuffer commands, const FrameSlot& slot) {
+void Renderer::recordVisibilityPass(VkCommandBuffer commands, const FrameSlot& slot,
+                                    const FrameInput& input) {
     vk::barrier(
         commands,
         {// The previous frame's compute pass read it; old contents are discarded.
@@ -247,14 +244,20 @@ void Renderer::recordVisibilityPass(VkCommandBuffer commands, const FrameSlot& s
     const VkRect2D everything{{0, 0}, hdr_.extent};
     vkCmdSetScissor(commands, 0, 1, &everything);
     // One pass for both parts of a split view: which triangle covers a pixel does not depend
-    // on the shading. Blended draws are not in it: they are drawn forward afterwards.
+    // on the shading. Blended draws are not in it: they are drawn forward afterwards. Light
+    // markers are, after the opaque draws as on the forward path, unless blended draws come
+    // between them there (markersInOverlay).
     recordDraws(commands, nullptr, false, 0, opaqueDrawCount_);
+    if (drawsLightMarkers(input) && !markersInOverlay(input)) {
+        vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, markerVisibilityPipeline_);
+        vkCmdDraw(commands, 6, std::uint32_t(input.lights.size()), 0, 0);
+    }
     vkCmdEndRendering(commands);
 }
 
 bool Renderer::canFuseOutput(const FrameInput& input, const OutputTarget& target) const {
     if (input.fusedOutput == FusedOutput::Off || !display_.image || !target.copyDestination ||
-        hasBlendedDraws() || drawsLightMarkers(input) || target.extent.width != hdr_.extent.width ||
+        hasBlendedDraws() || markersInOverlay(input) || target.extent.width != hdr_.extent.width ||
         target.extent.height != hdr_.extent.height) {
         return false;
     }
@@ -387,7 +390,7 @@ void Renderer::recordDisplayCopy(VkCommandBuffer commands, const OutputTarget& t
 void Renderer::recordForwardOverlay(VkCommandBuffer commands, const FrameSlot& slot,
                                     const FrameInput& input) {
     const bool blended = hasBlendedDraws();
-    const bool markers = drawsLightMarkers(input);
+    const bool markers = markersInOverlay(input);
     if (!blended && !markers) {
         return;
     }

@@ -177,10 +177,6 @@ TEST_F(Msaa, DebugViewsSplitViewAndMarkersMatchTheSingleSampleRenderInside) {
         const FrameImages withoutMarkers = single.render(input);
         input.lightMarkers = test.markers;
         const FrameImages one = single.render(input);
-        // With MSAA, frames with light markers render forward (Renderer::resolvePath).
-        if (test.markers) {
-            input.path = RenderPath::Forward;
-        }
         const FrameImages four = multi.render(input);
         const std::uint32_t splitColumn = 38;  // 0.4 * 96, rounded
         int compared = 0, edges = 0, markerPixels = 0;

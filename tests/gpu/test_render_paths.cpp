@@ -195,6 +195,40 @@ TEST_F(RenderPaths, WithMsaaBothPathsShowTheSameImageEdgesIncluded) {
     EXPECT_LE(worst, 1);
 }
 
+// Where the scene has no blended draws, the visibility pass draws the light markers too (their
+// IDs), and the compute pass colours them: the forward path's image, at 1x and with MSAA, and
+// nothing is drawn over the compute pass's result, so the output stays fused.
+TEST_F(RenderPaths, LightMarkersAreDrawnByTheVisibilityPassWithoutBlendedDraws) {
+    SceneOptions options;
+    options.lightCount = 6;
+    Session session(options);
+    session.setTime(0.3);
+    std::vector<std::uint32_t> sampleCounts = {1};
+    const auto counts =
+        supportedSampleCounts(context(), HdrPrecision::Float32, Renderer::kDepthFormat);
+    if (std::find(counts.begin(), counts.end(), 4u) != counts.end() &&
+        supportsVisibilitySamples(context(), Renderer::kVisibilityFormat, 4)) {
+        sampleCounts.push_back(4);
+    }
+    for (const std::uint32_t samples : sampleCounts) {
+        HeadlessRenderer renderer(context(), session.scene(), {kWidth, kHeight},
+                                  HdrPrecision::Float32, embeddedShaderCode(), samples);
+        FrameInput input = session.frameInput(float(kWidth) / kHeight);
+        input.shading = {ShadingModel::Pbr, View::Final, {}};
+        input.lightMarkers = false;
+        const FrameImages without = render(renderer, input, RenderPath::Deferred);
+        input.lightMarkers = true;
+        expectSameImage(renderer, input, std::to_string(samples) + "x light markers");
+        EXPECT_TRUE(renderer.renderer().lastOutputFused());
+        // The markers are there: some hundred pixels of six discs of radius 5.
+        const FrameImages with = render(renderer, input, RenderPath::Deferred);
+        EXPECT_GT(compare(without, with, kTolerance).outOfTolerance, 100);
+        // A debug view shows them too, as the forward path does.
+        input.shading.view = View::Normal;
+        expectSameImage(renderer, input, std::to_string(samples) + "x markers over a view");
+    }
+}
+
 // The largest difference, in 8-bit levels, between two display images.
 int worstDisplayLevels(const FrameImages& a, const FrameImages& b) {
     int worst = 0;
@@ -235,13 +269,13 @@ TEST_F(RenderPaths, AFusedOutputShowsWhatTheOutputPassWould) {
             EXPECT_EQ(pixel[0] + pixel[1] + pixel[2], 3 * 255) << "column " << x;
         }
     }
-    // Light markers are drawn forward over the shaded image, before the output pass: such
-    // frames keep it.
+    // Light markers are drawn by the visibility pass where the scene has no blended draws:
+    // such frames fuse too (RenderPaths.LightMarkers... compares them with the forward path).
     input.lightMarkers = true;
     renderer.render(input);
     EXPECT_EQ(renderer.renderer().lastPath(), RenderPath::Deferred);
-    EXPECT_FALSE(renderer.renderer().lastOutputFused());
-    // And forward frames always run it.
+    EXPECT_TRUE(renderer.renderer().lastOutputFused());
+    // Forward frames always run it.
     input.lightMarkers = false;
     input.path = RenderPath::Forward;
     renderer.render(input);
@@ -280,38 +314,27 @@ TEST_F(RenderPaths, AlphaMaskedMaterialsAreTestedInTheVisibilityPass) {
 // Not in the deferred CTest run: some of these frames fall back to the forward path on purpose.
 class RenderPathChoice : public GpuTest {};
 
-TEST_F(RenderPathChoice, MsaaFramesWithMarkersOrBlendedMaterialsRenderForward) {
+TEST_F(RenderPathChoice, WithMsaaScenesWithBlendedMaterialsRenderForward) {
     const auto counts =
         supportedSampleCounts(context(), HdrPrecision::Float32, Renderer::kDepthFormat);
     if (std::find(counts.begin(), counts.end(), 4u) == counts.end() ||
         !supportsVisibilitySamples(context(), Renderer::kVisibilityFormat, 4)) {
         GTEST_SKIP() << "the device has no 4x MSAA for the HDR target or the visibility image";
     }
+    // The material test (no blended draws) takes the deferred path with MSAA, markers and all.
     SceneOptions options;
     Session session(options);
     HeadlessRenderer renderer(context(), session.scene(), {kWidth, kHeight}, HdrPrecision::Float32,
                               embeddedShaderCode(), 4);
     EXPECT_EQ(renderer.renderer().deferredUnavailableReason(), "");
-    EXPECT_NO_THROW(renderer.renderer().requirePath(RenderPath::Deferred));
     FrameInput input = session.frameInput(float(kWidth) / kHeight);
     input.path = RenderPath::Deferred;
-    input.lightMarkers = false;
-    std::uint64_t before = Renderer::deferredFallbacks();
-    renderer.render(input);
-    EXPECT_EQ(renderer.renderer().lastPath(), RenderPath::Deferred);
-    EXPECT_EQ(Renderer::deferredFallbacks(), before);
-    // Light markers are drawn over the shaded image, which with MSAA has no samples left.
     input.lightMarkers = true;
-    before = Renderer::deferredFallbacks();
-    renderer.render(input);
-    EXPECT_EQ(renderer.renderer().lastPath(), RenderPath::Forward);
-    EXPECT_EQ(Renderer::deferredFallbacks(), before + 1);
-    // At one sample they are drawn over it.
-    renderer.renderer().setSampleCount(1);
     renderer.render(input);
     EXPECT_EQ(renderer.renderer().lastPath(), RenderPath::Deferred);
 
-    // Blended materials likewise: with MSAA an explicit request is an error.
+    // Blended materials are drawn forward over the shaded image, which with MSAA has no
+    // samples left to blend with: an explicit request is an error, and frames fall back.
     Material glass;
     glass.name = "glass";
     glass.opacity = 0.4f;
@@ -321,8 +344,15 @@ TEST_F(RenderPathChoice, MsaaFramesWithMarkersOrBlendedMaterialsRenderForward) {
                              embeddedShaderCode(), 4);
     EXPECT_NE(blended.renderer().deferredUnavailableReason().find("MSAA"), std::string::npos);
     EXPECT_THROW(blended.renderer().requirePath(RenderPath::Deferred), UserError);
+    const std::uint64_t before = Renderer::deferredFallbacks();
+    blended.render(input);
+    EXPECT_EQ(blended.renderer().lastPath(), RenderPath::Forward);
+    EXPECT_EQ(Renderer::deferredFallbacks(), before + 1);
+    // At one sample it can.
     blended.renderer().setSampleCount(1);
     EXPECT_EQ(blended.renderer().deferredUnavailableReason(), "");
+    blended.render(input);
+    EXPECT_EQ(blended.renderer().lastPath(), RenderPath::Deferred);
 }
 
 TEST_F(RenderPathChoice, AutoIsForwardAndAnExplicitChoiceIsKept) {

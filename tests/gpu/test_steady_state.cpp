@@ -186,9 +186,8 @@ void expectNoneCounted(const SteadyCounts& counts) {
 void expectSteadyFrames(const vk::Context& context, std::uint32_t samples, bool cycleDisplay) {
     SceneOptions options;
     options.lightCount = 9;
-    // With MSAA, deferred frames have no light markers (those render forward).
+    options.lightMarkers = true;
     options.path = testRenderPath();
-    options.lightMarkers = samples == 1 || options.path == RenderPath::Forward;
     Session session(options);  // the built-in scene, animated lights
     HeadlessRenderer renderer(context, session.scene(), {96, 64}, HdrPrecision::Float32,
                               embeddedShaderCode(), samples);
