@@ -265,7 +265,8 @@ class CommandLine(common.TempDirTestCase):
         report = self.path("bench.json")
         cases = [(["--path", "forward"], "pass"), (["--path", "deferred"], "fused"),
                  (["--path", "deferred", "--fused-output", "off"], "pass"),
-                 (["--path", "deferred", "--light-markers"], "pass")]
+                 (["--path", "deferred", "--light-markers"], "fused"),
+                 (["--path", "deferred", "--light-markers", "--msaa", "4"], "fused")]
         for options, output in cases:
             result = run("bench", "--frames", "2", "--warmup", "0", "--size", "40x24", "--json",
                          report, *options)

@@ -245,20 +245,21 @@ class ViewerWindow(common.TempDirTestCase):
         self.assertEqual(common.read_pfm(linear)[:2], (320, 240))
 
     def test_deferred_frames_copy_their_display_image_into_the_swapchain(self):
-        # One sample and no light markers: the deferred path writes the display image in its
-        # compute pass and copies it into the swapchain image, through resizes and screenshots.
-        with Viewer(self.display.display, "--size", "320x240", "--msaa", "1", "--path",
-                    "deferred", "--no-light-markers", cwd=self.temp) as viewer:
+        # The viewer's defaults (4x MSAA, light markers) on the deferred path: its compute pass
+        # writes the display image and it is copied into the swapchain image, through resizes
+        # and screenshots; without the markers too.
+        with Viewer(self.display.display, "--size", "320x240", "--path", "deferred",
+                    cwd=self.temp) as viewer:
             window = viewer.window()
-            viewer.wait_for_title(window, r" - deferred, fused output - MSAA 1x - ", timeout=60)
+            viewer.wait_for_title(window, r" - deferred, fused output - MSAA 4x - ", timeout=60)
             for width, height in ((400, 300), (97, 61), (360, 200)):
                 viewer.xdotool("windowsize", "--sync", window, str(width), str(height))
                 time.sleep(0.4)
             viewer.key(window, "F12")
             shot = viewer.wait_for_line(r"^shadelab: screenshot .*\.png$").split(" ", 2)[2]
-            viewer.key(window, "l")  # light markers are drawn forward: the output pass runs
-            viewer.wait_for_line(r"markers=on")
-            viewer.wait_for_title(window, r" - deferred - MSAA 1x - ", timeout=60)
+            viewer.key(window, "l")
+            viewer.wait_for_line(r"markers=off")
+            viewer.wait_for_title(window, r" - deferred, fused output - MSAA 4x - ", timeout=60)
             viewer.key(window, "Escape")
             code = viewer.finish()
         self.assertEqual(code, 0, viewer.stderr)
