@@ -1,11 +1,12 @@
 // The deferred render path (README, "Render paths"): a visibility pass rasterises the opaque
 // and alpha-masked draws into triangle + 1 per pixel (per sample, with MSAA) with a trivial
-// fragment shader, then one compute dispatch per part of the image shades every pixel once
+// fragment shader, and the light markers into IDs of their own where the scene has no
+// blended draws; then one compute dispatch per part of the image shades every pixel once
 // (with MSAA, once per triangle among its samples) with the model's own fragment code (its
-// .frag compiled as a compute shader, fragment_common.glsl), and blended draws and light markers
-// are drawn forward over the result. On GPUs whose graphics work runs on a few of their units (the
-// NVIDIA H100), the shading then runs on all of them, and no fragment is shaded that a nearer one
-// hides.
+// .frag compiled as a compute shader, fragment_common.glsl), and blended draws (then the
+// markers) are drawn forward over the result. On GPUs whose graphics work runs on a few of
+// their units (the NVIDIA H100), the shading then runs on all of them, and no fragment is
+// shaded that a nearer one hides.
 #include <atomic>
 #include <iterator>
 #include <string>
