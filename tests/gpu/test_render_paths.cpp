@@ -12,6 +12,7 @@
 #include "gpu_fixture.hpp"
 #include "render/headless.hpp"
 #include "render/msaa.hpp"
+#include "scene/environment.hpp"
 #include "test_scenes.hpp"
 #include "util/errors.hpp"
 
@@ -193,6 +194,43 @@ TEST_F(RenderPaths, WithMsaaBothPathsShowTheSameImageEdgesIncluded) {
         worst = std::max(worst, std::abs(int(deferred.display[i]) - int(separate.display[i])));
     }
     EXPECT_LE(worst, 1);
+}
+
+// An environment at 4x: its light in every pixel's shading, and its skybox in the samples
+// that no geometry covers, where edge pixels blend it with the scene.
+TEST_F(RenderPaths, WithMsaaAnEnvironmentAndItsSkyboxLookTheSameOnBothPaths) {
+    const auto counts =
+        supportedSampleCounts(context(), HdrPrecision::Float32, Renderer::kDepthFormat);
+    if (std::find(counts.begin(), counts.end(), 4u) == counts.end() ||
+        !supportsVisibilitySamples(context(), Renderer::kVisibilityFormat, 4)) {
+        GTEST_SKIP() << "the device has no 4x MSAA for the HDR target or the visibility image";
+    }
+    SceneOptions options;
+    options.lightCount = 2;
+    options.environment.kind = EnvironmentKind::Sky;
+    Session session(options);
+    HeadlessRenderer renderer(context(), session.scene(), {kWidth, kHeight}, HdrPrecision::Float32,
+                              embeddedShaderCode(), 4);
+    renderer.renderer().setEnvironment(buildEnvironmentMap(session.environment()));
+    FrameInput input = session.frameInput(float(kWidth) / kHeight);
+    ASSERT_TRUE(input.environmentLit);
+    input.skybox = true;
+    for (const ShadingModel model : {ShadingModel::Pbr, ShadingModel::BlinnPhong}) {
+        input.shading = {model, View::Final, {}};
+        expectSameImage(
+            renderer, input,
+            std::string("4x MSAA, ") + std::string(rowOf(model).name) + " under the sky");
+    }
+    // The sky is there: pixels without geometry show it, not the background colour.
+    const FrameImages deferred = render(renderer, input, RenderPath::Deferred);
+    int sky = 0;
+    for (std::uint32_t y = 0; y < kHeight; ++y) {
+        for (std::uint32_t x = 0; x < kWidth; ++x) {
+            const glm::vec4 pixel = linearAt(deferred, x, y);
+            sky += pixel.a == 0.0f && glm::vec3(pixel) != input.background;
+        }
+    }
+    EXPECT_GT(sky, int(kWidth * kHeight / 10));
 }
 
 // Where the scene has no blended draws, the visibility pass draws the light markers too (their
