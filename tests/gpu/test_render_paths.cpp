@@ -58,6 +58,14 @@ constexpr double kTolerance = 1e-2;
 // differences. Pixels of one triangle are the 1x values (compared above at kTolerance).
 constexpr double kMsaaTolerance = 5e-2;
 
+// Whether the device can render 4x MSAA on both paths: the HDR target and the visibility image.
+bool hasDeferredMsaa(const vk::Context& context) {
+    const auto counts =
+        supportedSampleCounts(context, HdrPrecision::Float32, Renderer::kDepthFormat);
+    return std::find(counts.begin(), counts.end(), 4u) != counts.end() &&
+           supportsVisibilitySamples(context, Renderer::kVisibilityFormat, 4);
+}
+
 class RenderPaths : public GpuTest {
   protected:
     FrameImages render(HeadlessRenderer& renderer, FrameInput input, RenderPath path) {
@@ -145,10 +153,7 @@ TEST_F(RenderPaths, BlendedMaterialsAndLightMarkersAreDrawnOverTheShadedImage) {
 // them by coverage, as the forward path's resolve does: the same image, edges included, and
 // with the output fused into the compute pass.
 TEST_F(RenderPaths, WithMsaaBothPathsShowTheSameImageEdgesIncluded) {
-    const auto counts =
-        supportedSampleCounts(context(), HdrPrecision::Float32, Renderer::kDepthFormat);
-    if (std::find(counts.begin(), counts.end(), 4u) == counts.end() ||
-        !supportsVisibilitySamples(context(), Renderer::kVisibilityFormat, 4)) {
+    if (!hasDeferredMsaa(context())) {
         GTEST_SKIP() << "the device has no 4x MSAA for the HDR target or the visibility image";
     }
     SceneOptions options;
@@ -199,10 +204,7 @@ TEST_F(RenderPaths, WithMsaaBothPathsShowTheSameImageEdgesIncluded) {
 // An environment at 4x: its light in every pixel's shading, and its skybox in the samples
 // that no geometry covers, where edge pixels blend it with the scene.
 TEST_F(RenderPaths, WithMsaaAnEnvironmentAndItsSkyboxLookTheSameOnBothPaths) {
-    const auto counts =
-        supportedSampleCounts(context(), HdrPrecision::Float32, Renderer::kDepthFormat);
-    if (std::find(counts.begin(), counts.end(), 4u) == counts.end() ||
-        !supportsVisibilitySamples(context(), Renderer::kVisibilityFormat, 4)) {
+    if (!hasDeferredMsaa(context())) {
         GTEST_SKIP() << "the device has no 4x MSAA for the HDR target or the visibility image";
     }
     SceneOptions options;
@@ -242,10 +244,7 @@ TEST_F(RenderPaths, LightMarkersAreDrawnByTheVisibilityPassWithoutBlendedDraws) 
     Session session(options);
     session.setTime(0.3);
     std::vector<std::uint32_t> sampleCounts = {1};
-    const auto counts =
-        supportedSampleCounts(context(), HdrPrecision::Float32, Renderer::kDepthFormat);
-    if (std::find(counts.begin(), counts.end(), 4u) != counts.end() &&
-        supportsVisibilitySamples(context(), Renderer::kVisibilityFormat, 4)) {
+    if (hasDeferredMsaa(context())) {
         sampleCounts.push_back(4);
     }
     for (const std::uint32_t samples : sampleCounts) {
@@ -353,10 +352,7 @@ TEST_F(RenderPaths, AlphaMaskedMaterialsAreTestedInTheVisibilityPass) {
 class RenderPathChoice : public GpuTest {};
 
 TEST_F(RenderPathChoice, WithMsaaScenesWithBlendedMaterialsRenderForward) {
-    const auto counts =
-        supportedSampleCounts(context(), HdrPrecision::Float32, Renderer::kDepthFormat);
-    if (std::find(counts.begin(), counts.end(), 4u) == counts.end() ||
-        !supportsVisibilitySamples(context(), Renderer::kVisibilityFormat, 4)) {
+    if (!hasDeferredMsaa(context())) {
         GTEST_SKIP() << "the device has no 4x MSAA for the HDR target or the visibility image";
     }
     // The material test (no blended draws) takes the deferred path with MSAA, markers and all.
