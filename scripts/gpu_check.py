@@ -174,8 +174,8 @@ if options.goals:
     frames = ["--frames", "200", "--warmup", "30"] if gpu else ["--frames", "60", "--warmup", "10"]
     results = []
     if gpu:
-        # The deferred path at one sample (the compute shading built for these goals), the
-        # forward path with MSAA (the only one that has it) and, for comparison, without.
+        # The deferred path (the compute shading built for these goals) at one sample and, as
+        # the viewer renders, with 4x MSAA and light markers; the forward path, for comparison.
         hd = ["--size", "1920x1080", "--shading", "pbr"] + frames
         eight_report = bench_report("goal-8-lights", *hd, "--lights", "8", "--path", "deferred")
         eight = (eight_report["gpu_ms"]["frame"]["median"]
@@ -187,15 +187,21 @@ if options.goals:
         eight_unfused = bench_median("goal-8-lights-output-pass", *hd, "--lights", "8", "--path",
                                      "deferred", "--fused-output", "off")
         many = bench_median("goal-1024-lights", *hd, "--lights", "1024", "--path", "deferred")
-        msaa = bench_median("goal-8-lights-msaa4", *hd, "--lights", "8", "--msaa", "4")
+        msaa = bench_median("goal-8-lights-msaa4", *hd, "--lights", "8", "--msaa", "4", "--path",
+                            "deferred", "--light-markers")
         eight_forward = bench_median("goal-8-lights-forward", *hd, "--lights", "8", "--path",
                                      "forward")
+        msaa_forward = bench_median("goal-8-lights-msaa4-forward", *hd, "--lights", "8", "--msaa",
+                                    "4", "--path", "forward", "--light-markers")
         results += [("1920x1080, PBR, 8 lights: <= 0.6 ms", eight, eight is not None and eight <= 0.6),
                     ("1920x1080, PBR, 1024 lights: <= 10 ms", many, many is not None and many <= 10),
-                    ("4x MSAA costs <= 25%% (8 lights): %s" % (
+                    ("4x MSAA and markers cost <= 25%% (8 lights, deferred): %s" % (
                         "%.2fx" % (msaa / eight) if msaa and eight else "-"), msaa,
                      msaa is not None and eight is not None and msaa <= 1.25 * eight),
                     ("  (8 lights on the forward path)", eight_forward, None),
+                    ("  (the same with 4x MSAA and markers: %s)" % (
+                        "%.2fx" % (msaa_forward / eight_forward)
+                        if msaa_forward and eight_forward else "-"), msaa_forward, None),
                     ("  (8 lights deferred: its visibility pass)", eight_visibility, None),
                     ("  (8 lights deferred, output %s; with the pass:)" % (
                         eight_report["output"] if eight_report else "-"), eight_unfused, None)]

@@ -260,8 +260,8 @@ void addSceneOptions(CLI::App* command, SceneTexts& texts) {
                         "output pass, for comparisons");
     command->add_option("--path", texts.path,
                         "auto (default), forward or deferred: how the scene is shaded "
-                        "(README, \"Render paths\"); deferred shades each pixel once in a "
-                        "compute pass; auto is forward for now");
+                        "(README, \"Render paths\"); deferred shades the visible triangles once "
+                        "per pixel in a compute pass; auto is forward for now");
     command->add_option("--shader-dir", texts.shaderDir,
                         "compile the GLSL shaders of this folder at start (the viewer: again "
                         "whenever one is saved) instead of using the built-in SPIR-V");

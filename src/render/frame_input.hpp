@@ -28,9 +28,9 @@ enum class BackfaceCulling { Auto, Off };
 // How the scene pass shades (README, "Render paths"). Forward: every draw's fragments run the
 // model's fragment shader. Deferred: a visibility pass stores the triangle of each pixel (each
 // sample, with MSAA), and a compute pass shades each pixel once per triangle there,
-// interpolating that triangle (blended materials are drawn forward over it, and then the light
-// markers; with MSAA, scenes with blended materials render forward). Auto is for the renderer
-// to pick per device and frame (Renderer::resolvePath).
+// interpolating that triangle (blended materials are drawn forward over it, and in scenes that
+// have them the light markers after them; with MSAA, such scenes render forward). Auto is for
+// the renderer to pick per device and frame (Renderer::resolvePath).
 enum class RenderPath { Auto, Forward, Deferred };
 
 // Whether a deferred frame may write its display image in the compute pass (Auto, where the

@@ -74,6 +74,7 @@ Renderer::Renderer(const vk::Context& context, const Scene& scene, VkFormat outp
       environment_(context, code) {
     requireSampleCount(context, precision, kDepthFormat, samples);
     samples_ = VkSampleCountFlagBits(samples);
+    visibilitySamplesSupported_ = supportsVisibilitySamples(context_, kVisibilityFormat, samples);
     const VkDevice device = context.device();
     VkPipelineCacheCreateInfo cacheInfo{VK_STRUCTURE_TYPE_PIPELINE_CACHE_CREATE_INFO};
     VkPipelineCache cache = VK_NULL_HANDLE;
@@ -144,7 +145,7 @@ void Renderer::createLightMarkerPipeline() {
     // samples: the same coverage and depth test, their IDs for colours. (Callers have retired
     // the old pipelines or wait for an idle device.)
     markerVisibilityPipeline_ = {};
-    if (supportsVisibilitySamples(context_, kVisibilityFormat, std::uint32_t(samples_))) {
+    if (visibilitySamplesSupported_) {
         markers.fragmentShader =
             modules_[shaders::shaderId("light_marker.frag", shaders::kMarkerVisibility).index];
         markers.colorFormat = kVisibilityFormat;
@@ -175,6 +176,7 @@ void Renderer::setSampleCount(std::uint32_t samples) {
     // Frames in flight still use the pipelines and targets of the old count.
     context_.waitIdle();
     samples_ = VkSampleCountFlagBits(samples);
+    visibilitySamplesSupported_ = supportsVisibilitySamples(context_, kVisibilityFormat, samples);
     scenePipelines_.clear();  // recreated on first use, for the new count
     visibilityPipelines_.clear();
     createLightMarkerPipeline();
@@ -317,7 +319,7 @@ void Renderer::ensureTargets(VkExtent2D extent) {
                         VK_IMAGE_ASPECT_DEPTH_BIT, "depth buffer", 1, 1, samples_);
     // With the scene pass's samples: the compute pass shades what each sample shows.
     visibility_ =
-        supportsVisibilitySamples(context_, kVisibilityFormat, std::uint32_t(samples_))
+        visibilitySamplesSupported_
             ? vk::createImage(context_, extent, kVisibilityFormat,
                               VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT,
                               VK_IMAGE_ASPECT_COLOR_BIT, "visibility image", 1, 1, samples_)

@@ -182,9 +182,9 @@ class Renderer {
     VkPipeline visibilityPipeline(std::uint32_t textureSlots, bool alphaTest);
     // `displayOutput`: SL_SPEC_DISPLAY_OUTPUT (0, or 1 + the fused output's tone mapper).
     VkPipeline deferredPipeline(const ShadingConfig& config, std::uint32_t displayOutput);
-    // What the forward overlay draws over the deferred image: blended draws, light markers.
     // Sets sceneTextureSlots_ and sceneHasBlendedDraws_ for the scene just uploaded.
     void summarizeScene();
+    // What the forward path draws after the opaque draws: blended draws, light markers.
     bool hasBlendedDraws() const { return opaqueDrawCount_ < drawOrder_.size(); }
     static bool drawsLightMarkers(const FrameInput& input) {
         return input.lightMarkers && !input.lights.empty();
@@ -256,6 +256,9 @@ class Renderer {
     bool hdrStorage_ = false;  // the HDR format supports storage writes (the compute pass's)
     std::uint32_t sceneTextureSlots_ = 0;  // the union of the scene's materials' slots
     bool sceneHasBlendedDraws_ = false;    // some draw's material blends (AlphaMode::Blend)
+    // The device can render and sample the visibility image with samples_ samples (set with
+    // samples_; the visibility image, its marker pipeline and the deferred path need it).
+    bool visibilitySamplesSupported_ = false;
     RenderPath lastPath_ = RenderPath::Forward;
     bool lastOutputFused_ = false;
     vk::Unique<VkPipeline> lightMarkerPipeline_;

@@ -35,7 +35,7 @@ std::uint32_t groupsFor(std::uint32_t pixels) {
 
 std::string_view Renderer::deferredUnavailableReason() const {
     const vk::DeviceInfo& device = context_.info();
-    if (!supportsVisibilitySamples(context_, kVisibilityFormat, std::uint32_t(samples_))) {
+    if (!visibilitySamplesSupported_) {
         return "the device cannot render and sample the visibility image with this many "
                "samples (use --msaa 1)";
     }
@@ -239,9 +239,11 @@ void Renderer::recordVisibilityPass(VkCommandBuffer commands, const FrameSlot& s
     VkRenderingAttachmentInfo color = vk::colorAttachment(
         visibility_.view, VK_ATTACHMENT_LOAD_OP_CLEAR, VK_ATTACHMENT_STORE_OP_STORE);
     color.clearValue.color.float32[0] = 0.0f;  // no geometry
-    // The depth is kept: the forward overlay tests against it.
+    // The depth is kept where the forward overlay follows and tests against it; otherwise it
+    // is not stored (with 4x MSAA, 16 bytes a pixel the graphics units need not write).
+    const bool overlay = hasBlendedDraws() || markersInOverlay(input);
     beginScenePass(commands, slot, color, VK_ATTACHMENT_LOAD_OP_CLEAR,
-                   VK_ATTACHMENT_STORE_OP_STORE);
+                   overlay ? VK_ATTACHMENT_STORE_OP_STORE : VK_ATTACHMENT_STORE_OP_DONT_CARE);
     const VkRect2D everything{{0, 0}, hdr_.extent};
     vkCmdSetScissor(commands, 0, 1, &everything);
     // One pass for both parts of a split view: which triangle covers a pixel does not depend
