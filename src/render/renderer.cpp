@@ -530,7 +530,7 @@ void Renderer::record(VkCommandBuffer commands, std::uint32_t slotIndex, const F
     sortDraws(input.cameraPosition);
     chooseCullModes(input);
     environmentLit_ = input.environmentLit && environment_.hasMap();
-    lastPath_ = resolvePath(input.path, input);
+    lastPath_ = resolvePath(input.path, input.lights.size());
     countFallback(input.path);
     lastOutputFused_ = lastPath_ == RenderPath::Deferred && canFuseOutput(input, target);
     timer_.begin(commands, slotIndex);
@@ -716,17 +716,22 @@ void Renderer::recordScenePass(VkCommandBuffer commands, const FrameSlot& slot,
     for (std::size_t p = 0; p < partCount; ++p) {
         vkCmdSetScissor(commands, 0, 1, &parts[p].scissor);
         recordDraws(commands, parts[p].config, false, 0, opaqueDrawCount_);
-        if (opaqueDrawCount_ < drawOrder_.size()) {
+        if (hasBlendedDraws()) {
             recordDraws(commands, parts[p].config, true, opaqueDrawCount_, drawOrder_.size());
         }
     }
     const VkRect2D fullScissor{{0, 0}, hdr_.extent};
     vkCmdSetScissor(commands, 0, 1, &fullScissor);
-    if (input.lightMarkers && !input.lights.empty()) {
-        vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, lightMarkerPipeline_);
-        vkCmdDraw(commands, 6, u32(input.lights.size()), 0, 0);
+    if (drawsLightMarkers(input)) {
+        recordLightMarkers(commands, lightMarkerPipeline_, input);
     }
     vkCmdEndRendering(commands);
+}
+
+void Renderer::recordLightMarkers(VkCommandBuffer commands, VkPipeline pipeline,
+                                  const FrameInput& input) const {
+    vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+    vkCmdDraw(commands, 6, u32(input.lights.size()), 0, 0);
 }
 
 // Begins rendering over the whole HDR extent into `color` and the depth image (cleared to

@@ -119,7 +119,7 @@ class Renderer {
     // (A literal: frames ask every time, and allocate nothing.)
     std::string_view deferredUnavailableReason() const;
     // The path a frame asking for `requested` renders with.
-    RenderPath resolvePath(RenderPath requested, const FrameInput& input) const;
+    RenderPath resolvePath(RenderPath requested, std::size_t lightCount) const;
     // Throws UserError if `requested` is Deferred and deferredUnavailableReason() is not empty.
     void requirePath(RenderPath requested) const;
     // Frames (of every renderer) that asked for the deferred path and rendered forward.
@@ -185,7 +185,7 @@ class Renderer {
     // Sets sceneTextureSlots_ and sceneHasBlendedDraws_ for the scene just uploaded.
     void summarizeScene();
     // What the forward path draws after the opaque draws: blended draws, light markers.
-    bool hasBlendedDraws() const { return opaqueDrawCount_ < drawOrder_.size(); }
+    bool hasBlendedDraws() const { return sceneHasBlendedDraws_; }
     static bool drawsLightMarkers(const FrameInput& input) {
         return input.lightMarkers && !input.lights.empty();
     }
@@ -193,8 +193,16 @@ class Renderer {
     // image: where the scene has blended draws, which the forward path draws before them. Else
     // its visibility pass draws them, and the compute pass colours them.
     bool markersInOverlay(const FrameInput& input) const {
-        return drawsLightMarkers(input) && sceneHasBlendedDraws_;
+        return drawsLightMarkers(input) && hasBlendedDraws();
     }
+    // Whether the deferred path draws anything forward over the shaded image this frame.
+    bool needsForwardOverlay(const FrameInput& input) const {
+        return hasBlendedDraws() || markersInOverlay(input);
+    }
+    // Binds `pipeline` (the markers' colours or their visibility IDs) and draws a marker at
+    // each of the frame's lights, over the whole image.
+    void recordLightMarkers(VkCommandBuffer commands, VkPipeline pipeline,
+                            const FrameInput& input) const;
     // Whether this deferred frame can write the display image in its compute pass instead of
     // running the output pass: nothing is drawn forward over it, and the target takes a copy
     // of an 8-bit RGBA or BGRA image.

@@ -87,8 +87,7 @@ void Renderer::requirePath(RenderPath requested) const {
     }
 }
 
-RenderPath Renderer::resolvePath(RenderPath requested, const FrameInput& input) const {
-    (void)input;  // (for the choice of Auto, once it depends on the frame)
+RenderPath Renderer::resolvePath(RenderPath requested, std::size_t lightCount) const {
     if (requested == RenderPath::Forward || !deferredUnavailableReason().empty()) {
         return RenderPath::Forward;
     }
@@ -99,6 +98,7 @@ RenderPath Renderer::resolvePath(RenderPath requested, const FrameInput& input) 
     // fragment and compute shaders on the same cores, and front-to-back drawing already
     // shades each pixel about once); on GPUs it has not yet been measured or run against the
     // references (docs/PERFORMANCE.md, "Render paths"), so it is asked for by name.
+    (void)lightCount;
     return RenderPath::Forward;
 }
 
@@ -241,9 +241,9 @@ void Renderer::recordVisibilityPass(VkCommandBuffer commands, const FrameSlot& s
     color.clearValue.color.float32[0] = 0.0f;  // no geometry
     // The depth is kept where the forward overlay follows and tests against it; otherwise it
     // is not stored (with 4x MSAA, 16 bytes a pixel the graphics units need not write).
-    const bool overlay = hasBlendedDraws() || markersInOverlay(input);
     beginScenePass(commands, slot, color, VK_ATTACHMENT_LOAD_OP_CLEAR,
-                   overlay ? VK_ATTACHMENT_STORE_OP_STORE : VK_ATTACHMENT_STORE_OP_DONT_CARE);
+                   needsForwardOverlay(input) ? VK_ATTACHMENT_STORE_OP_STORE
+                                              : VK_ATTACHMENT_STORE_OP_DONT_CARE);
     const VkRect2D everything{{0, 0}, hdr_.extent};
     vkCmdSetScissor(commands, 0, 1, &everything);
     // One pass for both parts of a split view: which triangle covers a pixel does not depend
@@ -252,15 +252,14 @@ void Renderer::recordVisibilityPass(VkCommandBuffer commands, const FrameSlot& s
     // between them there (markersInOverlay).
     recordDraws(commands, nullptr, false, 0, opaqueDrawCount_);
     if (drawsLightMarkers(input) && !markersInOverlay(input)) {
-        vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, markerVisibilityPipeline_);
-        vkCmdDraw(commands, 6, std::uint32_t(input.lights.size()), 0, 0);
+        recordLightMarkers(commands, markerVisibilityPipeline_, input);
     }
     vkCmdEndRendering(commands);
 }
 
 bool Renderer::canFuseOutput(const FrameInput& input, const OutputTarget& target) const {
     if (input.fusedOutput == FusedOutput::Off || !display_.image || !target.copyDestination ||
-        hasBlendedDraws() || markersInOverlay(input) || target.extent.width != hdr_.extent.width ||
+        needsForwardOverlay(input) || target.extent.width != hdr_.extent.width ||
         target.extent.height != hdr_.extent.height) {
         return false;
     }
@@ -392,16 +391,14 @@ void Renderer::recordDisplayCopy(VkCommandBuffer commands, const OutputTarget& t
 
 void Renderer::recordForwardOverlay(VkCommandBuffer commands, const FrameSlot& slot,
                                     const FrameInput& input) {
-    const bool blended = hasBlendedDraws();
-    const bool markers = markersInOverlay(input);
-    if (!blended && !markers) {
+    if (!needsForwardOverlay(input)) {
         return;
     }
     beginScenePass(
         commands, slot,
         vk::colorAttachment(hdr_.view, VK_ATTACHMENT_LOAD_OP_LOAD, VK_ATTACHMENT_STORE_OP_STORE),
         VK_ATTACHMENT_LOAD_OP_LOAD, VK_ATTACHMENT_STORE_OP_DONT_CARE);
-    if (blended) {
+    if (hasBlendedDraws()) {
         Parts parts{};
         const std::size_t partCount = imageParts(input, parts);
         for (std::size_t p = 0; p < partCount; ++p) {
@@ -411,9 +408,8 @@ void Renderer::recordForwardOverlay(VkCommandBuffer commands, const FrameSlot& s
     }
     const VkRect2D everything{{0, 0}, hdr_.extent};
     vkCmdSetScissor(commands, 0, 1, &everything);
-    if (markers) {
-        vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, lightMarkerPipeline_);
-        vkCmdDraw(commands, 6, std::uint32_t(input.lights.size()), 0, 0);
+    if (markersInOverlay(input)) {
+        recordLightMarkers(commands, lightMarkerPipeline_, input);
     }
     vkCmdEndRendering(commands);
 }

@@ -391,13 +391,11 @@ TEST_F(RenderPathChoice, WithMsaaScenesWithBlendedMaterialsRenderForward) {
 
 TEST_F(RenderPathChoice, AutoIsForwardAndAnExplicitChoiceIsKept) {
     SceneOptions options;
-    options.lightCount = 8;
     Session session(options);
     HeadlessRenderer renderer(context(), session.scene(), {kWidth, kHeight});
-    const FrameInput input = session.frameInput(float(kWidth) / kHeight);
-    EXPECT_EQ(renderer.renderer().resolvePath(RenderPath::Auto, input), RenderPath::Forward);
-    EXPECT_EQ(renderer.renderer().resolvePath(RenderPath::Forward, input), RenderPath::Forward);
-    EXPECT_EQ(renderer.renderer().resolvePath(RenderPath::Deferred, input), RenderPath::Deferred);
+    EXPECT_EQ(renderer.renderer().resolvePath(RenderPath::Auto, 8), RenderPath::Forward);
+    EXPECT_EQ(renderer.renderer().resolvePath(RenderPath::Forward, 8), RenderPath::Forward);
+    EXPECT_EQ(renderer.renderer().resolvePath(RenderPath::Deferred, 8), RenderPath::Deferred);
 }
 
 TEST_F(RenderPathChoice, TexturedScenesNeedPerPixelTextureIndexing) {
