@@ -155,6 +155,16 @@ struct Fragment {
     vec3 bitangent;        // unit B: the direction of decreasing v (the map's green axis)
 };
 
+// The material being shaded: the draw's (forward and visibility passes), or the pixel's
+// triangle's (deferred compute pass, which sets draw.materialIndex per pixel).
+GpuMaterial currentMaterial() {
+#ifdef SL_DEFERRED
+    return materials[draw.materialIndex];
+#else
+    return drawMaterial;
+#endif
+}
+
 bool hasMap(uint slot, GpuMaterial m) {
 #ifdef SL_NO_TEXTURES
     return false;
@@ -248,7 +258,7 @@ void tangentFrame(vec3 n, vec3 dpdx, vec3 dpdy, out vec3 t, out vec3 b) {
 // Everything the models shade with. Discards alpha-masked fragments (after every texture
 // lookup and derivative, which must not follow a discard).
 Fragment fragmentInputs() {
-    GpuMaterial m = materials[draw.materialIndex];
+    GpuMaterial m = currentMaterial();
     vec4 baseTexel = sampleSlot(SL_SLOT_BASE_COLOR, m, vec4(1.0));
     vec4 specularTexel = sampleSlot(SL_SLOT_SPECULAR, m, vec4(1.0));
     vec4 emissiveTexel = sampleSlot(SL_SLOT_EMISSIVE, m, vec4(1.0));
@@ -317,7 +327,7 @@ Fragment fragmentInputs() {
 // The alpha the final view writes: blended materials blend by their opacity (straight alpha,
 // see the blend state); everything else, and every debug view, is opaque.
 float outputAlpha(Fragment f) {
-    return materials[draw.materialIndex].alphaMode == SL_ALPHA_BLEND ? f.material.alpha : 1.0;
+    return currentMaterial().alphaMode == SL_ALPHA_BLEND ? f.material.alpha : 1.0;
 }
 
 // Unit direction towards light `index` (pointing *towards* the light, as the README's l).

@@ -9,13 +9,25 @@ layout(set = 0, binding = SL_BINDING_FRAME, std140) uniform FrameBlock {
     FrameUniforms frame;
 };
 
-layout(set = 0, binding = SL_BINDING_LIGHTS, std430) readonly buffer LightBlock {
-    GpuLight lights[];
+// Uniform, as every invocation reads the same light at a time (a 32 KiB block: the device
+// check asks for that range).
+layout(set = 0, binding = SL_BINDING_LIGHTS, std140) uniform LightBlock {
+    GpuLight lights[SL_MAX_LIGHTS];
 };
 
 layout(set = 0, binding = SL_BINDING_MATERIALS, std430) readonly buffer MaterialBlock {
     GpuMaterial materials[];
 };
+
+#ifndef SL_DEFERRED
+// The draw's material, the same bytes as materials[draw.materialIndex] (the renderer binds this
+// block at that element): what the fragment stage reads of it are uniform loads, which
+// devices serve from their constant caches; CPU devices (lavapipe) load a storage buffer lane
+// by lane in each SIMD group.
+layout(set = 0, binding = SL_BINDING_DRAW_MATERIAL, std140) uniform DrawMaterialBlock {
+    GpuMaterial drawMaterial;
+};
+#endif
 
 // The scene's textures: one array of combined image samplers of a fixed per-device size,
 // indexed through the material (a per-draw, dynamically uniform index). Elements the scene

@@ -26,6 +26,9 @@ using mat4 = glm::mat4;
 #define SL_BINDING_IRRADIANCE 5   // sampler2D: cosine-weighted mean radiance around n
 #define SL_BINDING_PREFILTERED 6  // sampler2D[SL_NDF_COUNT]: prefiltered radiance per NDF
 #define SL_BINDING_ALBEDO_LUT 7   // sampler2DArray: directional-albedo tables
+// The draw's own material, for the fragment stage of the graphics passes: a dynamic uniform
+// buffer over the materials' buffer, bound at offset materialIndex * SL_MATERIAL_STRIDE.
+#define SL_BINDING_DRAW_MATERIAL 8
 
 // ---- Environment precomputation (compute shaders), descriptor set 0 ----------------------
 #define SL_BINDING_PRECOMPUTE_SOURCE 0  // sampler2D: the environment (prefilter, irradiance)
@@ -190,7 +193,12 @@ struct GpuMaterial {
     uint alphaMode;           // SL_ALPHA_*
     uint doubleSided;         // 1: drawn without culling, the normal turned to the viewer
     GpuTextureSlot slots[SL_SLOT_COUNT];
+    // To SL_MATERIAL_STRIDE bytes: each material starts at a multiple of 256, the largest
+    // minUniformBufferOffsetAlignment the Vulkan specification allows, so that one can be
+    // bound as a uniform buffer at its index.
+    vec4 padding[3];
 };
+#define SL_MATERIAL_STRIDE 512
 
 struct DrawConstants {
     uint materialIndex;

@@ -115,9 +115,11 @@ GpuScene uploadScene(const vk::Context& context, const Scene& scene,
                          VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT |
                              VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                          vk::MemoryUse::DeviceLocal, scene.name + " indices");
+    // Uniform too: the graphics passes bind each draw's material as a uniform buffer.
     gpuScene.materials =
         vk::createBuffer(context, materialBytes,
-                         VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                         VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT |
+                             VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                          vk::MemoryUse::DeviceLocal, scene.name + " materials");
     gpuScene.triangleMaterials =
         vk::createBuffer(context, triangleMaterialBytes,
@@ -161,7 +163,8 @@ GpuScene uploadScene(const vk::Context& context, const Scene& scene,
                         &triangleMaterialCopy);
         // The copies must land before any later submission reads the buffers as vertex,
         // index or storage data; a barrier here orders them for all later commands.
-        // The deferred path's compute pass reads all four as storage buffers.
+        // The deferred path's compute pass reads all four as storage buffers; the graphics
+        // passes read the materials as uniform buffers.
         constexpr VkPipelineStageFlags2 kShaders =
             VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
         vk::barrier(
@@ -174,7 +177,8 @@ GpuScene uploadScene(const vk::Context& context, const Scene& scene,
               VK_PIPELINE_STAGE_2_INDEX_INPUT_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
               VK_ACCESS_2_INDEX_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_READ_BIT},
              {gpuScene.materials.get(), VK_PIPELINE_STAGE_2_COPY_BIT,
-              VK_ACCESS_2_TRANSFER_WRITE_BIT, kShaders, VK_ACCESS_2_SHADER_STORAGE_READ_BIT},
+              VK_ACCESS_2_TRANSFER_WRITE_BIT, kShaders,
+              VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_UNIFORM_READ_BIT},
              {gpuScene.triangleMaterials.get(), VK_PIPELINE_STAGE_2_COPY_BIT,
               VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
               VK_ACCESS_2_SHADER_STORAGE_READ_BIT}});

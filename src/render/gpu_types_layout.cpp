@@ -44,7 +44,8 @@ static_assert(offsetof(GpuMaterial, slots) == 80);
 static_assert(sizeof(GpuTextureSlot) == 48);
 static_assert(offsetof(GpuTextureSlot, u) == 16);
 static_assert(offsetof(GpuTextureSlot, v) == 32);
-static_assert(sizeof(GpuMaterial) == 80 + 48 * SL_SLOT_COUNT);
+static_assert(offsetof(GpuMaterial, padding) == 80 + 48 * SL_SLOT_COUNT);
+static_assert(sizeof(GpuMaterial) == SL_MATERIAL_STRIDE && SL_MATERIAL_STRIDE % 256 == 0);
 
 static_assert(offsetof(DrawConstants, firstTriangle) == 4);
 static_assert(sizeof(DrawConstants) == 8);

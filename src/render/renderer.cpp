@@ -228,8 +228,9 @@ void Renderer::createFrameSlots() {
         slot.uniforms = vk::createBuffer(context_, sizeof(gpu::FrameUniforms),
                                          VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
                                          vk::MemoryUse::HostUpload, "frame uniforms" + suffix);
+        static_assert(kMaxLights * sizeof(gpu::GpuLight) <= vk::kRequiredUniformBufferRange);
         slot.lights = vk::createBuffer(context_, kMaxLights * sizeof(gpu::GpuLight),
-                                       VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                                       VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
                                        vk::MemoryUse::HostUpload, "lights" + suffix);
         VkDescriptorSetLayout layout = sceneSetLayout_;
         VkDescriptorSetAllocateInfo allocateInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
@@ -592,9 +593,11 @@ void Renderer::chooseCullModes(const FrameInput& input) {
     }
 }
 
-void Renderer::recordDraws(VkCommandBuffer commands, const ShadingConfig* config, bool blended,
-                           std::size_t begin, std::size_t end) {
+void Renderer::recordDraws(VkCommandBuffer commands, VkDescriptorSet sceneSet,
+                           const ShadingConfig* config, bool blended, std::size_t begin,
+                           std::size_t end) {
     std::uint32_t boundMaterial = ~0u;
+    std::uint32_t boundDrawMaterial = ~0u;
     std::uint32_t boundSlots = ~0u;
     AlphaMode boundAlpha = AlphaMode::Opaque;
     for (std::size_t i = begin; i < end; ++i) {
@@ -610,6 +613,14 @@ void Renderer::recordDraws(VkCommandBuffer commands, const ShadingConfig* config
                                                           state.alphaMode == AlphaMode::Mask));
             boundSlots = state.textureSlots;
             boundAlpha = state.alphaMode;
+        }
+        if (draw.materialIndex != boundDrawMaterial) {
+            // The draw's material as a uniform buffer (SL_BINDING_DRAW_MATERIAL): a new
+            // dynamic offset into the materials' buffer, no descriptor write.
+            const std::uint32_t offset = draw.materialIndex * SL_MATERIAL_STRIDE;
+            vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, scenePipelineLayout_,
+                                    0, 1, &sceneSet, 1, &offset);
+            boundDrawMaterial = draw.materialIndex;
         }
         if (!materialSets_.sets.empty() && draw.materialIndex != boundMaterial) {
             // Devices without dynamic indexing: the material's own textures.
@@ -715,9 +726,10 @@ void Renderer::recordScenePass(VkCommandBuffer commands, const FrameSlot& slot,
     }
     for (std::size_t p = 0; p < partCount; ++p) {
         vkCmdSetScissor(commands, 0, 1, &parts[p].scissor);
-        recordDraws(commands, parts[p].config, false, 0, opaqueDrawCount_);
+        recordDraws(commands, slot.set, parts[p].config, false, 0, opaqueDrawCount_);
         if (hasBlendedDraws()) {
-            recordDraws(commands, parts[p].config, true, opaqueDrawCount_, drawOrder_.size());
+            recordDraws(commands, slot.set, parts[p].config, true, opaqueDrawCount_,
+                        drawOrder_.size());
         }
     }
     const VkRect2D fullScissor{{0, 0}, hdr_.extent};
@@ -758,8 +770,10 @@ void Renderer::beginScenePass(VkCommandBuffer commands, const FrameSlot& slot,
         0.0f, float(hdr_.extent.height), float(hdr_.extent.width), -float(hdr_.extent.height), 0.0f,
         1.0f};
     vkCmdSetViewport(commands, 0, 1, &viewport);
+    // (recordDraws() binds the set again at each draw's material.)
+    const std::uint32_t firstMaterial = 0;
     vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, scenePipelineLayout_, 0, 1,
-                            &slot.set, 0, nullptr);
+                            &slot.set, 1, &firstMaterial);
     const VkDeviceSize offset = 0;
     const VkBuffer vertexBuffer = scene_.vertices.get();
     vkCmdBindVertexBuffers(commands, 0, 1, &vertexBuffer, &offset);

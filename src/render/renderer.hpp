@@ -158,9 +158,11 @@ class Renderer {
     void sortDraws(const glm::vec3& camera);
     void chooseCullModes(const FrameInput& input);
     // Draws drawOrder_[begin, end) with the scene pipelines of `config` (blended or not), or
-    // with the visibility pipelines where `config` is null.
-    void recordDraws(VkCommandBuffer commands, const ShadingConfig* config, bool blended,
-                     std::size_t begin, std::size_t end);
+    // with the visibility pipelines where `config` is null. `sceneSet` is the frame's set 0,
+    // bound again at each draw's material.
+    void recordDraws(VkCommandBuffer commands, VkDescriptorSet sceneSet,
+                     const ShadingConfig* config, bool blended, std::size_t begin,
+                     std::size_t end);
     SceneSetResources sceneResources(const FrameSlot& slot) const;
     void createLayouts();
     void createFrameSlots();

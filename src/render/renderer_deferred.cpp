@@ -250,7 +250,7 @@ void Renderer::recordVisibilityPass(VkCommandBuffer commands, const FrameSlot& s
     // on the shading. Blended draws are not in it: they are drawn forward afterwards. Light
     // markers are, after the opaque draws as on the forward path, unless blended draws come
     // between them there (markersInOverlay).
-    recordDraws(commands, nullptr, false, 0, opaqueDrawCount_);
+    recordDraws(commands, slot.set, nullptr, false, 0, opaqueDrawCount_);
     if (drawsLightMarkers(input) && !markersInOverlay(input)) {
         recordLightMarkers(commands, markerVisibilityPipeline_, input);
     }
@@ -307,8 +307,10 @@ void Renderer::recordDeferredShading(VkCommandBuffer commands, const FrameSlot& 
                   VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT}});
 
     const VkDescriptorSet sets[] = {slot.set, deferredSet_};
+    // (The draw material's offset is unused here: the pass reads each pixel's material.)
+    const std::uint32_t drawMaterialOffset = 0;
     vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_COMPUTE, deferredPipelineLayout_, 0, 2,
-                            sets, 0, nullptr);
+                            sets, 1, &drawMaterialOffset);
     // As the forward path: the environment behind the scene in the final view only.
     const bool skybox = input.skybox && input.environmentLit && environment_.hasMap() &&
                         input.shading.view == View::Final;
@@ -403,7 +405,8 @@ void Renderer::recordForwardOverlay(VkCommandBuffer commands, const FrameSlot& s
         const std::size_t partCount = imageParts(input, parts);
         for (std::size_t p = 0; p < partCount; ++p) {
             vkCmdSetScissor(commands, 0, 1, &parts[p].scissor);
-            recordDraws(commands, parts[p].config, true, opaqueDrawCount_, drawOrder_.size());
+            recordDraws(commands, slot.set, parts[p].config, true, opaqueDrawCount_,
+                        drawOrder_.size());
         }
     }
     const VkRect2D everything{{0, 0}, hdr_.extent};

@@ -19,11 +19,17 @@ std::vector<SceneBinding> sceneBindings(const TextureCapacity& capacity) {
     return {
         {SL_BINDING_FRAME, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, both, false,
          "the vertex stage needs the view-projection matrix, the fragment stage the camera"},
-        {SL_BINDING_LIGHTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, both, false,
-         "SL_MAX_LIGHTS lights exceed the 16 KiB uniform range every device guarantees; the "
-         "light markers' vertex stage reads them too"},
+        {SL_BINDING_LIGHTS, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, both, false,
+         "every pixel reads every light: uniform loads (SL_MAX_LIGHTS lights need the 32 KiB "
+         "uniform range the device check asks for); the light markers' vertex stage reads "
+         "them too"},
         {SL_BINDING_MATERIALS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, shading, true,
-         "all materials in one buffer, indexed by the per-draw push constant"},
+         "all materials in one buffer, indexed per pixel by the deferred pass"},
+        {SL_BINDING_DRAW_MATERIAL, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 1,
+         VK_SHADER_STAGE_FRAGMENT_BIT, true,
+         "the draw's material in the same buffer, at a dynamic offset set where the material "
+         "changes between draws: uniform loads, which CPU devices vectorise and storage loads "
+         "they run lane by lane"},
         {SL_BINDING_TEXTURES, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, capacity.textures, shading,
          true, "every (image, sampler) pair of the scene, indexed through the material"},
         // Image-based lighting (EnvironmentResources): images that never change, only their
@@ -83,6 +89,10 @@ void writeSceneSet(VkDevice device, VkDescriptorSet set, const std::vector<Scene
             case SL_BINDING_MATERIALS:
                 write.pBufferInfo = &bufferInfos.emplace_back(
                     VkDescriptorBufferInfo{resources.materials, 0, VK_WHOLE_SIZE});
+                break;
+            case SL_BINDING_DRAW_MATERIAL:
+                write.pBufferInfo = &bufferInfos.emplace_back(
+                    VkDescriptorBufferInfo{resources.materials, 0, SL_MATERIAL_STRIDE});
                 break;
             case SL_BINDING_TEXTURES: {
                 auto& infos = imageInfos.emplace_back(b.count);

@@ -140,6 +140,11 @@ std::vector<std::string> missingCapabilities(VkPhysicalDevice device, VkSurfaceK
     if (!features13.maintenance4) {
         missing.push_back("maintenance4");
     }
+    if (properties.limits.maxUniformBufferRange < kRequiredUniformBufferRange) {
+        missing.push_back("uniform buffers of " + std::to_string(kRequiredUniformBufferRange) +
+                          " bytes (has " +
+                          std::to_string(properties.limits.maxUniformBufferRange) + ")");
+    }
     if (findQueueFamily(device, surface) == UINT32_MAX) {
         missing.push_back(surface ? "a graphics queue that can present to the window"
                                   : "a graphics queue");

@@ -15,6 +15,11 @@
 
 namespace shadelab::vk {
 
+// The uniform range a device must bind: the renderer's light block (all SL_MAX_LIGHTS
+// lights, read as uniforms by every pixel) is this large. Above the 16 KiB the Vulkan
+// specification guarantees; GPUs and lavapipe have 64 KiB or more.
+inline constexpr std::uint32_t kRequiredUniformBufferRange = 32768;
+
 // Every wait on the GPU is bounded, so a lost or wedged device ends in an error, not a hang.
 inline constexpr std::uint64_t kGpuWaitTimeoutNs = 60ull * 1000 * 1000 * 1000;
 

@@ -40,9 +40,9 @@ class SpirvLayout {
     }
 
     // The struct a (set, binding) block variable holds as its first member: FrameUniforms in
-    // `uniform FrameBlock { FrameUniforms frame; }`, or the element struct of a runtime array.
+    // `uniform FrameBlock { FrameUniforms frame; }`, or the element struct of an array.
     std::optional<std::uint32_t> blockMemberStruct(std::uint32_t set, std::uint32_t binding,
-                                                   bool runtimeArray) const {
+                                                   bool array) const {
         for (const auto& [variable, pointee] : variables_) {
             if (sets_.count(variable) && sets_.at(variable) == set && bindings_.count(variable) &&
                 bindings_.at(variable) == binding) {
@@ -51,9 +51,9 @@ class SpirvLayout {
                     return std::nullopt;
                 }
                 std::uint32_t member = block->second.front();
-                if (runtimeArray) {
-                    const auto element = runtimeArrays_.find(member);
-                    if (element == runtimeArrays_.end()) {
+                if (array) {
+                    const auto element = arrays_.find(member);
+                    if (element == arrays_.end()) {
                         return std::nullopt;
                     }
                     stride_ = strides_.count(member) ? strides_.at(member) : 0;
@@ -79,15 +79,17 @@ class SpirvLayout {
 
   private:
     void read(std::uint32_t opcode, std::span<const std::uint32_t> operands) {
-        constexpr std::uint32_t kOpTypeStruct = 30, kOpTypeRuntimeArray = 29, kOpTypePointer = 32,
+        constexpr std::uint32_t kOpTypeStruct = 30, kOpTypeArray = 28, kOpTypeRuntimeArray = 29,
+                                kOpTypePointer = 32,
                                 kOpVariable = 59, kOpDecorate = 71, kOpMemberDecorate = 72;
         constexpr std::uint32_t kArrayStride = 6, kBinding = 33, kDescriptorSet = 34, kOffset = 35;
         switch (opcode) {
             case kOpTypeStruct:
                 structMembers_[operands[0]] = {operands.begin() + 1, operands.end()};
                 break;
+            case kOpTypeArray:  // (its length, an id, is not needed)
             case kOpTypeRuntimeArray:
-                runtimeArrays_[operands[0]] = operands[1];
+                arrays_[operands[0]] = operands[1];
                 break;
             case kOpTypePointer:
                 pointers_[operands[0]] = operands[2];
@@ -117,7 +119,7 @@ class SpirvLayout {
     }
 
     std::map<std::uint32_t, std::vector<std::uint32_t>> structMembers_;
-    std::map<std::uint32_t, std::uint32_t> runtimeArrays_;
+    std::map<std::uint32_t, std::uint32_t> arrays_;  // array type -> element type
     std::map<std::uint32_t, std::uint32_t> pointers_;   // pointer type -> pointee
     std::map<std::uint32_t, std::uint32_t> variables_;  // variable -> pointee type
     std::map<std::uint32_t, std::uint32_t> bindings_, sets_, strides_;
@@ -150,26 +152,43 @@ TEST(GpuLayout, GlslFrameUniformsMatchTheCppStruct) {
     }
 }
 
-TEST(GpuLayout, GlslStorageStructsMatchTheCppStructs) {
+std::vector<std::uint32_t> cppGpuMaterial() {
+    return {offsetof(GpuMaterial, diffuse),           offsetof(GpuMaterial, specular),
+            offsetof(GpuMaterial, emissive),          offsetof(GpuMaterial, shininess),
+            offsetof(GpuMaterial, metalness),         offsetof(GpuMaterial, roughnessFactor),
+            offsetof(GpuMaterial, normalScale),       offsetof(GpuMaterial, occlusionStrength),
+            offsetof(GpuMaterial, alphaCutoff),       offsetof(GpuMaterial, alphaMode),
+            offsetof(GpuMaterial, doubleSided),       offsetof(GpuMaterial, slots),
+            offsetof(GpuMaterial, padding)};
+}
+
+TEST(GpuLayout, GlslLightAndMaterialStructsMatchTheCppStructs) {
     const SpirvLayout layout(shaders::embeddedSpirv(shaders::shaderId("PBR.frag")));
     const auto light = layout.blockMemberStruct(0, SL_BINDING_LIGHTS, true);
     ASSERT_TRUE(light) << "no GpuLight[] at binding " << SL_BINDING_LIGHTS;
     EXPECT_EQ(layout.lastStride(), sizeof(GpuLight));
     EXPECT_EQ(layout.offsets(*light), (std::vector<std::uint32_t>{offsetof(GpuLight, position),
                                                                   offsetof(GpuLight, color)}));
-    const auto material = layout.blockMemberStruct(0, SL_BINDING_MATERIALS, true);
+    // The deferred pass indexes every material per pixel.
+    const SpirvLayout deferred(
+        shaders::embeddedSpirv(shaders::shaderId("PBR.frag", shaders::kDeferred)));
+    const auto material = deferred.blockMemberStruct(0, SL_BINDING_MATERIALS, true);
     ASSERT_TRUE(material) << "no GpuMaterial[] at binding " << SL_BINDING_MATERIALS;
-    EXPECT_EQ(layout.lastStride(), sizeof(GpuMaterial));
-    EXPECT_EQ(layout.offsets(*material),
-              (std::vector<std::uint32_t>{
-                  offsetof(GpuMaterial, diffuse), offsetof(GpuMaterial, specular),
-                  offsetof(GpuMaterial, emissive), offsetof(GpuMaterial, shininess),
-                  offsetof(GpuMaterial, metalness), offsetof(GpuMaterial, roughnessFactor),
-                  offsetof(GpuMaterial, normalScale), offsetof(GpuMaterial, occlusionStrength),
-                  offsetof(GpuMaterial, alphaCutoff), offsetof(GpuMaterial, alphaMode),
-                  offsetof(GpuMaterial, doubleSided), offsetof(GpuMaterial, slots)}));
+    EXPECT_EQ(deferred.lastStride(), sizeof(GpuMaterial));
+    EXPECT_EQ(deferred.offsets(*material), cppGpuMaterial());
     EXPECT_EQ(sizeof(GpuTextureSlot), 48u);
-    EXPECT_EQ(sizeof(GpuMaterial), 80u + 48u * SL_SLOT_COUNT);
+    EXPECT_EQ(sizeof(GpuMaterial), std::size_t(SL_MATERIAL_STRIDE));
+}
+
+TEST(GpuLayout, TheDrawMaterialUniformBlockIsTheStorageStructAtEachElement) {
+    // The forward pass reads the draw's material as a uniform block bound at
+    // materialIndex * SL_MATERIAL_STRIDE in the same buffer: std140 must give the struct
+    // std430's offsets, and the stride must be one every device may bind at.
+    const SpirvLayout layout(shaders::embeddedSpirv(shaders::shaderId("PBR.frag")));
+    const auto material = layout.blockMemberStruct(0, SL_BINDING_DRAW_MATERIAL, false);
+    ASSERT_TRUE(material) << "no GpuMaterial block at binding " << SL_BINDING_DRAW_MATERIAL;
+    EXPECT_EQ(layout.offsets(*material), cppGpuMaterial());
+    EXPECT_EQ(SL_MATERIAL_STRIDE % 256, 0);
 }
 
 }  // namespace
