@@ -579,5 +579,61 @@ TEST_F(TexturedShading, SingleSidedBackFacesAreCulledDoubleSidedOnesFaceTheViewe
     }
 }
 
+// The same textured plane as 2 triangles and as a grid of 2048 triangles about two pixels
+// wide, so that nearly every 2x2 pixel quad straddles triangle edges. Mip mapping follows the
+// screen-space derivatives of the texture coordinate, computed across each quad; they include
+// the quad's pixels outside the triangle (helper invocations), which must see the material
+// as the covered ones do. The coordinate is affine over the plane, so both images sample the
+// same levels: a texture of noise at a level of detail of about 1.5 tells levels apart.
+TEST_F(TexturedShading, TinyTrianglesSampleTheMipLevelsLargeOnesDo) {
+    std::vector<glm::u8vec4> noise;
+    std::uint32_t state = 12345u;
+    for (int i = 0; i < 64 * 64; ++i) {
+        state = state * 1664525u + 1013904223u;
+        const auto value = std::uint8_t(state >> 24);
+        noise.push_back({value, std::uint8_t(255 - value), std::uint8_t(value / 2 + 64), 255});
+    }
+    const auto scene = [&](int cells) {
+        Scene result;
+        result.name = std::to_string(cells) + "x" + std::to_string(cells) + " textured quads";
+        Material material;
+        material.baseColor.texture =
+            addTexture(result, makeImage(64, 64, noise, "noise"), false, SamplerSettings{});
+        result.materials = {material};
+        constexpr float kUvRepeat = 2.5f;
+        for (int row = 0; row < cells; ++row) {
+            for (int column = 0; column < cells; ++column) {
+                Quad quad;
+                const float step = 2.0f / float(cells);
+                quad.min = {-1.0f + step * float(column), 1.0f - step * float(row + 1)};
+                quad.max = {quad.min.x + step, quad.min.y + step};
+                quad.uvTopLeft = kUvRepeat * glm::vec2(column, row) / float(cells);
+                quad.uvBottomRight = kUvRepeat * glm::vec2(column + 1, row + 1) / float(cells);
+                addQuad(result, quad);
+            }
+        }
+        return result;
+    };
+    build(scene(1));
+    const FrameImages large = render(ShadingModel::BlinnPhong, View::BaseColor);
+    build(scene(32));
+    const FrameImages tiny = render(ShadingModel::BlinnPhong, View::BaseColor);
+    int pixels = 0;
+    double worst = 0.0;
+    for (std::uint32_t y = 0; y < kHeight; ++y) {
+        for (std::uint32_t x = 0; x < kWidth; ++x) {
+            if (covered(large, x, y) && covered(tiny, x, y)) {
+                ++pixels;
+                worst = std::max(worst, glm::length(rgb(large, x, y) - rgb(tiny, x, y)));
+            }
+        }
+    }
+    std::printf("tiny against large triangles: worst base-colour difference %.3g\n", worst);
+    EXPECT_GT(pixels, 3000);
+    // Rounding of the interpolated coordinate may move a level of detail by a hair; a wrong
+    // derivative moves it by whole levels, which changes noise by tenths.
+    EXPECT_LT(worst, 1e-2);
+}
+
 }  // namespace
 }  // namespace shadelab::testing
