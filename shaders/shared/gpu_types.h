@@ -18,8 +18,8 @@ using mat4 = glm::mat4;
 
 // ---- Scene pass, descriptor set 0 -------------------------------------------------------
 #define SL_BINDING_FRAME 0      // uniform FrameUniforms (per frame in flight)
-#define SL_BINDING_LIGHTS 1     // storage GpuLight[] (per frame in flight)
-#define SL_BINDING_MATERIALS 2  // storage GpuMaterial[] (static)
+#define SL_BINDING_LIGHTS 1     // uniform GpuLight[SL_MAX_LIGHTS] (per frame in flight)
+#define SL_BINDING_MATERIALS 2  // storage GpuMaterial[] (static; the deferred pass)
 #define SL_BINDING_TEXTURES 3   // combined image sampler[texture capacity]: the scene's textures
 // Image-based lighting (written when the environment changes, never per frame):
 #define SL_BINDING_ENVIRONMENT 4  // sampler2D: equirectangular radiance, full mip chain

@@ -20,7 +20,7 @@ class Context;
 struct GpuScene {
     vk::Buffer vertices;
     vk::Buffer indices;
-    vk::Buffer materials;  // GpuMaterial[], all materials in one storage buffer
+    vk::Buffer materials;  // GpuMaterial[], all materials in one storage and uniform buffer
     // Each triangle's material index (uint[]): the deferred path finds a pixel's material
     // through the triangle its visibility pass stored.
     vk::Buffer triangleMaterials;
