@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <string>
 
 #include "shared/gpu_types.h"
 #include "util/errors.hpp"
@@ -76,6 +77,16 @@ GpuScene uploadScene(const vk::Context& context, const Scene& scene,
                      const TextureCapacity& capacity) {
     if (scene.triangleCount() == 0 || scene.materials.empty()) {
         throw UserError(scene.name + ": nothing to render");
+    }
+    // All materials are bound as one storage buffer, and each at its 32-bit dynamic offset.
+    const std::uint64_t materialLimit =
+        std::min<std::uint64_t>(context.info().limits.maxStorageBufferRange,
+                                std::numeric_limits<std::uint32_t>::max()) /
+        sizeof(gpu::GpuMaterial);
+    if (scene.materials.size() > materialLimit) {
+        throw UserError(scene.name + ": " + std::to_string(scene.materials.size()) +
+                        " materials, more than the " + std::to_string(materialLimit) +
+                        " the device can bind");
     }
     GpuScene gpuScene;
     gpuScene.textures = uploadTextures(context, scene, capacity);

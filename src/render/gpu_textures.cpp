@@ -31,8 +31,8 @@ constexpr std::uint32_t kMaxTextureCapacity = 1024;
 // prefiltered map per NDF, directional-albedo tables: src/render/scene_descriptors.cpp).
 constexpr std::uint32_t kEnvironmentSamplers = 3 + SL_NDF_COUNT;
 // Scene-pass resources besides the textures that count against maxPerStageResources: the
-// frame, light and material buffers, the environment's samplers and the colour attachment,
-// with room to spare.
+// frame and light buffers, the materials' buffer and the draw's material, the environment's
+// samplers and the colour attachment, with room to spare.
 constexpr std::uint32_t kOtherStageResources = 8 + kEnvironmentSamplers;
 
 // `limit` less the environment's samplers, at least 1.

@@ -27,7 +27,7 @@ static_assert(sizeof(PrecomputeConstants) == 32);
 
 static_assert(offsetof(GpuLight, position) == 0);
 static_assert(offsetof(GpuLight, color) == 16);
-static_assert(sizeof(GpuLight) == 32);  // std430 array stride of the struct
+static_assert(sizeof(GpuLight) == 32);  // the array stride of the struct (std140 and std430)
 
 static_assert(offsetof(GpuMaterial, diffuse) == 0);
 static_assert(offsetof(GpuMaterial, specular) == 16);

@@ -199,7 +199,9 @@ void Renderer::createLayouts() {
         sceneSets.push_back(materialSetLayout_);
     }
 
-    // The material index changes per draw: a push constant, so no descriptor changes.
+    // Per draw: the material index and first triangle (the visibility pass's IDs) as push
+    // constants; the draw's material itself is set 0's dynamic uniform buffer, at an offset
+    // recordDraws() sets where the material changes.
     const VkPushConstantRange drawConstants{VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                                             sizeof(gpu::DrawConstants)};
     scenePipelineLayout_ =

@@ -161,8 +161,7 @@ class Renderer {
     // with the visibility pipelines where `config` is null. `sceneSet` is the frame's set 0,
     // bound again at each draw's material.
     void recordDraws(VkCommandBuffer commands, VkDescriptorSet sceneSet,
-                     const ShadingConfig* config, bool blended, std::size_t begin,
-                     std::size_t end);
+                     const ShadingConfig* config, bool blended, std::size_t begin, std::size_t end);
     SceneSetResources sceneResources(const FrameSlot& slot) const;
     void createLayouts();
     void createFrameSlots();

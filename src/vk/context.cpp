@@ -142,8 +142,8 @@ std::vector<std::string> missingCapabilities(VkPhysicalDevice device, VkSurfaceK
     }
     if (properties.limits.maxUniformBufferRange < kRequiredUniformBufferRange) {
         missing.push_back("uniform buffers of " + std::to_string(kRequiredUniformBufferRange) +
-                          " bytes (has " +
-                          std::to_string(properties.limits.maxUniformBufferRange) + ")");
+                          " bytes (has " + std::to_string(properties.limits.maxUniformBufferRange) +
+                          ")");
     }
     if (findQueueFamily(device, surface) == UINT32_MAX) {
         missing.push_back(surface ? "a graphics queue that can present to the window"

@@ -77,11 +77,26 @@ class SpirvLayout {
     }
     std::uint32_t lastStride() const { return stride_; }
 
+    // Member `member` of a struct type: its type, and for an array type its element type and
+    // stride.
+    std::uint32_t memberType(std::uint32_t structType, std::size_t member) const {
+        const auto found = structMembers_.find(structType);
+        return found != structMembers_.end() && member < found->second.size()
+                   ? found->second[member]
+                   : 0;
+    }
+    std::uint32_t arrayElement(std::uint32_t arrayType) const {
+        return arrays_.count(arrayType) ? arrays_.at(arrayType) : 0;
+    }
+    std::uint32_t arrayStride(std::uint32_t arrayType) const {
+        return strides_.count(arrayType) ? strides_.at(arrayType) : 0;
+    }
+
   private:
     void read(std::uint32_t opcode, std::span<const std::uint32_t> operands) {
         constexpr std::uint32_t kOpTypeStruct = 30, kOpTypeArray = 28, kOpTypeRuntimeArray = 29,
-                                kOpTypePointer = 32,
-                                kOpVariable = 59, kOpDecorate = 71, kOpMemberDecorate = 72;
+                                kOpTypePointer = 32, kOpVariable = 59, kOpDecorate = 71,
+                                kOpMemberDecorate = 72;
         constexpr std::uint32_t kArrayStride = 6, kBinding = 33, kDescriptorSet = 34, kOffset = 35;
         switch (opcode) {
             case kOpTypeStruct:
@@ -119,7 +134,7 @@ class SpirvLayout {
     }
 
     std::map<std::uint32_t, std::vector<std::uint32_t>> structMembers_;
-    std::map<std::uint32_t, std::uint32_t> arrays_;  // array type -> element type
+    std::map<std::uint32_t, std::uint32_t> arrays_;     // array type -> element type
     std::map<std::uint32_t, std::uint32_t> pointers_;   // pointer type -> pointee
     std::map<std::uint32_t, std::uint32_t> variables_;  // variable -> pointee type
     std::map<std::uint32_t, std::uint32_t> bindings_, sets_, strides_;
@@ -153,13 +168,26 @@ TEST(GpuLayout, GlslFrameUniformsMatchTheCppStruct) {
 }
 
 std::vector<std::uint32_t> cppGpuMaterial() {
-    return {offsetof(GpuMaterial, diffuse),           offsetof(GpuMaterial, specular),
-            offsetof(GpuMaterial, emissive),          offsetof(GpuMaterial, shininess),
-            offsetof(GpuMaterial, metalness),         offsetof(GpuMaterial, roughnessFactor),
-            offsetof(GpuMaterial, normalScale),       offsetof(GpuMaterial, occlusionStrength),
-            offsetof(GpuMaterial, alphaCutoff),       offsetof(GpuMaterial, alphaMode),
-            offsetof(GpuMaterial, doubleSided),       offsetof(GpuMaterial, slots),
+    return {offsetof(GpuMaterial, diffuse),     offsetof(GpuMaterial, specular),
+            offsetof(GpuMaterial, emissive),    offsetof(GpuMaterial, shininess),
+            offsetof(GpuMaterial, metalness),   offsetof(GpuMaterial, roughnessFactor),
+            offsetof(GpuMaterial, normalScale), offsetof(GpuMaterial, occlusionStrength),
+            offsetof(GpuMaterial, alphaCutoff), offsetof(GpuMaterial, alphaMode),
+            offsetof(GpuMaterial, doubleSided), offsetof(GpuMaterial, slots),
             offsetof(GpuMaterial, padding)};
+}
+
+// The GpuMaterial struct type `material` of `layout`, all the way down: its members' offsets,
+// the texture slots' array stride and members, and the padding's stride.
+void expectCppGpuMaterial(const SpirvLayout& layout, std::uint32_t material) {
+    EXPECT_EQ(layout.offsets(material), cppGpuMaterial());
+    const std::uint32_t slots = layout.memberType(material, 11);
+    EXPECT_EQ(layout.arrayStride(slots), sizeof(GpuTextureSlot));
+    EXPECT_EQ(
+        layout.offsets(layout.arrayElement(slots)),
+        (std::vector<std::uint32_t>{offsetof(GpuTextureSlot, info), offsetof(GpuTextureSlot, u),
+                                    offsetof(GpuTextureSlot, v)}));
+    EXPECT_EQ(layout.arrayStride(layout.memberType(material, 12)), sizeof(vec4));
 }
 
 TEST(GpuLayout, GlslLightAndMaterialStructsMatchTheCppStructs) {
@@ -175,7 +203,7 @@ TEST(GpuLayout, GlslLightAndMaterialStructsMatchTheCppStructs) {
     const auto material = deferred.blockMemberStruct(0, SL_BINDING_MATERIALS, true);
     ASSERT_TRUE(material) << "no GpuMaterial[] at binding " << SL_BINDING_MATERIALS;
     EXPECT_EQ(deferred.lastStride(), sizeof(GpuMaterial));
-    EXPECT_EQ(deferred.offsets(*material), cppGpuMaterial());
+    expectCppGpuMaterial(deferred, *material);
     EXPECT_EQ(sizeof(GpuTextureSlot), 48u);
     EXPECT_EQ(sizeof(GpuMaterial), std::size_t(SL_MATERIAL_STRIDE));
 }
@@ -187,7 +215,7 @@ TEST(GpuLayout, TheDrawMaterialUniformBlockIsTheStorageStructAtEachElement) {
     const SpirvLayout layout(shaders::embeddedSpirv(shaders::shaderId("PBR.frag")));
     const auto material = layout.blockMemberStruct(0, SL_BINDING_DRAW_MATERIAL, false);
     ASSERT_TRUE(material) << "no GpuMaterial block at binding " << SL_BINDING_DRAW_MATERIAL;
-    EXPECT_EQ(layout.offsets(*material), cppGpuMaterial());
+    expectCppGpuMaterial(layout, *material);
     EXPECT_EQ(SL_MATERIAL_STRIDE % 256, 0);
 }
 
