@@ -599,7 +599,6 @@ void Renderer::recordDraws(VkCommandBuffer commands, VkDescriptorSet sceneSet,
                            const ShadingConfig* config, bool blended, std::size_t begin,
                            std::size_t end) {
     std::uint32_t boundMaterial = ~0u;
-    std::uint32_t boundDrawMaterial = ~0u;
     std::uint32_t boundSlots = ~0u;
     AlphaMode boundAlpha = AlphaMode::Opaque;
     for (std::size_t i = begin; i < end; ++i) {
@@ -616,19 +615,18 @@ void Renderer::recordDraws(VkCommandBuffer commands, VkDescriptorSet sceneSet,
             boundSlots = state.textureSlots;
             boundAlpha = state.alphaMode;
         }
-        if (draw.materialIndex != boundDrawMaterial) {
+        if (draw.materialIndex != boundMaterial) {
             // The draw's material as a uniform buffer (SL_BINDING_DRAW_MATERIAL): a new
             // dynamic offset into the materials' buffer, no descriptor write.
             const std::uint32_t offset = draw.materialIndex * SL_MATERIAL_STRIDE;
             vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, scenePipelineLayout_,
                                     0, 1, &sceneSet, 1, &offset);
-            boundDrawMaterial = draw.materialIndex;
-        }
-        if (!materialSets_.sets.empty() && draw.materialIndex != boundMaterial) {
-            // Devices without dynamic indexing: the material's own textures.
-            vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, scenePipelineLayout_,
-                                    SL_SET_MATERIAL, 1, &materialSets_.sets[draw.materialIndex], 0,
-                                    nullptr);
+            if (!materialSets_.sets.empty()) {
+                // Devices without dynamic indexing: the material's own textures.
+                vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS,
+                                        scenePipelineLayout_, SL_SET_MATERIAL, 1,
+                                        &materialSets_.sets[draw.materialIndex], 0, nullptr);
+            }
             boundMaterial = draw.materialIndex;
         }
         // Single-sided materials and closed meshes seen from outside (cullModeFor).
