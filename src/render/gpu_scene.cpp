@@ -73,21 +73,25 @@ gpu::GpuMaterial toGpu(const Material& material, const std::vector<std::uint32_t
     return out;
 }
 
+void checkMaterialCount(const std::string& sceneName, std::size_t materialCount,
+                        std::uint64_t maxStorageBufferRange) {
+    const std::uint64_t materialLimit =
+        std::min<std::uint64_t>(maxStorageBufferRange, std::numeric_limits<std::uint32_t>::max()) /
+        sizeof(gpu::GpuMaterial);
+    if (materialCount > materialLimit) {
+        throw UserError(sceneName + ": " + std::to_string(materialCount) +
+                        " materials, more than the " + std::to_string(materialLimit) +
+                        " the device can bind");
+    }
+}
+
 GpuScene uploadScene(const vk::Context& context, const Scene& scene,
                      const TextureCapacity& capacity) {
     if (scene.triangleCount() == 0 || scene.materials.empty()) {
         throw UserError(scene.name + ": nothing to render");
     }
-    // All materials are bound as one storage buffer, and each at its 32-bit dynamic offset.
-    const std::uint64_t materialLimit =
-        std::min<std::uint64_t>(context.info().limits.maxStorageBufferRange,
-                                std::numeric_limits<std::uint32_t>::max()) /
-        sizeof(gpu::GpuMaterial);
-    if (scene.materials.size() > materialLimit) {
-        throw UserError(scene.name + ": " + std::to_string(scene.materials.size()) +
-                        " materials, more than the " + std::to_string(materialLimit) +
-                        " the device can bind");
-    }
+    checkMaterialCount(scene.name, scene.materials.size(),
+                       context.info().limits.maxStorageBufferRange);
     GpuScene gpuScene;
     gpuScene.textures = uploadTextures(context, scene, capacity);
     std::vector<gpu::GpuMaterial> materials;

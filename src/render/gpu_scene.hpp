@@ -1,7 +1,9 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "shared/gpu_types.h"
@@ -44,6 +46,12 @@ struct GpuScene {
 // The GPU form of a material: factors, and each texture slot's array element (`textures`:
 // GpuTextures::textures), channel and UV transform.
 gpu::GpuMaterial toGpu(const Material& material, const std::vector<std::uint32_t>& textures);
+
+// Throws UserError, naming the scene, if `materialCount` materials do not fit where the
+// renderer binds them: all in one storage buffer of at most `maxStorageBufferRange` bytes, and
+// each as a uniform block at a 32-bit dynamic offset into it.
+void checkMaterialCount(const std::string& sceneName, std::size_t materialCount,
+                        std::uint64_t maxStorageBufferRange);
 
 // Copies the scene's geometry and materials through one staging buffer into device-local
 // buffers, its textures through another (see uploadTextures), and waits for it.
