@@ -61,18 +61,29 @@ class Msaa : public GpuTest {
     }
 };
 
-TEST_F(Msaa, InteriorPixelsEqualTheSingleSampleRenderAndEdgesBlendBothSides) {
-    const glm::vec3 square(0.9f, 0.5f, 0.2f);
+// Renders the flat square at 1x and 4x into HDR targets of `precision` and checks the
+// resolve: interior pixels keep their 1x value exactly, edge pixels are the coverage-weighted
+// mix of the two sides' values (up to `tolerance`, absolute, per channel).
+void expectInteriorKeptAndEdgesBlended(const vk::Context& context, HdrPrecision precision,
+                                       float tolerance) {
+    const glm::vec3 squareColor(0.9f, 0.5f, 0.2f);
     const glm::vec3 background(0.05f, 0.1f, 0.6f);
-    const Scene scene = makeFlatSquare(square);
-    HeadlessRenderer single(context(), scene, {kWidth, kHeight});
-    HeadlessRenderer multi(context(), scene, {kWidth, kHeight}, HdrPrecision::Float32,
-                           embeddedShaderCode(), 4);
+    const Scene scene = makeFlatSquare(squareColor);
+    HeadlessRenderer single(context, scene, {kWidth, kHeight}, precision, embeddedShaderCode(), 1);
+    HeadlessRenderer multi(context, scene, {kWidth, kHeight}, precision, embeddedShaderCode(), 4);
     const FlyCamera camera = makeCamera({0.0f, 0.0f, 4.0f}, {0.0f, 0.0f, 0.0f});
     FrameInput input = makeInput(camera, kAspect, {}, {ShadingModel::BlinnPhong, View::Final, {}});
     input.background = background;
     const FrameImages one = single.render(input);
     const FrameImages four = multi.render(input);
+    // The two sides as the target stores them (rounded to half precision with rgba16f): the
+    // 1x render's centre pixel is inside the square, its corner pixel outside.
+    const glm::vec3 square = glm::vec3(linearAt(one, kWidth / 2, kHeight / 2));
+    const glm::vec3 clear = glm::vec3(linearAt(one, 0, 0));
+    ASSERT_TRUE(covered(one, kWidth / 2, kHeight / 2));
+    ASSERT_FALSE(covered(one, 0, 0));
+    ASSERT_NEAR(square.r, squareColor.r, 1e-3f);
+    ASSERT_NEAR(clear.b, background.b, 1e-3f);
 
     // A pixel is interior when it and its 8 neighbours are on the same side at 1x.
     const auto interior = [&](std::uint32_t x, std::uint32_t y) {
@@ -107,11 +118,11 @@ TEST_F(Msaa, InteriorPixelsEqualTheSingleSampleRenderAndEdgesBlendBothSides) {
             const float coverage = b.a;
             blendedPixels += coverage > 0.0f && coverage < 1.0f;
             for (int c = 0; c < 3; ++c) {
-                const float low = std::min(square[c], background[c]);
-                const float high = std::max(square[c], background[c]);
-                ASSERT_GE(b[c], low - 1e-6f) << "pixel " << x << "," << y;
-                ASSERT_LE(b[c], high + 1e-6f) << "pixel " << x << "," << y;
-                ASSERT_NEAR(b[c], background[c] + coverage * (square[c] - background[c]), 1e-5f)
+                const float low = std::min(square[c], clear[c]);
+                const float high = std::max(square[c], clear[c]);
+                ASSERT_GE(b[c], low - tolerance) << "pixel " << x << "," << y;
+                ASSERT_LE(b[c], high + tolerance) << "pixel " << x << "," << y;
+                ASSERT_NEAR(b[c], clear[c] + coverage * (square[c] - clear[c]), tolerance)
                     << "pixel " << x << "," << y;
             }
         }
@@ -120,6 +131,21 @@ TEST_F(Msaa, InteriorPixelsEqualTheSingleSampleRenderAndEdgesBlendBothSides) {
     EXPECT_EQ(singleBlended, 0);
     // The square's outline crosses some 150 pixel columns and rows: most of its pixels blend.
     EXPECT_GT(blendedPixels, 100);
+}
+
+TEST_F(Msaa, InteriorPixelsEqualTheSingleSampleRenderAndEdgesBlendBothSides) {
+    expectInteriorKeptAndEdgesBlended(context(), HdrPrecision::Float32, 1e-5f);
+}
+
+TEST_F(Msaa, TheHalfPrecisionTargetResolvesAsTheFullOneDoes) {
+    const auto counts =
+        supportedSampleCounts(context(), HdrPrecision::Float16, Renderer::kDepthFormat);
+    if (std::find(counts.begin(), counts.end(), 4u) == counts.end()) {
+        GTEST_SKIP() << "the device has no 4x MSAA for the rgba16f target";
+    }
+    // The resolve averages four half-precision samples; its result is rounded to half
+    // precision too: within one unit in the last place (2^-11 relative, below 1 here).
+    expectInteriorKeptAndEdgesBlended(context(), HdrPrecision::Float16, 1e-3f);
 }
 
 // Debug views, the split view and light markers render with MSAA (validation clean), and
