@@ -10,6 +10,10 @@
 //   into the same inputs before calling shadeFragment(), then stores its outColor;
 // - with SL_DEFERRED_UNTEXTURED, that compute shader without texture lookups, for devices that
 //   cannot index the texture array per pixel (untextured scenes only);
+// - with SL_DEFERRED_FRAGMENT, the deferred path's fragment-stage shading (untextured scenes,
+//   CPU devices; README "Render paths"): the fragment shader of a fullscreen draw whose depth
+//   test skips the pixels without geometry, reading the inputs the G-buffer pass
+//   (visibility.frag) stored instead of interpolating a triangle; it writes outColor;
 // - with SL_DEFERRED_MSAA (and SL_DEFERRED_MSAA_UNTEXTURED), the compute shader for a
 //   multisampled visibility image: it shades each triangle among a pixel's samples once and
 //   averages them, as the forward path's resolve does.
@@ -17,6 +21,10 @@
 #ifndef FRAGMENT_COMMON_GLSL
 #define FRAGMENT_COMMON_GLSL
 
+#ifdef SL_DEFERRED_FRAGMENT
+#define SL_DEFERRED
+#define SL_NO_TEXTURES
+#endif
 #ifdef SL_DEFERRED_MSAA_UNTEXTURED
 #define SL_DEFERRED_MSAA
 #define SL_NO_TEXTURES
@@ -38,7 +46,9 @@
 
 #ifdef SL_DEFERRED
 #include "light_marker.glsl"
+#ifndef SL_DEFERRED_FRAGMENT
 layout(local_size_x = SL_DEFERRED_GROUP_SIZE, local_size_y = SL_DEFERRED_GROUP_SIZE) in;
+#endif
 // What the visibility pass wrote, and the scene's geometry to interpolate.
 #ifdef SL_DEFERRED_MSAA
 layout(set = SL_SET_DEFERRED, binding = SL_BINDING_VISIBILITY) uniform sampler2DMS visibility;
@@ -46,8 +56,24 @@ layout(constant_id = SL_SPEC_VISIBILITY_SAMPLES) const uint kVisibilitySamples =
 #else
 layout(set = SL_SET_DEFERRED, binding = SL_BINDING_VISIBILITY) uniform sampler2D visibility;
 #endif
+#ifdef SL_DEFERRED_FRAGMENT
+layout(location = 0) out vec4 shadedColor;
+// The G-buffer pass's values at this pixel (SL_BINDING_GBUFFER_*), and every material as a
+// uniform array: indexed per pixel, CPU devices gather these as vectors, where they load a
+// storage buffer lane by lane.
+layout(set = SL_SET_DEFERRED, binding = SL_BINDING_GBUFFER_POSITION) uniform sampler2D
+    gbufferPosition;
+layout(set = SL_SET_DEFERRED, binding = SL_BINDING_GBUFFER_NORMAL) uniform sampler2D gbufferNormal;
+layout(set = SL_SET_DEFERRED, binding = SL_BINDING_GBUFFER_COLOR) uniform sampler2D gbufferColor;
+layout(set = SL_SET_DEFERRED, binding = SL_BINDING_MATERIAL_ARRAY,
+       std140) uniform MaterialArrayBlock {
+    GpuMaterial materialArray[SL_MAX_UNIFORM_MATERIALS];
+};
+float gbufferFlip;  // -1 where the G-buffer pass turned the normal towards the viewer
+#else
 layout(set = SL_SET_DEFERRED, binding = SL_BINDING_DEFERRED_OUTPUT) writeonly uniform image2D
     hdrOutput;
+#endif
 layout(set = SL_SET_DEFERRED, binding = SL_BINDING_VERTICES, std430) readonly buffer VertexBlock {
     float vertexData[];
 };
@@ -58,8 +84,10 @@ layout(set = SL_SET_DEFERRED, binding = SL_BINDING_TRIANGLE_MATERIALS,
        std430) readonly buffer TriangleMaterialBlock {
     uint triangleMaterials[];
 };
+#ifndef SL_DEFERRED_FRAGMENT
 layout(set = SL_SET_DEFERRED, binding = SL_BINDING_DISPLAY_OUTPUT,
        rgba8) writeonly uniform image2D displayOutput;
+#endif
 layout(constant_id = SL_SPEC_DISPLAY_OUTPUT) const uint kDisplayOutput = 0u;
 layout(push_constant) uniform DeferredBlock {
     DeferredConstants pass;
@@ -158,7 +186,9 @@ struct Fragment {
 // The material being shaded: the draw's (forward and visibility passes), or the pixel's
 // triangle's (deferred compute pass, which sets draw.materialIndex per pixel).
 GpuMaterial currentMaterial() {
-#ifdef SL_DEFERRED
+#if defined(SL_DEFERRED_FRAGMENT)
+    return materialArray[draw.materialIndex];
+#elif defined(SL_DEFERRED)
     return materials[draw.materialIndex];
 #else
     return drawMaterial;
@@ -255,6 +285,14 @@ void tangentFrame(vec3 n, vec3 dpdx, vec3 dpdy, out vec3 t, out vec3 b) {
     b = -orientation * safeNormalize(dpyPerp * duvdx.y + dpxPerp * duvdy.y, vec3(0.0));
 }
 
+// Double-sided: where the viewer (unit v) is on the other side of the face than the unit
+// vertex normal n, the normal turns towards the viewer. The face normal's sign cancels, so
+// this does not depend on the winding (OBJ files do not agree on one).
+bool facesAway(GpuMaterial m, vec3 n, vec3 v, vec3 dpdx, vec3 dpdy) {
+    vec3 face = cross(dpdx, dpdy);
+    return m.doubleSided != 0u && dot(face, v) * dot(face, n) < 0.0;
+}
+
 // Everything the models shade with. Discards alpha-masked fragments (after every texture
 // lookup and derivative, which must not follow a discard).
 Fragment fragmentInputs() {
@@ -274,11 +312,11 @@ Fragment fragmentInputs() {
     f.surface.position = inWorldPosition;
     vec3 n = safeNormalize(inWorldNormal, vec3(0.0, 1.0, 0.0));
     vec3 v = safeNormalize(frame.cameraPosition.xyz - inWorldPosition, n);
-    // Double-sided: where the viewer is on the other side of the face than the vertex
-    // normal, the normal turns towards the viewer. The face normal's sign cancels, so this
-    // does not depend on the winding (OBJ files do not agree on one).
-    vec3 face = cross(dpdx, dpdy);
-    bool flip = m.doubleSided != 0u && dot(face, v) * dot(face, n) < 0.0;
+#ifdef SL_DEFERRED_FRAGMENT
+    bool flip = gbufferFlip < 0.0;  // (as the G-buffer pass found it with facesAway())
+#else
+    bool flip = facesAway(m, n, v, dpdx, dpdy);
+#endif
 
     // The frame is needed by normal maps and the views of it only.
     if ((kTextureSlots & (1u << SL_SLOT_NORMAL)) != 0u || kView == SL_VIEW_TANGENT ||
@@ -407,6 +445,10 @@ void shadeFragment();
 // its display value (sRGB-encoded here: the display image is UNORM) into the display image,
 // mapped from the radiance as the HDR image holds it, as the output pass would read it.
 void storePixel(ivec2 pixel, vec4 radiance) {
+#ifdef SL_DEFERRED_FRAGMENT
+    // (The fullscreen draw writes no display image: the output pass follows it.)
+    shadedColor = radiance;
+#else
     imageStore(hdrOutput, pixel, radiance);
     if (kDisplayOutput != 0u) {
         vec3 stored = radiance.rgb;
@@ -420,6 +462,7 @@ void storePixel(ivec2 pixel, vec4 radiance) {
         bool swap = (pass.displayFlags & SL_DISPLAY_SWAP_RED_BLUE) != 0u;
         imageStore(displayOutput, pixel, vec4(swap ? value.bgr : value, 1.0));
     }
+#endif
 }
 
 // The weights b (summing to 1) of triangle (p0, p1, p2) at the pixel whose normalized device
@@ -518,6 +561,31 @@ vec4 shadeVisible(uint id, ivec2 pixel) {
     return outColor;
 }
 
+#ifdef SL_DEFERRED_FRAGMENT
+void main() {
+    // Only pixels with geometry get here: the draw's depth test failed the others, which
+    // the clear (and the skybox drawn before) fill as the forward path does.
+    ivec2 pixel = ivec2(gl_FragCoord.xy);
+    vec4 position = texelFetch(gbufferPosition, pixel, 0);
+    vec4 normal = texelFetch(gbufferNormal, pixel, 0);
+    draw.materialIndex = floatBitsToUint(position.w);
+    draw.firstTriangle = 0u;
+    inWorldPosition = position.xyz;
+    inWorldNormal = normal.xyz;
+    gbufferFlip = normal.w;
+    inColor = texelFetch(gbufferColor, pixel, 0);
+    // Untextured scenes, and no view of the texture coordinate or tangent frame
+    // (Renderer::deferredShadingFor): these inputs are unused.
+    inUv = vec2(0.0);
+    inTangent = vec4(0.0);
+    positionDx = vec3(0.0);
+    positionDy = vec3(0.0);
+    uvDx = vec2(0.0);
+    uvDy = vec2(0.0);
+    shadeFragment();
+    storePixel(pixel, outColor);
+}
+#else
 void main() {
     uvec2 local = gl_GlobalInvocationID.xy;
     if (any(greaterThanEqual(local, pass.rect.zw))) {
@@ -553,6 +621,7 @@ void main() {
     storePixel(pixel, shadeVisible(uint(texelFetch(visibility, pixel, 0).x), pixel));
 #endif
 }
+#endif
 #elif !defined(SL_VISIBILITY_PASS)
 void main() {
     shadeFragment();

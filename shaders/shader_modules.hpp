@@ -37,6 +37,10 @@ struct ShaderModuleInfo {
 // a per-pixel index (shaderSampledImageArrayNonUniformIndexing).
 inline constexpr std::string_view kDeferred = "SL_DEFERRED";
 inline constexpr std::string_view kDeferredUntextured = "SL_DEFERRED_UNTEXTURED";
+// As the fragment shader of a fullscreen draw over a G-buffer (DeferredShading::Fragment,
+// untextured scenes), and visibility.frag as the pass that writes that G-buffer.
+inline constexpr std::string_view kDeferredFragment = "SL_DEFERRED_FRAGMENT";
+inline constexpr std::string_view kGbufferPass = "SL_GBUFFER_PASS";
 // The same two for a multisampled visibility image (MSAA).
 inline constexpr std::string_view kDeferredMsaa = "SL_DEFERRED_MSAA";
 inline constexpr std::string_view kDeferredMsaaUntextured = "SL_DEFERRED_MSAA_UNTEXTURED";
@@ -64,6 +68,7 @@ inline constexpr std::array kShaderModules = {
     ShaderModuleInfo{"BlinnPhong.frag", ShaderStage::Fragment, kBlinnPhongScenePipelines, "SL_CONSTANT_TEXTURE_INDICES"},
     ShaderModuleInfo{"BlinnPhong.frag", ShaderStage::Compute, kBlinnPhongScenePipelines, "SL_DEFERRED"},
     ShaderModuleInfo{"BlinnPhong.frag", ShaderStage::Compute, kBlinnPhongScenePipelines, "SL_DEFERRED_UNTEXTURED"},
+    ShaderModuleInfo{"BlinnPhong.frag", ShaderStage::Fragment, kBlinnPhongScenePipelines, "SL_DEFERRED_FRAGMENT"},
     ShaderModuleInfo{"BlinnPhong.frag", ShaderStage::Compute, kBlinnPhongScenePipelines, "SL_DEFERRED_MSAA"},
     ShaderModuleInfo{"BlinnPhong.frag", ShaderStage::Compute, kBlinnPhongScenePipelines, "SL_DEFERRED_MSAA_UNTEXTURED"},
     ShaderModuleInfo{"PBR.vert", ShaderStage::Vertex, kPbrScenePipelines},
@@ -71,9 +76,10 @@ inline constexpr std::array kShaderModules = {
     ShaderModuleInfo{"PBR.frag", ShaderStage::Fragment, kPbrScenePipelines, "SL_CONSTANT_TEXTURE_INDICES"},
     ShaderModuleInfo{"PBR.frag", ShaderStage::Compute, kPbrScenePipelines, "SL_DEFERRED"},
     ShaderModuleInfo{"PBR.frag", ShaderStage::Compute, kPbrScenePipelines, "SL_DEFERRED_UNTEXTURED"},
+    ShaderModuleInfo{"PBR.frag", ShaderStage::Fragment, kPbrScenePipelines, "SL_DEFERRED_FRAGMENT"},
     ShaderModuleInfo{"PBR.frag", ShaderStage::Compute, kPbrScenePipelines, "SL_DEFERRED_MSAA"},
     ShaderModuleInfo{"PBR.frag", ShaderStage::Compute, kPbrScenePipelines, "SL_DEFERRED_MSAA_UNTEXTURED"},
-    ShaderModuleInfo{"fullscreen.vert", ShaderStage::Vertex, kOutputPipeline | kSkyboxPipeline},
+    ShaderModuleInfo{"fullscreen.vert", ShaderStage::Vertex, kOutputPipeline | kSkyboxPipeline | kBlinnPhongScenePipelines | kPbrScenePipelines},
     ShaderModuleInfo{"output.frag", ShaderStage::Fragment, kOutputPipeline},
     ShaderModuleInfo{"light_marker.vert", ShaderStage::Vertex, kLightMarkerPipeline},
     ShaderModuleInfo{"light_marker.frag", ShaderStage::Fragment, kLightMarkerPipeline},
@@ -82,6 +88,7 @@ inline constexpr std::array kShaderModules = {
     ShaderModuleInfo{"visibility.vert", ShaderStage::Vertex, kVisibilityPipelines},
     ShaderModuleInfo{"visibility.frag", ShaderStage::Fragment, kVisibilityPipelines},
     ShaderModuleInfo{"visibility.frag", ShaderStage::Fragment, kVisibilityPipelines, "SL_CONSTANT_TEXTURE_INDICES"},
+    ShaderModuleInfo{"visibility.frag", ShaderStage::Fragment, kVisibilityPipelines, "SL_GBUFFER_PASS"},
     ShaderModuleInfo{"environment_prefilter.comp", ShaderStage::Compute, kEnvironmentPipelines},
     ShaderModuleInfo{"environment_irradiance.comp", ShaderStage::Compute, kEnvironmentPipelines},
     ShaderModuleInfo{"albedo_lut.comp", ShaderStage::Compute, kEnvironmentPipelines},

@@ -13,11 +13,33 @@ layout(constant_id = SL_SPEC_ALPHA_TEST) const uint kAlphaTest = 0u;
 // the triangle, and the graphics units write half the bytes of an (id, material) pair.
 // Stored as a float, exact below 2^24 (the renderer keeps larger scenes forward): devices
 // may have no multisampled integer attachments (lavapipe has none), and MSAA needs them.
+#ifdef SL_GBUFFER_PASS
+// The G-buffer pass of the fragment-stage shading (DeferredShading::Fragment): instead of
+// the triangle, the inputs it interpolates here, which that shading reads back (as
+// fragment_common.glsl's SL_DEFERRED_FRAGMENT main() describes). CPU devices pay dearly for
+// the primitive ID and for loading a triangle's vertices per pixel; the rasteriser's own
+// interpolation costs them nothing extra.
+layout(location = 0) out vec4 outPosition;  // xyz, the material index's bits
+layout(location = 1) out vec4 outNormal;    // the interpolated normal, -1 / 1: flipped or not
+layout(location = 2) out vec4 outVertexColor;
+#else
 layout(location = 0) out float outVisibility;
+#endif
 
 void main() {
     if (kAlphaTest != 0u) {
         fragmentInputs();
     }
+#ifdef SL_GBUFFER_PASS
+    // fragmentInputs()'s n, v and double-sided flip, computed the same way.
+    vec3 n = safeNormalize(inWorldNormal, vec3(0.0, 1.0, 0.0));
+    vec3 v = safeNormalize(frame.cameraPosition.xyz - inWorldPosition, n);
+    bool flip =
+        facesAway(currentMaterial(), n, v, positionDerivativeX(), positionDerivativeY());
+    outPosition = vec4(inWorldPosition, uintBitsToFloat(draw.materialIndex));
+    outNormal = vec4(inWorldNormal, flip ? -1.0 : 1.0);
+    outVertexColor = inColor;
+#else
     outVisibility = float(draw.firstTriangle + uint(gl_PrimitiveID) + 1u);
+#endif
 }

@@ -34,6 +34,17 @@ set(SHADELAB_DEFERRED_SUITES
 gtest_discover_tests(shadelab_gpu_tests TEST_PREFIX "deferred." TEST_FILTER "${SHADELAB_DEFERRED_SUITES}"
                      PROPERTIES LABELS gpu TIMEOUT 300 ENVIRONMENT "SHADELAB_TEST_PATH=deferred"
                      DISCOVERY_TIMEOUT 60)
+# The same suites with the deferred path shading in the fragment stage from its G-buffer
+# (DeferredShading::Fragment, untextured scenes at 1x; frames it cannot shade use the compute
+# pass), as "deferred-fragment.*" tests. The render-path and MSAA suites are the compute
+# pass's; FragmentStageShading compares this shading with the forward path in every stage.
+set(SHADELAB_DEFERRED_FRAGMENT_SUITES
+    "*ShadingModels*:*ComponentViews*:*RegistryViews*:DebugViews.*:SplitView.*:*LightLinearity*:*WhiteFurnace*/blinn_phong_*:*WhiteFurnace*/pbr_*:*WhiteFurnace*/custom_default_*:*WhiteFurnace*/multiscatter_*:*SplitSumError*:EnvironmentLighting.SkyboxShowsTheMapWhereNothingIsDrawn:EnvironmentLighting.UnlitFramesKeepTheConstantAmbient:BackfaceCulling.*:SteadyState.FramesAllocateNothingWriteNoDescriptorsCreateNoPipelines:SteadyState.EnvironmentFramesAllocateNothingWriteNoDescriptorsCreateNoPipelines:ToneMapping.*"
+    CACHE INTERNAL "the GPU tests run on the deferred path's fragment-stage shading")
+gtest_discover_tests(shadelab_gpu_tests TEST_PREFIX "deferred-fragment."
+                     TEST_FILTER "${SHADELAB_DEFERRED_FRAGMENT_SUITES}"
+                     PROPERTIES LABELS gpu TIMEOUT 300
+                     ENVIRONMENT "SHADELAB_TEST_PATH=deferred-fragment" DISCOVERY_TIMEOUT 60)
 
 # End-to-end tests of the command line and the window (Xvfb + xdotool), in Python.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)

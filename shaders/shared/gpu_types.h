@@ -51,7 +51,17 @@ using mat4 = glm::mat4;
 #define SL_BINDING_INDICES 3             // storage uint[]: the scene's triangle indices
 #define SL_BINDING_TRIANGLE_MATERIALS 4  // storage uint[]: each triangle's material index
 #define SL_BINDING_DISPLAY_OUTPUT 5      // storage rgba8 image2D: the display image (fused output)
-#define SL_DEFERRED_GROUP_SIZE 8         // local size in x and y
+// The G-buffer of the fragment-stage shading (DeferredShading::Fragment), rgba32f sampler2Ds:
+// the interpolated position and the material index (its bits), the interpolated normal and
+// the double-sided flip (-1: flipped), the interpolated vertex colour.
+#define SL_BINDING_GBUFFER_POSITION 6
+#define SL_BINDING_GBUFFER_NORMAL 7
+#define SL_BINDING_GBUFFER_COLOR 8
+// uniform GpuMaterial[SL_MAX_UNIFORM_MATERIALS]: the materials, indexed per pixel as a
+// uniform array (which CPU devices gather as vectors) by the fragment-stage shading.
+#define SL_BINDING_MATERIAL_ARRAY 9
+#define SL_MAX_UNIFORM_MATERIALS 128  // 64 KiB of GpuMaterial
+#define SL_DEFERRED_GROUP_SIZE 8      // local size in x and y
 // The visibility image's IDs at and above SL_MARKER_ID_BASE are light markers (drawn into it
 // where the scene has no blended draws): light index and whether on its rim. All IDs are below
 // 2^24, exact as the image's floats; scenes with more triangles render forward.

@@ -80,6 +80,14 @@ const char* renderPathName(RenderPath path) {
     return path == RenderPath::Deferred ? "deferred" : "forward";
 }
 
+// Where the last frame's deferred shading ran, or "none" for a forward frame.
+const char* deferredShadingName(const Renderer& renderer) {
+    if (renderer.lastPath() != RenderPath::Deferred) {
+        return "none";
+    }
+    return renderer.lastDeferredShading() == DeferredShading::Fragment ? "fragment" : "compute";
+}
+
 const char* backfaceCullingName(BackfaceCulling culling) {
     return culling == BackfaceCulling::Auto ? "auto" : "off";
 }
@@ -110,6 +118,7 @@ void writeJson(ReplacingFile& file, const BenchCommand& command, const vk::Conte
     out << "  \"msaa\": " << renderer.sampleCount()
         << ",\n  \"hdr_format\": " << jsonString(hdrFormatName(renderer.hdrPrecision()))
         << ",\n  \"path\": " << jsonString(renderPathName(renderer.lastPath()))
+        << ",\n  \"deferred_shading\": " << jsonString(deferredShadingName(renderer))
         << ",\n  \"output\": " << jsonString(outputName(renderer)) << ",\n  \"backface_culling\": "
         << jsonString(backfaceCullingName(session.backfaceCulling()))
         << ",\n  \"closed_draws\": " << closedDrawCount(scene) << ",\n";
@@ -248,10 +257,12 @@ void bench(const BenchCommand& command, const std::shared_ptr<vk::ValidationLog>
     std::printf("scene: %zu vertices, %zu triangles, %zu materials, %zu draw calls\n",
                 scene.vertices.size(), scene.triangleCount(), scene.materials.size(),
                 scene.draws.size());
-    std::printf("targets: MSAA %ux, HDR %s, path %s, output %s\n",
-                headless.renderer().sampleCount(),
-                hdrFormatName(headless.renderer().hdrPrecision()),
-                renderPathName(headless.renderer().lastPath()), outputName(headless.renderer()));
+    const Renderer& renderer = headless.renderer();
+    const bool deferred = renderer.lastPath() == RenderPath::Deferred;
+    std::printf("targets: MSAA %ux, HDR %s, path %s%s%s, output %s\n", renderer.sampleCount(),
+                hdrFormatName(renderer.hdrPrecision()), renderPathName(renderer.lastPath()),
+                deferred ? " shading in " : "", deferred ? deferredShadingName(renderer) : "",
+                outputName(renderer));
     std::printf("back-face culling: %s (%zu of %zu draws closed)\n",
                 backfaceCullingName(session.backfaceCulling()), closedDrawCount(scene),
                 scene.draws.size());

@@ -49,6 +49,7 @@ struct SceneOptions {
     HdrPrecision hdrPrecision = HdrPrecision::Float32;        // --hdr-format
     BackfaceCulling backfaceCulling = BackfaceCulling::Auto;  // --backface-culling
     FusedOutput fusedOutput = FusedOutput::Auto;              // --fused-output
+    DeferredShading deferredShading = DeferredShading::Auto;  // --deferred-shading
     RenderPath path = RenderPath::Auto;                       // --path
     std::filesystem::path shaderDir;  // --shader-dir: GLSL compiled at run time; empty: built in
     glm::vec3 background{0.015f, 0.015f, 0.02f};

@@ -34,6 +34,7 @@ Session::Session(const SceneOptions& options)
       background_(options.background),
       backfaceCulling_(options.backfaceCulling),
       fusedOutput_(options.fusedOutput),
+      deferredShading_(options.deferredShading),
       path_(options.path),
       display_(options.display),
       msaa_(options.msaa) {
@@ -152,6 +153,7 @@ FrameInput Session::frameInput(float aspect) const {
     input.display = display_;
     input.backfaceCulling = backfaceCulling_;
     input.fusedOutput = fusedOutput_;
+    input.deferredShading = deferredShading_;
     input.path = path_;
     return input;
 }

@@ -107,6 +107,7 @@ class Session {
     glm::vec3 background_;
     BackfaceCulling backfaceCulling_;
     FusedOutput fusedOutput_;
+    DeferredShading deferredShading_;
     RenderPath path_;
     DisplaySettings display_;
     std::uint32_t msaa_;

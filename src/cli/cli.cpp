@@ -63,6 +63,7 @@ struct SceneTexts {
     std::string hdrFormat = "rgba32f";
     std::string backfaceCulling = "auto";
     std::string fusedOutput = "auto";
+    std::string deferredShading = "auto";
     std::string path = "auto";
     std::string shaderDir;
     std::string msaa;  // empty: the command's default
@@ -258,6 +259,12 @@ void addSceneOptions(CLI::App* command, SceneTexts& texts) {
                         "auto (default): deferred frames with nothing drawn forward over them "
                         "write the display image in their compute pass; off: always run the "
                         "output pass, for comparisons");
+    command->add_option("--deferred-shading", texts.deferredShading,
+                        "auto (default), compute or fragment: how deferred frames shade: a "
+                        "compute pass over a visibility buffer of triangle IDs, or a fullscreen "
+                        "draw over a G-buffer of the interpolated inputs, which shades only the "
+                        "pixels with geometry (untextured scenes at 1x; other frames use "
+                        "compute). auto: fragment on CPU devices, compute on GPUs");
     command->add_option("--path", texts.path,
                         "auto (default), forward or deferred: how the scene is shaded "
                         "(README, \"Render paths\"); deferred shades the visible triangles once "
@@ -405,6 +412,14 @@ SceneOptions toSceneOptions(const SceneTexts& texts, bool markersByDefault,
         options.fusedOutput = FusedOutput::Off;
     } else if (texts.fusedOutput != "auto") {
         throw UsageError("--fused-output " + texts.fusedOutput + ": expected auto or off");
+    }
+    if (texts.deferredShading == "compute") {
+        options.deferredShading = DeferredShading::Compute;
+    } else if (texts.deferredShading == "fragment") {
+        options.deferredShading = DeferredShading::Fragment;
+    } else if (texts.deferredShading != "auto") {
+        throw UsageError("--deferred-shading " + texts.deferredShading +
+                         ": expected auto, compute or fragment");
     }
     if (texts.path == "forward") {
         options.path = RenderPath::Forward;

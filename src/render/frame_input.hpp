@@ -33,6 +33,17 @@ enum class BackfaceCulling { Auto, Off };
 // the renderer to pick per device and frame (Renderer::resolvePath).
 enum class RenderPath { Auto, Forward, Deferred };
 
+// Where the deferred path shades its pixels (README, "Render paths"). Compute: the visibility
+// pass stores each pixel's triangle, and a compute pass over the whole image interpolates and
+// shades it. Fragment (untextured scenes at 1x, views other than uv and the tangent frame's):
+// a G-buffer pass stores the rasteriser's interpolated inputs instead, and a fullscreen draw
+// shades the pixels whose depth shows geometry, with the forward path's fragment code. CPU
+// devices run a shader for groups of pixels, both sides of each branch, and skip only groups
+// that the depth test rejects; they load storage buffers lane by lane and pay for the primitive
+// ID: there Fragment is the one that pays only for covered pixels. Auto: Fragment on CPU
+// devices where the frame allows it, Compute elsewhere.
+enum class DeferredShading { Auto, Compute, Fragment };
+
 // Whether a deferred frame may write its display image in the compute pass (Auto, where the
 // frame and target allow it; README, "Render paths") or always runs the output pass (Off, for
 // comparisons).
@@ -65,6 +76,7 @@ struct FrameInput {
     BackfaceCulling backfaceCulling = BackfaceCulling::Auto;
     RenderPath path = RenderPath::Forward;
     FusedOutput fusedOutput = FusedOutput::Auto;
+    DeferredShading deferredShading = DeferredShading::Auto;
 };
 
 }  // namespace shadelab

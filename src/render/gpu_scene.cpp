@@ -132,7 +132,11 @@ GpuScene uploadScene(const vk::Context& context, const Scene& scene,
                          vk::MemoryUse::DeviceLocal, scene.name + " indices");
     // Uniform too: the graphics passes bind each draw's material as a uniform buffer.
     gpuScene.materials =
-        vk::createBuffer(context, materialBytes,
+        // At least SL_MAX_UNIFORM_MATERIALS materials long: the fragment-stage deferred
+        // shading binds the whole uniform array its shader declares.
+        vk::createBuffer(context,
+                         std::max<VkDeviceSize>(
+                             materialBytes, SL_MAX_UNIFORM_MATERIALS * sizeof(gpu::GpuMaterial)),
                          VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT |
                              VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                          vk::MemoryUse::DeviceLocal, scene.name + " materials");

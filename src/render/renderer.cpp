@@ -334,6 +334,16 @@ void Renderer::ensureTargets(VkExtent2D extent) {
                                      VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
                                      VK_IMAGE_ASPECT_COLOR_BIT, "display image")
                    : vk::Image{};
+    for (std::size_t i = 0; i < gbuffer_.size(); ++i) {
+        static constexpr const char* kNames[] = {"G-buffer position", "G-buffer normal",
+                                                 "G-buffer colour"};
+        gbuffer_[i] =
+            visibility_.image && samples_ == VK_SAMPLE_COUNT_1_BIT
+                ? vk::createImage(context_, extent, kGbufferFormat,
+                                  VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT,
+                                  VK_IMAGE_ASPECT_COLOR_BIT, kNames[i])
+                : vk::Image{};
+    }
     targetSamples_ = samples_;
     writeDeferredSet();
     const VkDescriptorImageInfo imageInfo{hdrSampler_, hdr_.view,
@@ -379,10 +389,13 @@ VkPipeline Renderer::scenePipeline(const ShadingConfig& config, bool blended,
     return handle;
 }
 
-shaders::ShaderId Renderer::deferredShader(ShadingModel model) const {
+shaders::ShaderId Renderer::deferredShader(ShadingModel model, bool fragment) const {
     // Per-pixel texture indices need the device's support; without it, the variant without
     // textures (deferredUnavailableReason() keeps textured scenes forward then).
     const bool textured = context_.info().sampledImageArrayNonUniformIndexing;
+    if (fragment) {
+        return sceneShader(model, ".frag", shaders::kDeferredFragment);  // (untextured scenes)
+    }
     if (samples_ != VK_SAMPLE_COUNT_1_BIT) {
         return sceneShader(model, ".frag",
                            textured ? shaders::kDeferredMsaa : shaders::kDeferredMsaaUntextured);
@@ -463,9 +476,8 @@ void Renderer::replaceShaders(
         }
     };
     retireAffected(scenePipelines_, [](const PipelineKey& key) { return std::get<0>(key); });
-    retireAffected(deferredPipelines_, [](const std::pair<PipelineKey, std::uint32_t>& key) {
-        return std::get<0>(key.first);
-    });
+    retireAffected(deferredPipelines_,
+                   [](const DeferredPipelineKey& key) { return std::get<0>(std::get<0>(key)); });
     if (affected & shaders::kVisibilityPipelines) {
         for (auto& entry : visibilityPipelines_) {
             retire(std::move(entry.second));
@@ -535,9 +547,19 @@ void Renderer::record(VkCommandBuffer commands, std::uint32_t slotIndex, const F
     environmentLit_ = input.environmentLit && environment_.hasMap();
     lastPath_ = resolvePath(input.path, input.lights.size());
     countFallback(input.path);
-    lastOutputFused_ = lastPath_ == RenderPath::Deferred && canFuseOutput(input, target);
+    lastDeferredShading_ =
+        lastPath_ == RenderPath::Deferred ? deferredShadingFor(input) : DeferredShading::Compute;
+    // The fullscreen draw writes the HDR image only: the output pass follows it.
+    lastOutputFused_ = lastPath_ == RenderPath::Deferred &&
+                       lastDeferredShading_ == DeferredShading::Compute &&
+                       canFuseOutput(input, target);
     timer_.begin(commands, slotIndex);
-    if (lastPath_ == RenderPath::Deferred) {
+    if (lastPath_ == RenderPath::Deferred && lastDeferredShading_ == DeferredShading::Fragment) {
+        recordGbufferPass(commands, slot);
+        timer_.mark(commands, slotIndex, GpuTimer::kVisibilityPassEnd);
+        recordDeferredFragmentShading(commands, slot, input);
+        recordForwardOverlay(commands, slot, input);
+    } else if (lastPath_ == RenderPath::Deferred) {
         recordVisibilityPass(commands, slot, input);
         timer_.mark(commands, slotIndex, GpuTimer::kVisibilityPassEnd);
         recordDeferredShading(commands, slot, input, target, lastOutputFused_);
@@ -749,8 +771,8 @@ void Renderer::recordLightMarkers(VkCommandBuffer commands, VkPipeline pipeline,
 // Begins rendering over the whole HDR extent into `color` and the depth image (cleared to
 // 1 where loaded with CLEAR), with the scene's viewport, frame set, vertices and indices bound.
 void Renderer::beginScenePass(VkCommandBuffer commands, const FrameSlot& slot,
-                              const VkRenderingAttachmentInfo& color, VkAttachmentLoadOp depthLoad,
-                              VkAttachmentStoreOp depthStore) const {
+                              std::span<const VkRenderingAttachmentInfo> colors,
+                              VkAttachmentLoadOp depthLoad, VkAttachmentStoreOp depthStore) const {
     VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
     depth.imageView = depth_.view;
     depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
@@ -760,8 +782,8 @@ void Renderer::beginScenePass(VkCommandBuffer commands, const FrameSlot& slot,
     VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
     rendering.renderArea = {{0, 0}, hdr_.extent};
     rendering.layerCount = 1;
-    rendering.colorAttachmentCount = 1;
-    rendering.pColorAttachments = &color;
+    rendering.colorAttachmentCount = std::uint32_t(colors.size());
+    rendering.pColorAttachments = colors.data();
     rendering.pDepthAttachment = &depth;
     vkCmdBeginRendering(commands, &rendering);
     // A negative viewport height flips Y so that world +Y is up on screen with glm's

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <map>
+#include <span>
 #include <string>
 #include <string_view>
 #include <tuple>
@@ -64,6 +65,8 @@ class Renderer {
     // marker's ID (SL_MARKER_ID), exact below 2^24; scenes of kMaxDeferredTriangles or more
     // triangles, whose IDs would reach the markers', render forward.
     static constexpr VkFormat kVisibilityFormat = VK_FORMAT_R32_SFLOAT;
+    // The G-buffer's: the interpolated inputs exactly as the fragment stage has them.
+    static constexpr VkFormat kGbufferFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
     static constexpr std::uint64_t kMaxDeferredTriangles = SL_MARKER_ID_BASE;
 
     // `code`: the SPIR-V of every shader module (embedded, or compiled from --shader-dir).
@@ -129,6 +132,8 @@ class Renderer {
     // Whether the frame last recorded had its output pass fused into the deferred compute
     // pass (README, "Render paths"), its display values copied into the target.
     bool lastOutputFused() const { return lastOutputFused_; }
+    // Where the deferred frame last recorded shaded its pixels (Compute or Fragment).
+    DeferredShading lastDeferredShading() const { return lastDeferredShading_; }
 
     VkExtent2D extent() const { return hdr_.extent; }
     HdrPrecision hdrPrecision() const { return precision_; }
@@ -170,7 +175,9 @@ class Renderer {
     void createSkyboxPipeline();
     VkPipeline scenePipeline(const ShadingConfig& config, bool blended, std::uint32_t textureSlots);
     shaders::ShaderId sceneFragmentShader(ShadingModel model) const;
-    shaders::ShaderId deferredShader(ShadingModel model) const;
+    // The model's deferred shading shader: the compute one, or with `fragment` the fullscreen
+    // draw's fragment shader.
+    shaders::ShaderId deferredShader(ShadingModel model, bool fragment) const;
     shaders::ShaderId visibilityShader() const;
     // The scene shaders' specialization constants, by SL_SPEC_* id.
     std::vector<std::uint32_t> shadingConstants(View view, const PbrTerms& terms,
@@ -180,9 +187,16 @@ class Renderer {
     void createDeferredLayouts();
     void countFallback(RenderPath requested) const;
     void writeDeferredSet();
+    // The visibility pass's pipeline, or the G-buffer pass's (lastDeferredShading_ Fragment).
     VkPipeline visibilityPipeline(std::uint32_t textureSlots, bool alphaTest);
     // `displayOutput`: SL_SPEC_DISPLAY_OUTPUT (0, or 1 + the fused output's tone mapper).
     VkPipeline deferredPipeline(const ShadingConfig& config, std::uint32_t displayOutput);
+    // The fullscreen draw that shades the deferred frame's covered pixels from the G-buffer.
+    VkPipeline deferredFragmentPipeline(const ShadingConfig& config);
+    // Where this deferred frame shades (DeferredShading): Fragment where asked for, or by Auto
+    // on CPU devices, if the G-buffer holds what the frame needs (one sample a pixel, no
+    // textures, at most SL_MAX_UNIFORM_MATERIALS materials, no view of uv or tangents).
+    DeferredShading deferredShadingFor(const FrameInput& input) const;
     // Sets sceneTextureSlots_ and sceneHasBlendedDraws_ for the scene just uploaded.
     void summarizeScene();
     // What the forward path draws after the opaque draws: blended draws, light markers.
@@ -194,7 +208,8 @@ class Renderer {
     // image: where the scene has blended draws, which the forward path draws before them. Else
     // its visibility pass draws them, and the compute pass colours them.
     bool markersInOverlay(const FrameInput& input) const {
-        return drawsLightMarkers(input) && hasBlendedDraws();
+        return drawsLightMarkers(input) &&
+               (hasBlendedDraws() || lastDeferredShading_ == DeferredShading::Fragment);
     }
     // Whether the deferred path draws anything forward over the shaded image this frame.
     bool needsForwardOverlay(const FrameInput& input) const {
@@ -213,12 +228,24 @@ class Renderer {
     // With `fused`, also writes the display image and copies it into `target`.
     void recordDeferredShading(VkCommandBuffer commands, const FrameSlot& slot,
                                const FrameInput& input, const OutputTarget& target, bool fused);
+    // DeferredShading::Fragment: the G-buffer pass (the opaque draws' interpolated inputs),
+    // then the shading as a fullscreen draw per part of the image.
+    void recordGbufferPass(VkCommandBuffer commands, const FrameSlot& slot);
+    // Whether the G-buffer holds what `config`'s view needs (no texture coordinate or tangent).
+    static bool gbufferCanShade(const ShadingConfig& config);
+    void recordDeferredFragmentShading(VkCommandBuffer commands, const FrameSlot& slot,
+                                       const FrameInput& input);
     void recordDisplayCopy(VkCommandBuffer commands, const OutputTarget& target);
     void recordForwardOverlay(VkCommandBuffer commands, const FrameSlot& slot,
                               const FrameInput& input);
     void beginScenePass(VkCommandBuffer commands, const FrameSlot& slot,
                         const VkRenderingAttachmentInfo& color, VkAttachmentLoadOp depthLoad,
-                        VkAttachmentStoreOp depthStore) const;
+                        VkAttachmentStoreOp depthStore) const {
+        beginScenePass(commands, slot, {&color, 1}, depthLoad, depthStore);
+    }
+    void beginScenePass(VkCommandBuffer commands, const FrameSlot& slot,
+                        std::span<const VkRenderingAttachmentInfo> colors,
+                        VkAttachmentLoadOp depthLoad, VkAttachmentStoreOp depthStore) const;
     void retire(vk::Unique<VkPipeline> pipeline);
     void releaseRetired(std::uint32_t slot);
     void writeFrameData(FrameSlot& slot, const FrameInput& input) const;
@@ -260,8 +287,11 @@ class Renderer {
     vk::Unique<VkPipelineLayout> deferredPipelineLayout_;
     vk::Unique<VkDescriptorPool> deferredPool_;
     VkDescriptorSet deferredSet_ = VK_NULL_HANDLE;
-    std::map<std::pair<PipelineKey, std::uint32_t>, vk::Unique<VkPipeline>> deferredPipelines_;
-    std::map<std::pair<std::uint32_t, bool>, vk::Unique<VkPipeline>> visibilityPipelines_;
+    // By configuration, SL_SPEC_DISPLAY_OUTPUT and whether it is the fragment stage's.
+    using DeferredPipelineKey = std::tuple<PipelineKey, std::uint32_t, bool>;
+    std::map<DeferredPipelineKey, vk::Unique<VkPipeline>> deferredPipelines_;
+    // By texture slots, alpha test and G-buffer pass or not.
+    std::map<std::tuple<std::uint32_t, bool, bool>, vk::Unique<VkPipeline>> visibilityPipelines_;
     bool hdrStorage_ = false;  // the HDR format supports storage writes (the compute pass's)
     std::uint32_t sceneTextureSlots_ = 0;  // the union of the scene's materials' slots
     bool sceneHasBlendedDraws_ = false;    // some draw's material blends (AlphaMode::Blend)
@@ -270,6 +300,7 @@ class Renderer {
     bool visibilitySamplesSupported_ = false;
     RenderPath lastPath_ = RenderPath::Forward;
     bool lastOutputFused_ = false;
+    DeferredShading lastDeferredShading_ = DeferredShading::Compute;
     vk::Unique<VkPipeline> lightMarkerPipeline_;
     vk::Unique<VkPipeline> markerVisibilityPipeline_;  // empty where there is no visibility image
     vk::Unique<VkPipeline> skyboxPipeline_;
@@ -292,7 +323,10 @@ class Renderer {
     vk::Image msaaColor_;   // with MSAA: the multisampled colour target resolved into hdr_
     vk::Image depth_;       // as many samples as the colour target
     vk::Image visibility_;  // the deferred path's triangle + 1 per sample (kVisibilityFormat)
-    vk::Image display_;     // the fused output's display values (R8G8B8A8_UNORM, sRGB-encoded)
+    // The G-buffer of the fragment-stage deferred shading (SL_BINDING_GBUFFER_*): position
+    // and material, normal and flip, vertex colour; where the deferred path can run at 1x.
+    std::array<vk::Image, 3> gbuffer_;
+    vk::Image display_;  // the fused output's display values (R8G8B8A8_UNORM, sRGB-encoded)
     VkSampleCountFlagBits targetSamples_ = VK_SAMPLE_COUNT_1_BIT;  // of msaaColor_, depth_
 };
 

@@ -6,7 +6,10 @@
 // .frag compiled as a compute shader, fragment_common.glsl), and blended draws (then the
 // markers) are drawn forward over the result. On GPUs whose graphics work runs on a few of
 // their units (the NVIDIA H100), the shading then runs on all of them, and no fragment is
-// shaded that a nearer one hides.
+// shaded that a nearer one hides. Its G-buffer form (DeferredShading::Fragment, CPU devices)
+// stores the interpolated inputs instead of the triangle and shades them in a fullscreen
+// draw whose depth test skips the pixels without geometry.
+#include <array>
 #include <atomic>
 #include <iterator>
 #include <string>
@@ -103,31 +106,41 @@ RenderPath Renderer::resolvePath(RenderPath requested, std::size_t lightCount) c
 }
 
 void Renderer::createDeferredLayouts() {
+    // The compute pass reads the first six; the fullscreen draw's fragment stage
+    // (DeferredShading::Fragment) the G-buffer and the material array, and declares the
+    // images and buffers its shader shares with the compute pass's, but writes no storage
+    // image.
+    constexpr VkShaderStageFlags shading =
+        VK_SHADER_STAGE_COMPUTE_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
     const VkDescriptorSetLayoutBinding bindings[] = {
-        {SL_BINDING_VISIBILITY, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
-         VK_SHADER_STAGE_COMPUTE_BIT, nullptr},
+        {SL_BINDING_VISIBILITY, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, shading, nullptr},
         {SL_BINDING_DEFERRED_OUTPUT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1,
          VK_SHADER_STAGE_COMPUTE_BIT, nullptr},
-        {SL_BINDING_VERTICES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT,
-         nullptr},
-        {SL_BINDING_INDICES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT,
-         nullptr},
-        {SL_BINDING_TRIANGLE_MATERIALS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1,
-         VK_SHADER_STAGE_COMPUTE_BIT, nullptr},
+        {SL_BINDING_VERTICES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, shading, nullptr},
+        {SL_BINDING_INDICES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, shading, nullptr},
+        {SL_BINDING_TRIANGLE_MATERIALS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, shading, nullptr},
         {SL_BINDING_DISPLAY_OUTPUT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1,
          VK_SHADER_STAGE_COMPUTE_BIT, nullptr},
+        {SL_BINDING_GBUFFER_POSITION, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
+         VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
+        {SL_BINDING_GBUFFER_NORMAL, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
+         VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
+        {SL_BINDING_GBUFFER_COLOR, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
+         VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
+        {SL_BINDING_MATERIAL_ARRAY, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1,
+         VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
     };
     deferredSetLayout_ = vk::createSetLayout(context_, bindings, "deferred set layout");
 
     // Set 0 is the scene pass's (the model's resources); set 1 the pass's own.
     const VkDescriptorSetLayout sets[] = {sceneSetLayout_, deferredSetLayout_};
     deferredPipelineLayout_ = vk::createPipelineLayout(
-        context_, sets, {VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(gpu::DeferredConstants)},
-        "deferred pipeline layout");
+        context_, sets, {shading, 0, sizeof(gpu::DeferredConstants)}, "deferred pipeline layout");
 
-    const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1},
+    const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 4},
                                           {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 2},
-                                          {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 3}};
+                                          {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 3},
+                                          {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1}};
     deferredPool_ = vk::createDescriptorPool(context_, 1, sizes, "deferred descriptor pool");
     deferredSet_ = vk::allocateSet(context_, deferredPool_, deferredSetLayout_, "deferred set");
 }
@@ -158,33 +171,60 @@ void Renderer::writeDeferredSet() {
                         triangleMaterials),
         vk::imageWrite(deferredSet_, SL_BINDING_DISPLAY_OUTPUT, kStorageImage, display)};
     vkUpdateDescriptorSets(context_.device(), std::uint32_t(std::size(writes)), writes, 0, nullptr);
+    if (!gbuffer_[0].image) {  // (MSAA: the fragment-stage shading does not run)
+        return;
+    }
+    constexpr VkDescriptorType kSampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+    const VkDescriptorImageInfo position{hdrSampler_, gbuffer_[0].view,
+                                         VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+    const VkDescriptorImageInfo normal{hdrSampler_, gbuffer_[1].view,
+                                       VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+    const VkDescriptorImageInfo color{hdrSampler_, gbuffer_[2].view,
+                                      VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+    // The buffer holds at least the uniform array's SL_MAX_UNIFORM_MATERIALS (uploadScene).
+    const VkDescriptorBufferInfo materialArray{scene_.materials.get(), 0,
+                                               SL_MAX_UNIFORM_MATERIALS * SL_MATERIAL_STRIDE};
+    const VkWriteDescriptorSet gbufferWrites[] = {
+        vk::imageWrite(deferredSet_, SL_BINDING_GBUFFER_POSITION, kSampled, position),
+        vk::imageWrite(deferredSet_, SL_BINDING_GBUFFER_NORMAL, kSampled, normal),
+        vk::imageWrite(deferredSet_, SL_BINDING_GBUFFER_COLOR, kSampled, color),
+        vk::bufferWrite(deferredSet_, SL_BINDING_MATERIAL_ARRAY, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
+                        materialArray)};
+    vkUpdateDescriptorSets(context_.device(), std::uint32_t(std::size(gbufferWrites)),
+                           gbufferWrites, 0, nullptr);
 }
 
 VkPipeline Renderer::visibilityPipeline(std::uint32_t textureSlots, bool alphaTest) {
     // Only the alpha test samples textures: other materials share one pipeline.
-    const std::pair key{alphaTest ? textureSlots : 0u, alphaTest};
+    const bool gbuffer = lastDeferredShading_ == DeferredShading::Fragment;
+    const std::tuple key{alphaTest ? textureSlots : 0u, alphaTest, gbuffer};
     if (const auto found = visibilityPipelines_.find(key); found != visibilityPipelines_.end()) {
         return found->second;
     }
     vk::GraphicsPipelineDesc desc;
     desc.layout = scenePipelineLayout_;
     desc.vertexShader = modules_[shaders::shaderId("visibility.vert").index];
-    desc.fragmentShader = modules_[visibilityShader().index];
+    desc.fragmentShader =
+        modules_[gbuffer ? shaders::shaderId("visibility.frag", shaders::kGbufferPass).index
+                         : visibilityShader().index];
     // fragment_common.glsl's constants (the view is unused), then SL_SPEC_ALPHA_TEST.
-    std::vector<std::uint32_t> constants = shadingConstants(View::Final, {}, key.first);
+    std::vector<std::uint32_t> constants = shadingConstants(View::Final, {}, std::get<0>(key));
     constants.resize(SL_SPEC_ALPHA_TEST + 1, 0u);
     constants[SL_SPEC_ALPHA_TEST] = alphaTest ? 1u : 0u;
     desc.fragmentConstants = constants;
     desc.vertexBindings = {{0, meshVertexStride(), VK_VERTEX_INPUT_RATE_VERTEX}};
     desc.vertexAttributes = meshVertexAttributes();
     desc.dynamicCullMode = true;
-    desc.colorFormat = kVisibilityFormat;
+    desc.colorFormat = gbuffer ? kGbufferFormat : kVisibilityFormat;
+    if (gbuffer) {
+        desc.extraColorFormats = {kGbufferFormat, kGbufferFormat};
+    }
     desc.depthFormat = kDepthFormat;
     desc.samples = samples_;
-    auto pipeline = vk::createGraphicsPipeline(context_, pipelineCache_, desc,
-                                               std::string("visibility pipeline") +
-                                                   (alphaTest ? " alpha-tested slots " : " ") +
-                                                   std::to_string(key.first));
+    auto pipeline = vk::createGraphicsPipeline(
+        context_, pipelineCache_, desc,
+        std::string(gbuffer ? "G-buffer pipeline" : "visibility pipeline") +
+            (alphaTest ? " alpha-tested slots " : " ") + std::to_string(std::get<0>(key)));
     const VkPipeline handle = pipeline;
     visibilityPipelines_.emplace(key, std::move(pipeline));
     return handle;
@@ -192,10 +232,10 @@ VkPipeline Renderer::visibilityPipeline(std::uint32_t textureSlots, bool alphaTe
 
 VkPipeline Renderer::deferredPipeline(const ShadingConfig& config, std::uint32_t displayOutput) {
     const PbrTerms terms = effectiveTerms(config.model, config.terms);
-    const std::pair key{
+    const DeferredPipelineKey key{
         PipelineKey{config.model, config.view, terms.ndf, terms.masking, terms.diffuse,
                     terms.multiscatter, samples_, false, sceneTextureSlots_, environmentLit_},
-        displayOutput};
+        displayOutput, false};
     if (const auto found = deferredPipelines_.find(key); found != deferredPipelines_.end()) {
         return found->second;
     }
@@ -206,7 +246,7 @@ VkPipeline Renderer::deferredPipeline(const ShadingConfig& config, std::uint32_t
     constants[SL_SPEC_VISIBILITY_SAMPLES] = std::uint32_t(samples_);
     auto pipeline = vk::createComputePipeline(
         context_, pipelineCache_, deferredPipelineLayout_,
-        modules_[deferredShader(config.model).index], constants,
+        modules_[deferredShader(config.model, false).index], constants,
         "deferred " + describeModel(config.model, terms) + " view " +
             std::string(rowOf(config.view).name) +
             (displayOutput != 0 ? " fused output " + std::to_string(displayOutput - 1) : "") +
@@ -215,6 +255,64 @@ VkPipeline Renderer::deferredPipeline(const ShadingConfig& config, std::uint32_t
     const VkPipeline handle = pipeline;
     deferredPipelines_.emplace(key, std::move(pipeline));
     return handle;
+}
+
+VkPipeline Renderer::deferredFragmentPipeline(const ShadingConfig& config) {
+    const PbrTerms terms = effectiveTerms(config.model, config.terms);
+    const DeferredPipelineKey key{
+        PipelineKey{config.model, config.view, terms.ndf, terms.masking, terms.diffuse,
+                    terms.multiscatter, samples_, false, sceneTextureSlots_, environmentLit_},
+        0u, true};
+    if (const auto found = deferredPipelines_.find(key); found != deferredPipelines_.end()) {
+        return found->second;
+    }
+    vk::GraphicsPipelineDesc desc;
+    desc.layout = deferredPipelineLayout_;
+    desc.vertexShader = modules_[shaders::shaderId("fullscreen.vert").index];
+    desc.fragmentShader = modules_[deferredShader(config.model, true).index];
+    std::vector<std::uint32_t> constants = shadingConstants(config.view, terms, sceneTextureSlots_);
+    constants.resize(SL_SPEC_VISIBILITY_SAMPLES + 1, 0u);
+    constants[SL_SPEC_VISIBILITY_SAMPLES] = 1u;
+    desc.fragmentConstants = constants;
+    desc.colorFormat = hdrFormat_;
+    // Drawn at depth 1 (the viewport's depth range, recordDeferredFragmentShading()) against
+    // the G-buffer pass's depth, cleared to 1, which the scene's LESS test never stores:
+    // exactly the pixels with geometry pass, before their fragments are shaded.
+    desc.depthFormat = kDepthFormat;
+    desc.depthCompare = VK_COMPARE_OP_GREATER;
+    desc.depthWrite = false;
+    auto pipeline = vk::createGraphicsPipeline(
+        context_, pipelineCache_, desc,
+        "deferred fragment " + describeModel(config.model, terms) + " view " +
+            std::string(rowOf(config.view).name) + " pipeline");
+    const VkPipeline handle = pipeline;
+    deferredPipelines_.emplace(key, std::move(pipeline));
+    return handle;
+}
+
+bool Renderer::gbufferCanShade(const ShadingConfig& config) {
+    // The G-buffer holds no texture coordinate or tangent.
+    return config.view != View::Uv && config.view != View::Tangent &&
+           config.view != View::Bitangent;
+}
+
+DeferredShading Renderer::deferredShadingFor(const FrameInput& input) const {
+    // The G-buffer holds one sample a pixel, no texture coordinates (untextured scenes), and
+    // materials a uniform array can index.
+    const bool possible = gbuffer_[0].image && sceneTextureSlots_ == 0 &&
+                          scene_.materialCount <= SL_MAX_UNIFORM_MATERIALS &&
+                          context_.info().limits.maxUniformBufferRange >=
+                              SL_MAX_UNIFORM_MATERIALS * SL_MATERIAL_STRIDE &&
+                          gbufferCanShade(input.shading) &&
+                          (!input.splitRight || gbufferCanShade(*input.splitRight));
+    if (!possible || input.deferredShading == DeferredShading::Compute) {
+        return DeferredShading::Compute;
+    }
+    if (input.deferredShading == DeferredShading::Fragment ||
+        context_.info().type == VK_PHYSICAL_DEVICE_TYPE_CPU) {
+        return DeferredShading::Fragment;
+    }
+    return DeferredShading::Compute;
 }
 
 void Renderer::recordVisibilityPass(VkCommandBuffer commands, const FrameSlot& slot,
@@ -334,7 +432,8 @@ void Renderer::recordDeferredShading(VkCommandBuffer commands, const FrameSlot& 
             target.format == VK_FORMAT_B8G8R8A8_UNORM || target.format == VK_FORMAT_B8G8R8A8_SRGB;
         constants.displayFlags = (blueFirst ? SL_DISPLAY_SWAP_RED_BLUE : 0u) |
                                  (precision_ == HdrPrecision::Float16 ? SL_DISPLAY_HALF_HDR : 0u);
-        vkCmdPushConstants(commands, deferredPipelineLayout_, VK_SHADER_STAGE_COMPUTE_BIT, 0,
+        vkCmdPushConstants(commands, deferredPipelineLayout_,
+                           VK_SHADER_STAGE_COMPUTE_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                            sizeof(constants), &constants);
         vkCmdDispatch(commands, groupsFor(rect.extent.width), groupsFor(rect.extent.height), 1);
     }
@@ -366,6 +465,140 @@ void Renderer::recordDeferredShading(VkCommandBuffer commands, const FrameSlot& 
                   VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT |
                       VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
                   VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT, VK_IMAGE_ASPECT_DEPTH_BIT}});
+}
+
+void Renderer::recordGbufferPass(VkCommandBuffer commands, const FrameSlot& slot) {
+    constexpr VkPipelineStageFlags2 kDepthStages =
+        VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
+    // The previous frame's shading draw read the G-buffer; old contents are discarded.
+    const auto toAttachment = [](const vk::Image& image) {
+        return vk::ImageBarrier{image.get(),
+                                VK_IMAGE_LAYOUT_UNDEFINED,
+                                VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                                VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                                VK_ACCESS_2_NONE,
+                                VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                                VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT};
+    };
+    vk::barrier(commands,
+                {toAttachment(gbuffer_[0]),
+                 toAttachment(gbuffer_[1]),
+                 toAttachment(gbuffer_[2]),
+                 // The previous frame's depth tests and writes must finish before this
+                 // frame clears it.
+                 {depth_.get(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+                  kDepthStages, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, kDepthStages,
+                  VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT |
+                      VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
+                  VK_IMAGE_ASPECT_DEPTH_BIT}});
+    std::array<VkRenderingAttachmentInfo, 3> colors{};
+    for (std::size_t i = 0; i < colors.size(); ++i) {
+        // Pixels without geometry keep the clear value, which the shading draw never reads.
+        colors[i] = vk::colorAttachment(gbuffer_[i].view, VK_ATTACHMENT_LOAD_OP_CLEAR,
+                                        VK_ATTACHMENT_STORE_OP_STORE);
+    }
+    // The shading draw tests against the depth: always stored.
+    beginScenePass(commands, slot, colors, VK_ATTACHMENT_LOAD_OP_CLEAR,
+                   VK_ATTACHMENT_STORE_OP_STORE);
+    const VkRect2D everything{{0, 0}, hdr_.extent};
+    vkCmdSetScissor(commands, 0, 1, &everything);
+    // As the visibility pass: one pass for both parts of a split view, opaque and
+    // alpha-masked draws only. The light markers are drawn forward after the shading.
+    recordDraws(commands, slot.set, nullptr, false, 0, opaqueDrawCount_);
+    vkCmdEndRendering(commands);
+}
+
+void Renderer::recordDeferredFragmentShading(VkCommandBuffer commands, const FrameSlot& slot,
+                                             const FrameInput& input) {
+    constexpr VkPipelineStageFlags2 kDepthStages =
+        VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
+    // The G-buffer pass's writes, read by the fragment stage.
+    const auto toSampled = [](const vk::Image& image) {
+        return vk::ImageBarrier{image.get(),
+                                VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                                VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                                VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                                VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+                                VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                                VK_ACCESS_2_SHADER_SAMPLED_READ_BIT};
+    };
+    vk::barrier(
+        commands,
+        {toSampled(gbuffer_[0]),
+         toSampled(gbuffer_[1]),
+         toSampled(gbuffer_[2]),
+         // The previous frame's output pass (and any readback copy) read the HDR image: those
+         // reads end before the clear overwrites it. Old contents are discarded.
+         {hdr_.get(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+          VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_NONE,
+          VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT},
+         // The G-buffer pass's depth, which the draw tests against (and stores again for the
+         // forward overlay).
+         {depth_.get(), VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+          VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, kDepthStages,
+          VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, kDepthStages,
+          VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT |
+              VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
+          VK_IMAGE_ASPECT_DEPTH_BIT}});
+
+    // As the forward path: the clear colour (alpha 0: no geometry) and the skybox where
+    // nothing is drawn, in the final view only.
+    VkRenderingAttachmentInfo color =
+        vk::colorAttachment(hdr_.view, VK_ATTACHMENT_LOAD_OP_CLEAR, VK_ATTACHMENT_STORE_OP_STORE);
+    color.clearValue.color = {{input.background.r, input.background.g, input.background.b, 0.0f}};
+    beginScenePass(commands, slot, color, VK_ATTACHMENT_LOAD_OP_LOAD,
+                   needsForwardOverlay(input) ? VK_ATTACHMENT_STORE_OP_STORE
+                                              : VK_ATTACHMENT_STORE_OP_DONT_CARE);
+    const VkRect2D everything{{0, 0}, hdr_.extent};
+    if (input.skybox && input.environmentLit && environment_.hasMap() &&
+        input.shading.view == View::Final) {
+        vkCmdSetScissor(commands, 0, 1, &everything);
+        vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, skyboxPipeline_);
+        vkCmdDraw(commands, 3, 1, 0, 0);
+    }
+    // Every fragment of the fullscreen triangle at depth 1 (see deferredFragmentPipeline()).
+    const VkViewport farPlane{0.0f, 0.0f, float(hdr_.extent.width), float(hdr_.extent.height),
+                              1.0f, 1.0f};
+    vkCmdSetViewport(commands, 0, 1, &farPlane);
+    const VkDescriptorSet sets[] = {slot.set, deferredSet_};
+    const std::uint32_t drawMaterialOffset = 0;  // (unused: each pixel reads its own material)
+    vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_GRAPHICS, deferredPipelineLayout_, 0,
+                            2, sets, 1, &drawMaterialOffset);
+    Parts parts{};
+    const std::size_t partCount = imageParts(input, parts);
+    for (std::size_t p = 0; p < partCount; ++p) {
+        const VkRect2D& rect = parts[p].scissor;
+        vkCmdSetScissor(commands, 0, 1, &rect);
+        vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_GRAPHICS,
+                          deferredFragmentPipeline(*parts[p].config));
+        gpu::DeferredConstants constants{};
+        constants.rect = {std::uint32_t(rect.offset.x), std::uint32_t(rect.offset.y),
+                          rect.extent.width, rect.extent.height};
+        constants.background = glm::vec4(input.background, 0.0f);
+        constants.displayFlags = precision_ == HdrPrecision::Float16 ? SL_DISPLAY_HALF_HDR : 0u;
+        vkCmdPushConstants(commands, deferredPipelineLayout_,
+                           VK_SHADER_STAGE_COMPUTE_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+                           sizeof(constants), &constants);
+        vkCmdDraw(commands, 3, 1, 0, 0);
+    }
+    vkCmdEndRendering(commands);
+    if (needsForwardOverlay(input)) {
+        vk::barrier(
+            commands,
+            {// The shaded image and the depth, drawn over and tested by the overlay.
+             {hdr_.get(), VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+              VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+              VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+              VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+              VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+              VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT},
+             {depth_.get(), VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+              VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, kDepthStages,
+              VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, kDepthStages,
+              VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT |
+                  VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
+              VK_IMAGE_ASPECT_DEPTH_BIT}});
+    }
 }
 
 void Renderer::recordDisplayCopy(VkCommandBuffer commands, const OutputTarget& target) {

@@ -28,7 +28,7 @@ struct BufferBarrier {
     VkAccessFlags2 dstAccess = VK_ACCESS_2_NONE;
 };
 
-inline constexpr std::size_t kMaxBarriers = 4;  // of each kind per call
+inline constexpr std::size_t kMaxBarriers = 6;  // of each kind per call
 
 void barrier(VkCommandBuffer commands, std::initializer_list<ImageBarrier> images,
              std::initializer_list<BufferBarrier> buffers = {});

@@ -1,6 +1,7 @@
 #include "vk/pipeline.hpp"
 
 #include <cstddef>
+#include <vector>
 
 #include "vk/check.hpp"
 #include "vk/context.hpp"
@@ -108,9 +109,9 @@ Unique<VkPipeline> createGraphicsPipeline(const Context& context, VkPipelineCach
     VkPipelineDepthStencilStateCreateInfo depth{
         VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
     depth.depthTestEnable = desc.depthFormat != VK_FORMAT_UNDEFINED && desc.depthTest;
-    depth.depthWriteEnable =
-        desc.depthFormat != VK_FORMAT_UNDEFINED && desc.depthTest && !desc.alphaBlend;
-    depth.depthCompareOp = VK_COMPARE_OP_LESS;
+    depth.depthWriteEnable = desc.depthFormat != VK_FORMAT_UNDEFINED && desc.depthTest &&
+                             desc.depthWrite && !desc.alphaBlend;
+    depth.depthCompareOp = desc.depthCompare;
 
     VkPipelineColorBlendAttachmentState blendAttachment{};
     blendAttachment.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
@@ -125,10 +126,15 @@ Unique<VkPipeline> createGraphicsPipeline(const Context& context, VkPipelineCach
         blendAttachment.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
         blendAttachment.alphaBlendOp = VK_BLEND_OP_ADD;
     }
+    std::vector<VkPipelineColorBlendAttachmentState> blendAttachments(
+        1 + desc.extraColorFormats.size(), blendAttachment);
+    for (std::size_t i = 1; i < blendAttachments.size(); ++i) {
+        blendAttachments[i].blendEnable = VK_FALSE;
+    }
     VkPipelineColorBlendStateCreateInfo blend{
         VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
-    blend.attachmentCount = 1;
-    blend.pAttachments = &blendAttachment;
+    blend.attachmentCount = std::uint32_t(blendAttachments.size());
+    blend.pAttachments = blendAttachments.data();
 
     // Cull mode is core dynamic state in Vulkan 1.3.
     const VkDynamicState dynamicStates[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR,
@@ -138,8 +144,11 @@ Unique<VkPipeline> createGraphicsPipeline(const Context& context, VkPipelineCach
     dynamic.pDynamicStates = dynamicStates;
 
     VkPipelineRenderingCreateInfo rendering{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
-    rendering.colorAttachmentCount = 1;
-    rendering.pColorAttachmentFormats = &desc.colorFormat;
+    std::vector<VkFormat> colorFormats{desc.colorFormat};
+    colorFormats.insert(colorFormats.end(), desc.extraColorFormats.begin(),
+                        desc.extraColorFormats.end());
+    rendering.colorAttachmentCount = std::uint32_t(colorFormats.size());
+    rendering.pColorAttachmentFormats = colorFormats.data();
     rendering.depthAttachmentFormat = desc.depthFormat;
 
     VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO};

@@ -33,8 +33,14 @@ struct GraphicsPipelineDesc {
     // The cull mode is set per draw (vkCmdSetCullMode); else nothing is culled.
     bool dynamicCullMode = false;
     VkFormat colorFormat = VK_FORMAT_UNDEFINED;
+    // Further colour attachments (locations 1, 2, ...), written without blending.
+    std::vector<VkFormat> extraColorFormats;
     VkFormat depthFormat = VK_FORMAT_UNDEFINED;  // UNDEFINED: no depth attachment
     bool depthTest = true;  // false: neither tests nor writes depth (a background pass)
+    // With depthTest: the test, and whether passing fragments write their depth (never
+    // with alphaBlend).
+    VkCompareOp depthCompare = VK_COMPARE_OP_LESS;
+    bool depthWrite = true;
     // Samples per pixel of the attachments (MSAA). Shading stays once per pixel and
     // primitive: no sample shading, so fully covered pixels shade exactly as without MSAA.
     VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;

@@ -263,10 +263,13 @@ class CommandLine(common.TempDirTestCase):
 
     def test_bench_reports_whether_the_output_pass_was_fused(self):
         report = self.path("bench.json")
-        cases = [(["--path", "forward"], "pass"), (["--path", "deferred"], "fused"),
-                 (["--path", "deferred", "--fused-output", "off"], "pass"),
-                 (["--path", "deferred", "--light-markers"], "fused"),
-                 (["--path", "deferred", "--light-markers", "--msaa", "4"], "fused")]
+        compute = ["--path", "deferred", "--deferred-shading", "compute"]
+        cases = [(["--path", "forward"], "pass"), (compute, "fused"),
+                 (compute + ["--fused-output", "off"], "pass"),
+                 (compute + ["--light-markers"], "fused"),
+                 (["--path", "deferred", "--light-markers", "--msaa", "4"], "fused"),
+                 # The fragment-stage shading draws into the HDR image: the output pass follows.
+                 (["--path", "deferred", "--deferred-shading", "fragment"], "pass")]
         for options, output in cases:
             result = run("bench", "--frames", "2", "--warmup", "0", "--size", "40x24", "--json",
                          report, *options)
@@ -277,6 +280,27 @@ class CommandLine(common.TempDirTestCase):
         bad = run("bench", "--frames", "1", "--fused-output", "on")
         self.assertEqual(bad.returncode, 2)
         self.assertIn("--fused-output on: expected auto or off", bad.stderr)
+
+    def test_bench_reports_where_the_deferred_path_shaded(self):
+        report = self.path("bench.json")
+        for options, shading in ((["--path", "forward"], "none"),
+                                 (["--path", "deferred", "--deferred-shading", "compute"],
+                                  "compute"),
+                                 (["--path", "deferred", "--deferred-shading", "fragment"],
+                                  "fragment"),
+                                 # One sample a pixel only: with MSAA the compute pass shades.
+                                 (["--path", "deferred", "--deferred-shading", "fragment",
+                                   "--msaa", "4"], "compute")):
+            result = run("bench", "--frames", "2", "--warmup", "0", "--size", "40x24", "--json",
+                         report, *options)
+            self.assertEqual(result.returncode, 0, result.stderr)
+            if shading != "none":
+                self.assertIn("path deferred shading in " + shading + ",", result.stdout)
+            with open(report) as f:
+                self.assertEqual(json.load(f)["deferred_shading"], shading, options)
+        bad = run("bench", "--frames", "1", "--deferred-shading", "gpu")
+        self.assertEqual(bad.returncode, 2)
+        self.assertIn("--deferred-shading gpu: expected auto, compute or fragment", bad.stderr)
 
     def test_bench_times_the_environment_precomputation_in_both_reports(self):
         report = self.path("bench.json")

@@ -66,10 +66,45 @@ bool hasDeferredMsaa(const vk::Context& context) {
            supportsVisibilitySamples(context, Renderer::kVisibilityFormat, 4);
 }
 
+// A sphere on a plane behind a blended glass quad, lit by two lights, with light markers.
+const Material kSphereMaterial = [] {
+    Material sphere;
+    sphere.name = "sphere";
+    sphere.diffuse = {0.7f, 0.3f, 0.2f};
+    sphere.shininess = 48.0f;
+    return sphere;
+}();
+
+Scene makeSphereBehindGlass() {
+    Material glass = kSphereMaterial;
+    glass.name = "glass";
+    glass.diffuse = {0.2f, 0.5f, 0.9f};
+    glass.opacity = 0.4f;
+    glass.alphaMode = AlphaMode::Blend;
+    Scene scene = makeSphereAndPlane({}, kSphereMaterial, kSphereMaterial);
+    addQuad(scene, {{-0.8f, 0.2f}, {0.8f, 1.6f}, 1.3f});
+    scene.materials.push_back(glass);
+    scene.draws.back().materialIndex = 2;
+    return scene;
+}
+
+// Its lights (both with markers) and camera.
+const std::vector<PointLight> kGlassLights = {{{2.5f, 4.0f, 3.5f}, {1.0f, 0.9f, 0.8f}},
+                                              {{-2.0f, 1.0f, 2.0f}, {0.2f, 0.3f, 1.0f}}};
+FrameInput glassSceneInput() {
+    const FlyCamera camera = makeCamera({0.3f, 2.4f, 4.6f}, {0.0f, 0.8f, 0.0f});
+    FrameInput input = makeInput(camera, float(kWidth) / kHeight, kGlassLights,
+                                 {ShadingModel::Pbr, View::Final, {}}, glm::vec3(0.03f));
+    input.lightMarkers = true;
+    return input;
+}
+
 class RenderPaths : public GpuTest {
   protected:
     FrameImages render(HeadlessRenderer& renderer, FrameInput input, RenderPath path) {
         input.path = path;
+        // These tests are the compute shading's; the fragment stage's are below.
+        input.deferredShading = DeferredShading::Compute;
         FrameImages images = renderer.render(input);
         EXPECT_EQ(renderer.renderer().lastPath(), path);
         return images;
@@ -119,30 +154,13 @@ TEST_F(RenderPaths, TheMaterialTestLooksTheSameOnBothPaths) {
 }
 
 TEST_F(RenderPaths, BlendedMaterialsAndLightMarkersAreDrawnOverTheShadedImage) {
-    Material sphere;
-    sphere.name = "sphere";
-    sphere.diffuse = {0.7f, 0.3f, 0.2f};
-    sphere.shininess = 48.0f;
-    Material glass = sphere;
-    glass.name = "glass";
-    glass.diffuse = {0.2f, 0.5f, 0.9f};
-    glass.opacity = 0.4f;
-    glass.alphaMode = AlphaMode::Blend;
-    Scene scene = makeSphereAndPlane({}, sphere, sphere);
-    addQuad(scene, {{-0.8f, 0.2f}, {0.8f, 1.6f}, 1.3f});
-    scene.materials.push_back(glass);
-    scene.draws.back().materialIndex = 2;
+    const Scene scene = makeSphereBehindGlass();
     HeadlessRenderer renderer(context(), scene, {kWidth, kHeight});
-    const FlyCamera camera = makeCamera({0.3f, 2.4f, 4.6f}, {0.0f, 0.8f, 0.0f});
-    const std::vector<PointLight> lights = {{{2.5f, 4.0f, 3.5f}, {1.0f, 0.9f, 0.8f}},
-                                            {{-2.0f, 1.0f, 2.0f}, {0.2f, 0.3f, 1.0f}}};
-    FrameInput input = makeInput(camera, float(kWidth) / kHeight, lights,
-                                 {ShadingModel::Pbr, View::Final, {}}, glm::vec3(0.03f));
-    input.lightMarkers = true;
+    const FrameInput input = glassSceneInput();
     expectSameImage(renderer, input, "blended quad and light markers");
 
     // The glass is really there: without it, the image differs where it is.
-    Scene opaqueOnly = makeSphereAndPlane({}, sphere, sphere);
+    Scene opaqueOnly = makeSphereAndPlane({}, kSphereMaterial, kSphereMaterial);
     HeadlessRenderer withoutGlass(context(), opaqueOnly, {kWidth, kHeight});
     const FrameImages with = render(renderer, input, RenderPath::Deferred);
     const FrameImages without = render(withoutGlass, input, RenderPath::Deferred);
@@ -283,6 +301,7 @@ TEST_F(RenderPaths, AFusedOutputShowsWhatTheOutputPassWould) {
     session.setTime(0.5);
     FrameInput input = session.frameInput(float(kWidth) / kHeight);
     input.path = RenderPath::Deferred;
+    input.deferredShading = DeferredShading::Compute;
     // Every display operation of the output pass: exposure, a tone mapper, the divider.
     input.shading = {ShadingModel::Pbr, View::Final, {}};
     input.splitRight = ShadingConfig{ShadingModel::BlinnPhong, View::Final, {}};
@@ -363,6 +382,7 @@ TEST_F(RenderPathChoice, WithMsaaScenesWithBlendedMaterialsRenderForward) {
     EXPECT_EQ(renderer.renderer().deferredUnavailableReason(), "");
     FrameInput input = session.frameInput(float(kWidth) / kHeight);
     input.path = RenderPath::Deferred;
+    input.deferredShading = DeferredShading::Compute;
     input.lightMarkers = true;
     renderer.render(input);
     EXPECT_EQ(renderer.renderer().lastPath(), RenderPath::Deferred);
@@ -415,6 +435,111 @@ TEST_F(RenderPathChoice, TexturedScenesNeedPerPixelTextureIndexing) {
     } else {
         EXPECT_NE(reason.find("textures"), std::string::npos) << reason;
         EXPECT_THROW(renderer.renderer().requirePath(RenderPath::Deferred), UserError);
+    }
+}
+
+// The fragment-stage deferred shading (DeferredShading::Fragment): the G-buffer pass stores
+// the rasteriser's own interpolated inputs and the fullscreen draw runs the forward path's
+// shading on them, so where the compiler keeps the arithmetic as written (CPU devices) the
+// image is the forward path's, bit for bit; elsewhere within kTolerance.
+class FragmentStageShading : public GpuTest {
+  protected:
+    void expectForwardImage(HeadlessRenderer& renderer, FrameInput input, const std::string& what) {
+        input.path = RenderPath::Forward;
+        const FrameImages forward = renderer.render(input);
+        input.path = RenderPath::Deferred;
+        input.deferredShading = DeferredShading::Fragment;
+        const FrameImages fragment = renderer.render(input);
+        ASSERT_EQ(renderer.renderer().lastPath(), RenderPath::Deferred) << what;
+        ASSERT_EQ(renderer.renderer().lastDeferredShading(), DeferredShading::Fragment) << what;
+        const bool cpu = context().info().type == VK_PHYSICAL_DEVICE_TYPE_CPU;
+        const Difference d = compare(forward, fragment, cpu ? 0.0 : kTolerance);
+        EXPECT_EQ(d.coverageMismatches, 0) << what;
+        EXPECT_EQ(d.outOfTolerance, 0) << what << ": worst relative " << d.worstRelative;
+    }
+};
+
+TEST_F(FragmentStageShading, TheMaterialTestLooksAsOnTheForwardPath) {
+    SceneOptions options;
+    options.lightCount = 4;
+    Session session(options);
+    HeadlessRenderer renderer(context(), session.scene(), {kWidth, kHeight});
+    session.setTime(1.25);
+    for (const ShadingModel model :
+         {ShadingModel::BlinnPhong, ShadingModel::Pbr, ShadingModel::PbrCustom}) {
+        for (const View view : {View::Final, View::Normal, View::GeometricNormal, View::Position,
+                                View::Specular, View::Diffuse, View::BaseColor}) {
+            FrameInput input = session.frameInput(float(kWidth) / kHeight);
+            input.shading = {model, view, {}};
+            expectForwardImage(
+                renderer, input,
+                std::string(rowOf(model).name) + " " + std::string(rowOf(view).name));
+        }
+    }
+    FrameInput split = session.frameInput(float(kWidth) / kHeight);
+    split.shading = {ShadingModel::BlinnPhong, View::Final, {}};
+    split.splitRight = ShadingConfig{ShadingModel::PbrCustom,
+                                     View::Final,
+                                     {Ndf::Beckmann, Masking::SmithGgx, DiffuseTerm::Burley}};
+    split.splitPosition = 0.37f;
+    expectForwardImage(renderer, split, "split view");
+    // The light markers are drawn forward over the shaded image.
+    FrameInput markers = session.frameInput(float(kWidth) / kHeight);
+    markers.lightMarkers = true;
+    expectForwardImage(renderer, markers, "light markers");
+}
+
+TEST_F(FragmentStageShading, AnEnvironmentAndItsSkyboxLookAsOnTheForwardPath) {
+    SceneOptions options;
+    options.lightCount = 2;
+    options.environment.kind = EnvironmentKind::Sky;
+    Session session(options);
+    HeadlessRenderer renderer(context(), session.scene(), {kWidth, kHeight});
+    renderer.renderer().setEnvironment(buildEnvironmentMap(session.environment()));
+    FrameInput input = session.frameInput(float(kWidth) / kHeight);
+    ASSERT_TRUE(input.environmentLit);
+    input.skybox = true;
+    for (const ShadingModel model : {ShadingModel::Pbr, ShadingModel::BlinnPhong}) {
+        input.shading = {model, View::Final, {}};
+        expectForwardImage(renderer, input, std::string(rowOf(model).name) + " under the sky");
+    }
+}
+
+TEST_F(FragmentStageShading, BlendedMaterialsAndLightMarkersAreDrawnOverTheShadedImage) {
+    const Scene scene = makeSphereBehindGlass();
+    HeadlessRenderer renderer(context(), scene, {kWidth, kHeight});
+    const FrameInput input = glassSceneInput();
+    expectForwardImage(renderer, input, "blended quad and light markers");
+}
+
+// What the G-buffer does not hold shades in the compute pass: the views of the texture
+// coordinate and the tangent frame, and multisampled frames.
+TEST_F(FragmentStageShading, WhatTheGbufferLacksShadesInTheComputePass) {
+    SceneOptions options;
+    options.lightCount = 1;
+    Session session(options);
+    HeadlessRenderer renderer(context(), session.scene(), {kWidth, kHeight});
+    FrameInput input = session.frameInput(float(kWidth) / kHeight);
+    input.path = RenderPath::Deferred;
+    input.deferredShading = DeferredShading::Fragment;
+    for (const View view : {View::Uv, View::Tangent, View::Bitangent}) {
+        input.shading = {ShadingModel::Pbr, view, {}};
+        renderer.render(input);
+        EXPECT_EQ(renderer.renderer().lastDeferredShading(), DeferredShading::Compute)
+            << rowOf(view).name;
+    }
+    input.shading = {ShadingModel::Pbr, View::Final, {}};
+    input.splitRight = ShadingConfig{ShadingModel::Pbr, View::Uv, {}};
+    renderer.render(input);
+    EXPECT_EQ(renderer.renderer().lastDeferredShading(), DeferredShading::Compute);
+    input.splitRight.reset();
+    renderer.render(input);
+    EXPECT_EQ(renderer.renderer().lastDeferredShading(), DeferredShading::Fragment);
+    if (hasDeferredMsaa(context())) {
+        renderer.renderer().setSampleCount(4);
+        renderer.render(input);
+        EXPECT_EQ(renderer.renderer().lastPath(), RenderPath::Deferred);
+        EXPECT_EQ(renderer.renderer().lastDeferredShading(), DeferredShading::Compute);
     }
 }
 

@@ -188,6 +188,7 @@ void expectSteadyFrames(const vk::Context& context, std::uint32_t samples, bool 
     options.lightCount = 9;
     options.lightMarkers = true;
     options.path = testRenderPath();
+    options.deferredShading = testDeferredShading();
     Session session(options);  // the built-in scene, animated lights
     HeadlessRenderer renderer(context, session.scene(), {96, 64}, HdrPrecision::Float32,
                               embeddedShaderCode(), samples);
@@ -229,6 +230,7 @@ TEST_F(SteadyState, EnvironmentFramesAllocateNothingWriteNoDescriptorsCreateNoPi
     SceneOptions options;
     options.lightCount = 3;
     options.path = testRenderPath();
+    options.deferredShading = testDeferredShading();
     options.environment.kind = EnvironmentKind::Sky;
     options.splitRight = ShadingConfig{ShadingModel::BlinnPhong, View::Final, {}};
     Session session(options);

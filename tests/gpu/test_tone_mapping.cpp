@@ -77,9 +77,13 @@ class ToneMapping : public GpuTest {
         input.shading = {ShadingModel::BlinnPhong, View::Final, {}};
         input.display = display;
         input.path = testRenderPath();
+        input.deferredShading = testDeferredShading();
         FrameImages images = renderer_->render(input);
         // Nothing is drawn over the strips: a deferred frame writes its own display image.
-        EXPECT_EQ(renderer_->renderer().lastOutputFused(), input.path == RenderPath::Deferred);
+        // (The fragment-stage shading never fuses: the output pass follows its draw.)
+        EXPECT_EQ(renderer_->renderer().lastOutputFused(),
+                  input.path == RenderPath::Deferred &&
+                      renderer_->renderer().lastDeferredShading() == DeferredShading::Compute);
         return images;
     }
 

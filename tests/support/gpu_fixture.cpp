@@ -67,11 +67,18 @@ RenderPath testRenderPath() {
     if (path == nullptr || std::string_view(path) == "forward") {
         return RenderPath::Forward;
     }
-    if (std::string_view(path) == "deferred") {
+    if (std::string_view(path) == "deferred" || std::string_view(path) == "deferred-fragment") {
         return RenderPath::Deferred;
     }
     throw std::invalid_argument(std::string("SHADELAB_TEST_PATH=") + path +
-                                ": expected forward or deferred");
+                                ": expected forward, deferred or deferred-fragment");
+}
+
+DeferredShading testDeferredShading() {
+    const char* path = std::getenv("SHADELAB_TEST_PATH");
+    return path != nullptr && std::string_view(path) == "deferred-fragment"
+               ? DeferredShading::Fragment
+               : DeferredShading::Compute;
 }
 
 void GpuTest::destroyContext() {
@@ -108,6 +115,7 @@ FrameInput makeInput(const FlyCamera& camera, float aspect, const std::vector<Po
     input.shading = shading;
     input.background = glm::vec3(0.0f);
     input.path = testRenderPath();
+    input.deferredShading = testDeferredShading();
     return input;
 }
 

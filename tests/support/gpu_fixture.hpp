@@ -50,6 +50,10 @@ void keepDriverLoaded();
 // (tests/CMakeLists.txt); under deferred, a test whose frames fall back to the forward path
 // (Renderer::deferredFallbacks) fails.
 RenderPath testRenderPath();
+// Where deferred test frames shade: Compute under SHADELAB_TEST_PATH=deferred (on every device,
+// CPU ones included, where Auto would pick the fragment stage), Fragment under
+// deferred-fragment (the G-buffer and a fullscreen draw, where the frame allows it).
+DeferredShading testDeferredShading();
 
 // A camera looking from `eye` at `target` with a vertical field of view in degrees.
 FlyCamera makeCamera(const glm::vec3& eye, const glm::vec3& target, float fovDegrees = 40.0f);

@@ -204,15 +204,17 @@ TEST(ShaderReloader, RecompilesTheModulesOfASavedFile) {
     EXPECT_TRUE(update->errors.empty());
     EXPECT_EQ(update->files, std::vector<std::string>{"PBR.frag"});
     // Every row of the file: the plain one, its constant-texture-index variant, and the
-    // deferred path's compute shaders (at one sample and with MSAA).
-    ASSERT_EQ(update->replacements.size(), 6u);
+    // deferred path's shaders (compute at one sample, the G-buffer form's fragment shader,
+    // compute with MSAA).
+    ASSERT_EQ(update->replacements.size(), 7u);
     EXPECT_EQ(update->replacements[0].first, shaderId("PBR.frag"));
     EXPECT_EQ(update->replacements[1].first,
               shaderId("PBR.frag", shaders::kConstantTextureIndices));
     EXPECT_EQ(update->replacements[2].first, shaderId("PBR.frag", shaders::kDeferred));
     EXPECT_EQ(update->replacements[3].first, shaderId("PBR.frag", shaders::kDeferredUntextured));
-    EXPECT_EQ(update->replacements[4].first, shaderId("PBR.frag", shaders::kDeferredMsaa));
-    EXPECT_EQ(update->replacements[5].first,
+    EXPECT_EQ(update->replacements[4].first, shaderId("PBR.frag", shaders::kDeferredFragment));
+    EXPECT_EQ(update->replacements[5].first, shaderId("PBR.frag", shaders::kDeferredMsaa));
+    EXPECT_EQ(update->replacements[6].first,
               shaderId("PBR.frag", shaders::kDeferredMsaaUntextured));
     EXPECT_FALSE(update->replacements[0].second.empty());
     EXPECT_NE(update->replacements[0].second, update->replacements[1].second);
@@ -252,7 +254,7 @@ TEST(ShaderReloader, KeepsTheLastGoodCodeUntilTheErrorIsFixed) {
     update = reloader.poll(later());
     ASSERT_TRUE(update);
     EXPECT_TRUE(update->errors.empty());
-    EXPECT_EQ(update->replacements.size(), 6u);  // PBR.frag's rows
+    EXPECT_EQ(update->replacements.size(), 7u);  // PBR.frag's rows
     EXPECT_TRUE(reloader.errors().empty());
 }
 
@@ -271,7 +273,7 @@ TEST(ShaderReloader, WaitsUntilAFileHasStoppedChanging) {
     const auto update = reloader.poll(later());
     ASSERT_TRUE(update);
     EXPECT_TRUE(update->errors.empty());
-    EXPECT_EQ(update->replacements.size(), 6u);
+    EXPECT_EQ(update->replacements.size(), 7u);
     EXPECT_FALSE(reloader.poll(later()));
 }
 
