@@ -57,6 +57,8 @@ layout(constant_id = SL_SPEC_VISIBILITY_SAMPLES) const uint kVisibilitySamples =
 layout(set = SL_SET_DEFERRED, binding = SL_BINDING_VISIBILITY) uniform sampler2D visibility;
 #endif
 #ifdef SL_DEFERRED_FRAGMENT
+// The depth test is what skips the pixels without geometry: before the shading.
+layout(early_fragment_tests) in;
 layout(location = 0) out vec4 shadedColor;
 // The G-buffer pass's values at this pixel (SL_BINDING_GBUFFER_*), and every material as a
 // uniform array: indexed per pixel, CPU devices gather these as vectors, where they load a
@@ -568,7 +570,7 @@ void main() {
     ivec2 pixel = ivec2(gl_FragCoord.xy);
     vec4 position = texelFetch(gbufferPosition, pixel, 0);
     vec4 normal = texelFetch(gbufferNormal, pixel, 0);
-    draw.materialIndex = floatBitsToUint(position.w);
+    draw.materialIndex = uint(position.w);
     draw.firstTriangle = 0u;
     inWorldPosition = position.xyz;
     inWorldNormal = normal.xyz;

@@ -19,7 +19,7 @@ layout(constant_id = SL_SPEC_ALPHA_TEST) const uint kAlphaTest = 0u;
 // fragment_common.glsl's SL_DEFERRED_FRAGMENT main() describes). CPU devices pay dearly for
 // the primitive ID and for loading a triangle's vertices per pixel; the rasteriser's own
 // interpolation costs them nothing extra.
-layout(location = 0) out vec4 outPosition;  // xyz, the material index's bits
+layout(location = 0) out vec4 outPosition;  // xyz, the material index
 layout(location = 1) out vec4 outNormal;    // the interpolated normal, -1 / 1: flipped or not
 layout(location = 2) out vec4 outVertexColor;
 #else
@@ -27,6 +27,11 @@ layout(location = 0) out float outVisibility;
 #endif
 
 void main() {
+#ifdef SL_GBUFFER_PASS
+    // (Before the alpha test's discard, after which derivatives are undefined.)
+    vec3 dpdx = positionDerivativeX();
+    vec3 dpdy = positionDerivativeY();
+#endif
     if (kAlphaTest != 0u) {
         fragmentInputs();
     }
@@ -34,9 +39,10 @@ void main() {
     // fragmentInputs()'s n, v and double-sided flip, computed the same way.
     vec3 n = safeNormalize(inWorldNormal, vec3(0.0, 1.0, 0.0));
     vec3 v = safeNormalize(frame.cameraPosition.xyz - inWorldPosition, n);
-    bool flip =
-        facesAway(currentMaterial(), n, v, positionDerivativeX(), positionDerivativeY());
-    outPosition = vec4(inWorldPosition, uintBitsToFloat(draw.materialIndex));
+    bool flip = facesAway(currentMaterial(), n, v, dpdx, dpdy);
+    // As a float value, exact below 2^24 (the bits of a small index would be a denormal,
+    // which a device may flush to zero).
+    outPosition = vec4(inWorldPosition, float(draw.materialIndex));
     outNormal = vec4(inWorldNormal, flip ? -1.0 : 1.0);
     outVertexColor = inColor;
 #else

@@ -52,7 +52,7 @@ using mat4 = glm::mat4;
 #define SL_BINDING_TRIANGLE_MATERIALS 4  // storage uint[]: each triangle's material index
 #define SL_BINDING_DISPLAY_OUTPUT 5      // storage rgba8 image2D: the display image (fused output)
 // The G-buffer of the fragment-stage shading (DeferredShading::Fragment), rgba32f sampler2Ds:
-// the interpolated position and the material index (its bits), the interpolated normal and
+// the interpolated position and the material index (as a float), the interpolated normal and
 // the double-sided flip (-1: flipped), the interpolated vertex colour.
 #define SL_BINDING_GBUFFER_POSITION 6
 #define SL_BINDING_GBUFFER_NORMAL 7

@@ -29,15 +29,17 @@ double millisecondsSince(std::chrono::steady_clock::time_point start) {
 constexpr std::uint32_t kMaxTextureCapacity = 1024;
 // The environment's combined image samplers in the same stage and set (map, irradiance, one
 // prefiltered map per NDF, directional-albedo tables: src/render/scene_descriptors.cpp).
-constexpr std::uint32_t kEnvironmentSamplers = 3 + SL_NDF_COUNT;
+// With the deferred path's G-buffer images (set 1), which its fragment-stage shading samples
+// in the same stage: they count against the same per-stage limits.
+constexpr std::uint32_t kOtherSamplers = 3 + SL_NDF_COUNT + 3;
 // Scene-pass resources besides the textures that count against maxPerStageResources: the
-// frame and light buffers, the materials' buffer and the draw's material, the environment's
-// samplers and the colour attachment, with room to spare.
-constexpr std::uint32_t kOtherStageResources = 8 + kEnvironmentSamplers;
+// frame and light buffers, the materials' buffer and the draw's material, the deferred
+// shading's material array, the samplers above and the colour attachment, with room to spare.
+constexpr std::uint32_t kOtherStageResources = 9 + kOtherSamplers;
 
-// `limit` less the environment's samplers, at least 1.
-std::uint32_t lessEnvironment(std::uint32_t limit) {
-    return limit > kEnvironmentSamplers ? limit - kEnvironmentSamplers : 1;
+// `limit` less the samplers above, at least 1.
+std::uint32_t lessOtherSamplers(std::uint32_t limit) {
+    return limit > kOtherSamplers ? limit - kOtherSamplers : 1;
 }
 
 double srgbToLinear(double encoded) {
@@ -294,10 +296,10 @@ TextureCapacity textureCapacity(const vk::Context& context) {
     // which the environment's samplers share.
     capacity.textures = std::max(
         1u,
-        std::min({kMaxTextureCapacity, lessEnvironment(limits.maxPerStageDescriptorSampledImages),
-                  lessEnvironment(limits.maxPerStageDescriptorSamplers),
-                  lessEnvironment(limits.maxDescriptorSetSampledImages),
-                  lessEnvironment(limits.maxDescriptorSetSamplers), resources}));
+        std::min({kMaxTextureCapacity, lessOtherSamplers(limits.maxPerStageDescriptorSampledImages),
+                  lessOtherSamplers(limits.maxPerStageDescriptorSamplers),
+                  lessOtherSamplers(limits.maxDescriptorSetSampledImages),
+                  lessOtherSamplers(limits.maxDescriptorSetSamplers), resources}));
     capacity.sceneTextures = capacity.textures;
     return capacity;
 }

@@ -107,18 +107,17 @@ RenderPath Renderer::resolvePath(RenderPath requested, std::size_t lightCount) c
 
 void Renderer::createDeferredLayouts() {
     // The compute pass reads the first six; the fullscreen draw's fragment stage
-    // (DeferredShading::Fragment) the G-buffer and the material array, and declares the
-    // images and buffers its shader shares with the compute pass's, but writes no storage
-    // image.
+    // (DeferredShading::Fragment) the G-buffer and the material array (gpu_textures.cpp
+    // leaves room for them in the fragment stage's limits). Both push the constants.
     constexpr VkShaderStageFlags shading =
         VK_SHADER_STAGE_COMPUTE_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
+    constexpr VkShaderStageFlags compute = VK_SHADER_STAGE_COMPUTE_BIT;
     const VkDescriptorSetLayoutBinding bindings[] = {
-        {SL_BINDING_VISIBILITY, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, shading, nullptr},
-        {SL_BINDING_DEFERRED_OUTPUT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1,
-         VK_SHADER_STAGE_COMPUTE_BIT, nullptr},
-        {SL_BINDING_VERTICES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, shading, nullptr},
-        {SL_BINDING_INDICES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, shading, nullptr},
-        {SL_BINDING_TRIANGLE_MATERIALS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, shading, nullptr},
+        {SL_BINDING_VISIBILITY, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, compute, nullptr},
+        {SL_BINDING_DEFERRED_OUTPUT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, compute, nullptr},
+        {SL_BINDING_VERTICES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, compute, nullptr},
+        {SL_BINDING_INDICES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, compute, nullptr},
+        {SL_BINDING_TRIANGLE_MATERIALS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, compute, nullptr},
         {SL_BINDING_DISPLAY_OUTPUT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1,
          VK_SHADER_STAGE_COMPUTE_BIT, nullptr},
         {SL_BINDING_GBUFFER_POSITION, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,

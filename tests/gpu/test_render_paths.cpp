@@ -512,6 +512,26 @@ TEST_F(FragmentStageShading, BlendedMaterialsAndLightMarkersAreDrawnOverTheShade
     expectForwardImage(renderer, input, "blended quad and light markers");
 }
 
+// The G-buffer pass runs the alpha test of the forward fragment shader: a cut sphere over a
+// kept plane, as forward.
+TEST_F(FragmentStageShading, AlphaMaskedMaterialsAreTestedInTheGbufferPass) {
+    Material kept;
+    kept.name = "kept";
+    kept.diffuse = {0.8f, 0.8f, 0.8f};
+    kept.alphaMode = AlphaMode::Mask;
+    kept.opacity = 0.6f;  // above the cutoff of 0.5
+    Material cut = kept;
+    cut.name = "cut";
+    cut.opacity = 0.3f;  // below it: every fragment discarded
+    const Scene scene = makeSphereAndPlane({}, cut, kept);
+    HeadlessRenderer renderer(context(), scene, {kWidth, kHeight});
+    const FlyCamera camera = makeCamera({0.3f, 2.4f, 4.6f}, {0.0f, 0.8f, 0.0f});
+    const std::vector<PointLight> lights = {{{2.5f, 4.0f, 3.5f}, {1.0f, 1.0f, 1.0f}}};
+    const FrameInput input = makeInput(camera, float(kWidth) / kHeight, lights,
+                                       {ShadingModel::BlinnPhong, View::Final, {}});
+    expectForwardImage(renderer, input, "masked sphere over a masked plane");
+}
+
 // What the G-buffer does not hold shades in the compute pass: the views of the texture
 // coordinate and the tangent frame, and multisampled frames.
 TEST_F(FragmentStageShading, WhatTheGbufferLacksShadesInTheComputePass) {
