@@ -99,6 +99,27 @@ FrameInput glassSceneInput() {
     return input;
 }
 
+// An alpha-masked sphere whose opacity is below the cutoff (every fragment discarded) over
+// an alpha-masked plane above it, and the frame that shows both.
+Scene makeCutSphereOverKeptPlane() {
+    Material kept;
+    kept.name = "kept";
+    kept.diffuse = {0.8f, 0.8f, 0.8f};
+    kept.alphaMode = AlphaMode::Mask;
+    kept.opacity = 0.6f;  // above the cutoff of 0.5
+    Material cut = kept;
+    cut.name = "cut";
+    cut.opacity = 0.3f;  // below it: every fragment discarded
+    return makeSphereAndPlane({}, cut, kept);
+}
+
+const std::vector<PointLight> kMaskedSceneLights = {{{2.5f, 4.0f, 3.5f}, {1.0f, 1.0f, 1.0f}}};
+FrameInput maskedSceneInput() {
+    const FlyCamera camera = makeCamera({0.3f, 2.4f, 4.6f}, {0.0f, 0.8f, 0.0f});
+    return makeInput(camera, float(kWidth) / kHeight, kMaskedSceneLights,
+                     {ShadingModel::BlinnPhong, View::Final, {}});
+}
+
 class RenderPaths : public GpuTest {
   protected:
     FrameImages render(HeadlessRenderer& renderer, FrameInput input, RenderPath path) {
@@ -339,20 +360,9 @@ TEST_F(RenderPaths, AFusedOutputShowsWhatTheOutputPassWould) {
 }
 
 TEST_F(RenderPaths, AlphaMaskedMaterialsAreTestedInTheVisibilityPass) {
-    Material kept;
-    kept.name = "kept";
-    kept.diffuse = {0.8f, 0.8f, 0.8f};
-    kept.alphaMode = AlphaMode::Mask;
-    kept.opacity = 0.6f;  // above the cutoff of 0.5
-    Material cut = kept;
-    cut.name = "cut";
-    cut.opacity = 0.3f;  // below it: every fragment discarded
-    const Scene scene = makeSphereAndPlane({}, cut, kept);
+    const Scene scene = makeCutSphereOverKeptPlane();
     HeadlessRenderer renderer(context(), scene, {kWidth, kHeight});
-    const FlyCamera camera = makeCamera({0.3f, 2.4f, 4.6f}, {0.0f, 0.8f, 0.0f});
-    const std::vector<PointLight> lights = {{{2.5f, 4.0f, 3.5f}, {1.0f, 1.0f, 1.0f}}};
-    const FrameInput input = makeInput(camera, float(kWidth) / kHeight, lights,
-                                       {ShadingModel::BlinnPhong, View::Final, {}});
+    const FrameInput input = maskedSceneInput();
     expectSameImage(renderer, input, "masked sphere over a masked plane");
     // The plane shows through where the sphere would be: its centre pixel is the plane's.
     const FrameImages deferred = render(renderer, input, RenderPath::Deferred);
@@ -515,20 +525,9 @@ TEST_F(FragmentStageShading, BlendedMaterialsAndLightMarkersAreDrawnOverTheShade
 // The G-buffer pass runs the alpha test of the forward fragment shader: a cut sphere over a
 // kept plane, as forward.
 TEST_F(FragmentStageShading, AlphaMaskedMaterialsAreTestedInTheGbufferPass) {
-    Material kept;
-    kept.name = "kept";
-    kept.diffuse = {0.8f, 0.8f, 0.8f};
-    kept.alphaMode = AlphaMode::Mask;
-    kept.opacity = 0.6f;  // above the cutoff of 0.5
-    Material cut = kept;
-    cut.name = "cut";
-    cut.opacity = 0.3f;  // below it: every fragment discarded
-    const Scene scene = makeSphereAndPlane({}, cut, kept);
+    const Scene scene = makeCutSphereOverKeptPlane();
     HeadlessRenderer renderer(context(), scene, {kWidth, kHeight});
-    const FlyCamera camera = makeCamera({0.3f, 2.4f, 4.6f}, {0.0f, 0.8f, 0.0f});
-    const std::vector<PointLight> lights = {{{2.5f, 4.0f, 3.5f}, {1.0f, 1.0f, 1.0f}}};
-    const FrameInput input = makeInput(camera, float(kWidth) / kHeight, lights,
-                                       {ShadingModel::BlinnPhong, View::Final, {}});
+    const FrameInput input = maskedSceneInput();
     expectForwardImage(renderer, input, "masked sphere over a masked plane");
 }
 
